@@ -1,0 +1,57 @@
+# CMakeLists.txt — builds the ergo interpreter, its library, and the tests.
+cmake_minimum_required(VERSION 3.20)
+project(ergo VERSION 1.0.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS ON)   # computed goto and flexible array members (GNU)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g")
+
+option(ERGO_BUILD_TESTS "Build the test suite" ON)
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBEDIT REQUIRED IMPORTED_TARGET libedit)
+find_library(GMP_LIBRARY gmp REQUIRED)
+find_path(GMP_INCLUDE_DIR gmp.h REQUIRED)
+find_package(Threads REQUIRED)
+find_package(Boost 1.74 REQUIRED)
+
+# --- the Scheme libraries of lib/ergo, compiled into the binary -------------
+# Load order matters: each file may use what the earlier ones define.
+set(ERGO_SCHEME_LIBS
+  ergo/prelude.scm
+  ergo/lists.scm
+)
+list(TRANSFORM ERGO_SCHEME_LIBS PREPEND "${CMAKE_SOURCE_DIR}/lib/" OUTPUT_VARIABLE ERGO_SCHEME_LIB_PATHS)
+set(ERGO_EMBEDDED_CPP "${CMAKE_BINARY_DIR}/generated/embedded_libraries.cpp")
+add_custom_command(
+  OUTPUT "${ERGO_EMBEDDED_CPP}"
+  COMMAND ${CMAKE_COMMAND} -E make_directory "${CMAKE_BINARY_DIR}/generated"
+  COMMAND ${CMAKE_COMMAND} "-DOUT=${ERGO_EMBEDDED_CPP}" "-DROOT=${CMAKE_SOURCE_DIR}/lib"
+          "-DINPUTS=${ERGO_SCHEME_LIBS}" -P "${CMAKE_SOURCE_DIR}/cmake/embed.cmake"
+  DEPENDS ${ERGO_SCHEME_LIB_PATHS} "${CMAKE_SOURCE_DIR}/cmake/embed.cmake"
+  COMMENT "Embedding lib/ergo Scheme libraries"
+  VERBATIM)
+
+# --- the interpreter library --------------------------------------------------
+file(GLOB_RECURSE ERGO_SOURCES CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/src/*.cpp")
+list(REMOVE_ITEM ERGO_SOURCES "${CMAKE_SOURCE_DIR}/src/app/main.cpp")
+add_library(ergo_core STATIC ${ERGO_SOURCES} "${ERGO_EMBEDDED_CPP}")
+target_include_directories(ergo_core
+  PUBLIC "${CMAKE_SOURCE_DIR}/include"
+  PRIVATE "${CMAKE_SOURCE_DIR}/src" ${GMP_INCLUDE_DIR})
+target_link_libraries(ergo_core PUBLIC Threads::Threads PRIVATE PkgConfig::LIBEDIT ${GMP_LIBRARY} Boost::boost)
+target_compile_options(ergo_core PRIVATE -Wall -Wextra -Wno-unused-parameter -fno-strict-aliasing)
+
+add_executable(ergo "${CMAKE_SOURCE_DIR}/src/app/main.cpp")
+target_link_libraries(ergo PRIVATE ergo_core)
+target_compile_options(ergo PRIVATE -Wall -Wextra)
+
+# --- tests ------------------------------------------------------------------------
+if(ERGO_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

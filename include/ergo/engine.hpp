@@ -1,0 +1,67 @@
+// engine.hpp — the public embedding API: one Engine owns an ERGO interpreter.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace ergo {
+
+class Interp;
+
+// An ERGO interpreter: a Scheme system with the ERGO language loaded. All of
+// its state lives in this object; several Engines may exist in one process
+// (each used from one thread at a time).
+//
+// Every evaluating call reports failure by returning false; the message of
+// the uncaught exception (as the command line prints it) is then available
+// from last_error(). Output goes to the process's standard output and error.
+class Engine {
+ public:
+  Engine();
+  ~Engine();
+  Engine(const Engine&) = delete;
+  Engine& operator=(const Engine&) = delete;
+
+  // Load a file: evaluate its forms in order without printing their values.
+  bool load_file(const std::string& path);
+
+  // Evaluate every expression in text; when print is true each result that
+  // is not void is printed on standard output with the REPL printer.
+  bool eval(std::string_view text, bool print = true);
+
+  // Call (main arg ...) with the arguments as strings and print the result
+  // unless it is void (the command line's -m).
+  bool call_main(const std::vector<std::string>& args);
+
+  // Evaluate text and return the printed (write style) form of its last value.
+  bool eval_to_string(std::string_view text, std::string* result);
+
+  // The value of (current-command-line-arguments).
+  void set_command_line_arguments(const std::vector<std::string>& args);
+
+  // Run the read-eval-print loop on standard input until end of file. With a
+  // terminal it offers line editing and history. Returns the exit status.
+  int repl();
+
+  // The message of the last failure.
+  const std::string& last_error() const { return last_error_; }
+
+  // Flush the standard output and error ports.
+  void flush();
+
+  // The implementation (for the project's own tools and tests).
+  Interp& interp() { return *interp_; }
+
+ private:
+  bool guarded(const std::function<void()>& f);
+  std::unique_ptr<Interp> interp_;
+  std::string last_error_;
+};
+
+// The version string printed by `ergo --version`.
+const char* version();
+
+}  // namespace ergo

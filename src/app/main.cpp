@@ -1,0 +1,123 @@
+// main.cpp — the ergo command line: -f, -e, -m, -i, -l, processed left to right.
+#include <pthread.h>
+
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "ergo/engine.hpp"
+
+namespace {
+
+const char* kUsage =
+    "usage: ergo [-l ergo] [-f FILE | -e EXPRS]... [-m [ARG ...]] [-i]\n"
+    "\n"
+    "  -f FILE, --load FILE   load FILE without printing the values of its forms\n"
+    "  -e EXPRS, --eval EXPRS evaluate EXPRS, printing each result that is not void\n"
+    "  -m, --main [ARG ...]   call (main ARG ...) with the remaining arguments as\n"
+    "                         strings and print its result unless it is void\n"
+    "  -i, --repl             run the read-eval-print loop after the other options\n"
+    "  -l LIB, --lib LIB      accepted for compatibility (ERGO is always loaded)\n"
+    "  -h, --help             show this help\n"
+    "  --version              show the version\n"
+    "\n"
+    "With no arguments, ergo runs the read-eval-print loop. Options are\n"
+    "processed from left to right; an uncaught error stops the rest and exits\n"
+    "with status 1.\n";
+
+struct Job {
+  int argc;
+  char** argv;
+  int status = 0;
+};
+
+void report(ergo::Engine& engine) {
+  engine.flush();
+  std::fprintf(stderr, "%s\n", engine.last_error().c_str());
+}
+
+void run(Job* job) {
+  std::vector<std::string> args(job->argv + 1, job->argv + job->argc);
+  if (!args.empty() && (args[0] == "-h" || args[0] == "--help")) {
+    std::fputs(kUsage, stdout);
+    return;
+  }
+  if (!args.empty() && args[0] == "--version") {
+    std::printf("ERGO %s\n", ergo::version());
+    return;
+  }
+  ergo::Engine engine;
+  bool want_repl = args.empty();
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto need = [&](const char* what) -> const std::string& {
+      if (i + 1 >= args.size()) {
+        std::fprintf(stderr, "ergo: %s expects %s\n%s", a.c_str(), what, kUsage);
+        std::exit(2);
+      }
+      return args[++i];
+    };
+    if (a == "-f" || a == "--load") {
+      if (!engine.load_file(need("a file name"))) {
+        report(engine);
+        job->status = 1;
+        return;
+      }
+    } else if (a == "-e" || a == "--eval") {
+      if (!engine.eval(need("expressions"), true)) {
+        report(engine);
+        job->status = 1;
+        return;
+      }
+    } else if (a == "-l" || a == "--lib") {
+      need("a library name");
+    } else if (a == "-i" || a == "--repl") {
+      want_repl = true;
+    } else if (a == "-m" || a == "--main") {
+      std::vector<std::string> rest(args.begin() + long(i) + 1, args.end());
+      engine.set_command_line_arguments(rest);
+      if (!engine.call_main(rest)) {
+        report(engine);
+        job->status = 1;
+        return;
+      }
+      break;
+    } else if (a == "-h" || a == "--help") {
+      std::fputs(kUsage, stdout);
+    } else if (a == "--version") {
+      std::printf("ERGO %s\n", ergo::version());
+    } else {
+      std::fprintf(stderr, "ergo: unknown option %s\n%s", a.c_str(), kUsage);
+      job->status = 2;
+      return;
+    }
+  }
+  if (want_repl) job->status = engine.repl();
+  engine.flush();
+}
+
+void* thread_main(void* p) {
+  run(static_cast<Job*>(p));
+  return nullptr;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // The interpreter runs on a thread with a large stack, so that recursion in
+  // C++ over deeply nested data (printing, equal?, the reader) has room.
+  Job job{argc, argv};
+  pthread_attr_t attr;
+  pthread_attr_init(&attr);
+  pthread_attr_setstacksize(&attr, size_t(1) << 30);
+  pthread_t t;
+  if (pthread_create(&t, &attr, thread_main, &job) != 0) {
+    run(&job);
+  } else {
+    pthread_join(t, nullptr);
+  }
+  pthread_attr_destroy(&attr);
+  std::fflush(stdout);
+  return job.status;
+}

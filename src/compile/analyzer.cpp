@@ -1,0 +1,559 @@
+// analyzer.cpp — identifier resolution, bodies with internal definitions, lambda lists.
+#include "compile/analyzer.hpp"
+
+#include "read/printer.hpp"
+
+namespace ergo {
+
+bool is_identifier(Value v) { return is_symbol(v) || is_type(v, Type::Alias); }
+
+Value identifier_symbol(Value id) {
+  while (is_type(id, Type::Alias)) id = as_generic(id)->vals[0];
+  return id;
+}
+
+Value strip_aliases(Interp& I, Value d) {
+  if (is_type(d, Type::Alias)) return identifier_symbol(d);
+  if (is_pair(d)) {
+    // iterative along the spine
+    RootedValues items(I.heap);
+    Value l = d;
+    bool changed = false;
+    while (is_pair(l)) {
+      Value a = strip_aliases(I, car(l));
+      if (a != car(l)) changed = true;
+      items.push_back(a);
+      l = cdr(l);
+    }
+    Value tail = strip_aliases(I, l);
+    if (tail != l) changed = true;
+    if (!changed) return d;
+    Value r = I.list_from(items.vec().data(), items.size(), tail);
+    if (as_pair(d)->has(kPairHasLoc)) {
+      r.as_object()->set_payload(d.as_object()->payload());
+      r.as_object()->set(kPairHasLoc);
+    }
+    return r;
+  }
+  if (is_vector(d)) {
+    size_t n = vector_length(d);
+    bool changed = false;
+    for (size_t i = 0; i < n; ++i)
+      if (is_type(vector_data(d)[i], Type::Alias) || is_pair(vector_data(d)[i])) changed = true;
+    if (!changed) return d;
+    Value v = I.make_vector(n, kFalse);
+    for (size_t i = 0; i < n; ++i) vector_data(v)[i] = strip_aliases(I, vector_data(d)[i]);
+    return v;
+  }
+  return d;
+}
+
+Analyzer::Analyzer(Interp& interp, Compiler& comp) : I(interp), C(comp), roots_(interp.heap) {}
+
+Scope* Analyzer::new_scope(Scope* parent, LambdaNode* lambda) {
+  scopes_.push_back(std::make_unique<Scope>());
+  Scope* s = scopes_.back().get();
+  s->parent = parent;
+  s->lambda = lambda ? lambda : (parent ? parent->lambda : nullptr);
+  return s;
+}
+
+Var* Analyzer::new_var(Value name, Scope* s) {
+  root(name);
+  Var* v = arena.var(name);
+  v->owner = s->lambda;
+  v->slot = s->lambda->nslots++;
+  s->bindings.push_back(Binding{name, v, Value()});
+  return v;
+}
+
+void Analyzer::bad_syntax(Value form, const std::string& what) {
+  Value head = is_pair(form) ? car(form) : form;
+  std::string name = is_identifier(head) ? std::string(symbol_name(identifier_symbol(head))) : "?";
+  std::string msg = name + ": " + what + "\n  in: " + print_to_string(I, strip_aliases(I, form), PrintStyle::Write);
+  SrcLoc loc = Compiler::location_of(form);
+  std::string where = I.format_srcloc(loc);
+  throw_exn(I, ExnKind::Syntax, where.empty() ? msg : where + ": " + msg);
+}
+
+Value Analyzer::list_ref(Value lst, size_t i) {
+  while (i-- > 0) lst = cdr(lst);
+  return car(lst);
+}
+
+size_t Analyzer::list_length(Value lst, Value form) {
+  size_t n = 0;
+  for (; is_pair(lst); lst = cdr(lst)) ++n;
+  if (!lst.is_null()) bad_syntax(form);
+  return n;
+}
+
+Value Analyzer::gensym(const char* base) {
+  return root(I.symbols.uninterned(std::string(base) + std::to_string(++C.alias_counter)));
+}
+
+Node* Analyzer::constant(Value v, Value where) {
+  root(v);
+  auto n = arena.make<ConstNode>(v);
+  if (where.is_object()) n->loc = Compiler::location_of(where);
+  return n;
+}
+
+Node* Analyzer::call(Node* fn, std::vector<Node*> args, Value where) {
+  auto n = arena.make<CallNode>();
+  n->fn = fn;
+  n->args = std::move(args);
+  if (where.is_object()) n->loc = Compiler::location_of(where);
+  return n;
+}
+
+Node* Analyzer::call_global(std::string_view name, std::vector<Node*> args, Value where) {
+  auto g = arena.make<GlobalRefNode>(I.global_cell(name));
+  return call(g, std::move(args), where);
+}
+
+Node* Analyzer::primitive_call(std::string_view name, std::vector<Node*> args, Value where) {
+  // The builtin itself, immune to user redefinition of the global; a
+  // procedure of the Scheme libraries is called through its global.
+  Value prim = I.builtin(name);
+  if (prim.is_false()) return call_global(name, std::move(args), where);
+  return call(constant(prim), std::move(args), where);
+}
+
+Node* Analyzer::local_ref(Var* v, Scope*) { return arena.make<LocalRefNode>(v); }
+
+Resolution Analyzer::resolve(Value id, Scope* s) {
+  for (Scope* sc = s; sc; sc = sc->parent) {
+    if (Binding* b = sc->find_here(id)) {
+      Resolution r;
+      if (b->var) {
+        r.kind = Resolution::Local;
+        r.var = b->var;
+      } else {
+        r.kind = Resolution::LocalMacro;
+        r.macro = b->macro;
+      }
+      return r;
+    }
+  }
+  if (is_type(id, Type::Alias)) {
+    Generic* a = as_generic(id);
+    bool global = a->vals[1].is_true();
+    return resolve(a->vals[0], global ? nullptr : s);
+  }
+  Resolution r;
+  r.symbol = id;
+  if (SpecialFormFn f = C.special_form(id)) {
+    r.kind = Resolution::Special;
+    r.special = f;
+    return r;
+  }
+  r.cell = I.symbols.global_cell(id);
+  Value v = cell_value(r.cell);
+  if (is_type(v, Type::Macro)) {
+    r.kind = Resolution::GlobalMacro;
+    r.macro = v;
+  } else {
+    r.kind = Resolution::Global;
+  }
+  return r;
+}
+
+bool Analyzer::refers_to(Value id, Scope* s, Value sym) {
+  if (!is_identifier(id)) return false;
+  if (identifier_symbol(id) != sym) return false;
+  Resolution r = resolve(id, s);
+  return r.kind != Resolution::Local && r.kind != Resolution::LocalMacro;
+}
+
+Value Analyzer::expand_head(Value form, Scope* s, bool* expanded) {
+  *expanded = false;
+  if (!is_pair(form) || !is_identifier(car(form))) return form;
+  Resolution r = resolve(car(form), s);
+  if (r.kind != Resolution::LocalMacro && r.kind != Resolution::GlobalMacro) return form;
+  *expanded = true;
+  Value out = I.expand_macro(r.macro, form, r.kind == Resolution::GlobalMacro);
+  // Keep the use's location on the expansion when it has none.
+  if (is_pair(out) && !out.as_object()->has(kPairHasLoc) && form.as_object()->has(kPairHasLoc)) {
+    out.as_object()->set_payload(form.as_object()->payload());
+    out.as_object()->set(kPairHasLoc);
+  }
+  return root(out);
+}
+
+Node* Analyzer::analyze(Value form, Scope* s) {
+  for (;;) {
+    if (is_identifier(form)) {
+      Resolution r = resolve(form, s);
+      switch (r.kind) {
+        case Resolution::Local: {
+          auto n = local_ref(r.var, s);
+          return n;
+        }
+        case Resolution::Global: {
+          auto n = arena.make<GlobalRefNode>(r.cell);
+          return n;
+        }
+        default:
+          bad_syntax(form);
+      }
+    }
+    if (is_pair(form)) {
+      Value head = car(form);
+      if (is_identifier(head)) {
+        Resolution r = resolve(head, s);
+        if (r.kind == Resolution::Special) {
+          Node* n = r.special(*this, form, s);
+          if (n->loc.file == 0) n->loc = Compiler::location_of(form);
+          return n;
+        }
+        if (r.kind == Resolution::LocalMacro || r.kind == Resolution::GlobalMacro) {
+          bool expanded;
+          form = expand_head(form, s, &expanded);
+          continue;
+        }
+      }
+      return analyze_application(form, s);
+    }
+    if (form.is_null()) bad_syntax(form, "missing procedure expression; probably originally (), which is an illegal empty application");
+    return constant(form);
+  }
+}
+
+Node* Analyzer::analyze_application(Value form, Scope* s) {
+  auto n = arena.make<CallNode>();
+  n->loc = Compiler::location_of(form);
+  n->fn = analyze(car(form), s);
+  Value l = cdr(form);
+  for (; is_pair(l); l = cdr(l)) n->args.push_back(analyze(car(l), s));
+  if (!l.is_null()) bad_syntax(form, "bad syntax (illegal use of `.`)");
+  return n;
+}
+
+Node* Analyzer::analyze_seq(Value forms, Scope* s, Value whole) {
+  if (forms.is_null()) return void_node();
+  if (is_pair(forms) && cdr(forms).is_null()) return analyze(car(forms), s);
+  auto seq = arena.make<SeqNode>();
+  seq->loc = Compiler::location_of(whole);
+  for (Value l = forms; is_pair(l); l = cdr(l)) seq->body.push_back(analyze(car(l), s));
+  return seq;
+}
+
+// ---------------------------------------------------------------------------
+// Bodies: internal definitions become a letrec* over the whole body.
+// ---------------------------------------------------------------------------
+
+namespace {
+struct BodyItem {
+  Var* var = nullptr;            // a definition's variable (or null: an expression)
+  std::vector<Var*> vars;        // define-values
+  Value form;                    // the expression (or definition's value form)
+  bool is_values = false;
+  bool is_lambda_def = false;    // (define (f ...) ...) or (define f (lambda ...))
+  Value lambda_formals, lambda_body, whole;
+};
+}  // namespace
+
+Node* Analyzer::analyze_body(Value forms, Scope* outer, Value whole) {
+  if (forms.is_null()) bad_syntax(whole, "bad syntax (no expressions in body)");
+  Scope* s = new_scope(outer);
+  std::vector<BodyItem> items;
+  RootedValues pending(I.heap);  // forms still to examine, in order (a stack, reversed)
+  {
+    std::vector<Value> fl;
+    for (Value l = forms; is_pair(l); l = cdr(l)) fl.push_back(car(l));
+    for (auto it = fl.rbegin(); it != fl.rend(); ++it) pending.push_back(*it);
+  }
+  bool any_def = false;
+  Value sym_define = I.sym.define;
+  Value sym_begin = I.intern("begin");
+  Value sym_define_values = I.intern("define-values");
+  Value sym_define_syntax = I.intern("define-syntax");
+  Value sym_define_syntax_rule = I.intern("define-syntax-rule");
+  Value sym_define_macro = I.intern("define-macro");
+  Value sym_lambda = I.sym.lambda;
+  while (!pending.empty()) {
+    Value f = pending.back();
+    pending.pop_back();
+    bool expanded = true;
+    while (expanded) f = expand_head(f, s, &expanded);
+    if (is_pair(f) && is_identifier(car(f))) {
+      Value h = car(f);
+      if (refers_to(h, s, sym_begin)) {
+        std::vector<Value> sub;
+        for (Value l = cdr(f); is_pair(l); l = cdr(l)) sub.push_back(car(l));
+        for (auto it = sub.rbegin(); it != sub.rend(); ++it) pending.push_back(*it);
+        continue;
+      }
+      if (refers_to(h, s, sym_define)) {
+        any_def = true;
+        Value target = is_pair(cdr(f)) ? car(cdr(f)) : kFalse;
+        BodyItem item;
+        item.whole = f;
+        // curried define: (define ((f a) b) ...) => (define (f a) (lambda (b) ...))
+        while (is_pair(target) && is_pair(car(target))) {
+          Value inner_formals = cdr(target);
+          Value body = cdr(cdr(f));
+          Value lam = root(I.heap.cons(sym_lambda, I.heap.cons(inner_formals, body)));
+          f = root(I.list({car(f), car(target), lam}));
+          target = car(target);
+        }
+        if (is_pair(target)) {
+          if (!is_identifier(car(target))) bad_syntax(f);
+          item.var = new_var(car(target), s);
+          item.is_lambda_def = true;
+          item.lambda_formals = cdr(target);
+          item.lambda_body = cdr(cdr(f));
+        } else if (is_identifier(target)) {
+          item.var = new_var(target, s);
+          Value rest = cdr(cdr(f));
+          if (rest.is_null()) item.form = Value();  // (define x): unassigned
+          else if (!is_pair(rest) || !cdr(rest).is_null()) bad_syntax(f);
+          else item.form = car(rest);
+          if (item.form.is_object() && is_pair(item.form) && is_identifier(car(item.form)) &&
+              refers_to(car(item.form), s, sym_lambda) && is_pair(cdr(item.form))) {
+            item.is_lambda_def = true;
+            item.lambda_formals = car(cdr(item.form));
+            item.lambda_body = cdr(cdr(item.form));
+            item.whole = item.form;
+          }
+        } else {
+          bad_syntax(f);
+        }
+        item.var->letrec = true;
+        items.push_back(item);
+        continue;
+      }
+      if (refers_to(h, s, sym_define_values)) {
+        any_def = true;
+        if (list_length(f, f) != 3) bad_syntax(f);
+        BodyItem item;
+        item.is_values = true;
+        item.whole = f;
+        for (Value l = car(cdr(f)); is_pair(l); l = cdr(l)) {
+          Var* v = new_var(car(l), s);
+          v->letrec = true;
+          item.vars.push_back(v);
+        }
+        item.form = car(cdr(cdr(f)));
+        items.push_back(item);
+        continue;
+      }
+      if (refers_to(h, s, sym_define_syntax) || refers_to(h, s, sym_define_syntax_rule) ||
+          refers_to(h, s, sym_define_macro)) {
+        // Local macro: bind it in this body's scope.
+        auto [name, macro] = I.local_macro_definition(f, *this, s);
+        s->bindings.push_back(Binding{root(name), nullptr, root(macro)});
+        continue;
+      }
+    }
+    BodyItem item;
+    item.form = root(f);
+    items.push_back(item);
+  }
+  if (items.empty() || items.back().var || items.back().is_values) {
+    if (items.empty() || any_def) {
+      // Racket: a body must end with an expression
+      bad_syntax(whole, "bad syntax (no expression after a sequence of internal definitions)");
+    }
+  }
+  if (!any_def) {
+    if (items.size() == 1) return analyze(items[0].form, s);
+    auto seq = arena.make<SeqNode>();
+    seq->loc = Compiler::location_of(whole);
+    for (auto& it : items) seq->body.push_back(analyze(it.form, s));
+    return seq;
+  }
+  auto rec = arena.make<LetrecNode>();
+  rec->loc = Compiler::location_of(whole);
+  auto seq = arena.make<SeqNode>();
+  for (auto& it : items) {
+    if (it.var) rec->vars.push_back(it.var);
+    for (Var* v : it.vars) rec->vars.push_back(v);
+  }
+  for (auto& it : items) {
+    if (it.var) {
+      Node* val;
+      if (it.is_lambda_def) {
+        val = analyze_lambda(it.lambda_formals, it.lambda_body, s, identifier_symbol(it.var->name), it.whole, it.var);
+      } else if (it.form.is_empty_slot()) {
+        val = constant(kUndefined);
+      } else {
+        val = analyze(it.form, s);
+        if (val->kind == NodeKind::Lambda) {
+          auto* ln = static_cast<LambdaNode*>(val);
+          if (!ln->name.is_object()) ln->name = identifier_symbol(it.var->name);
+        }
+      }
+      seq->body.push_back(arena.make<LocalSetNode>(it.var, val, true));
+    } else if (it.is_values) {
+      // (call-with-values (lambda () e) (lambda (t ...) (set! v t) ...))
+      Scope* ts = new_scope(s);
+      auto consumer = arena.make<LambdaNode>();
+      consumer->parent = current_lambda;
+      LambdaNode* saved = current_lambda;
+      Scope* cs = new_scope(s, consumer);
+      current_lambda = consumer;
+      auto body = arena.make<SeqNode>();
+      for (Var* v : it.vars) {
+        Var* t = new_var(gensym("t"), cs);
+        consumer->params.push_back(t);
+        consumer->defaults.push_back(nullptr);
+        ++consumer->nreq;
+        body->body.push_back(arena.make<LocalSetNode>(v, local_ref(t, cs), true));
+      }
+      body->body.push_back(void_node());
+      consumer->nslots += 2;  // frame info after the parameters
+      consumer->body = body;
+      current_lambda = saved;
+      (void)ts;
+      auto producer = arena.make<LambdaNode>();
+      producer->parent = current_lambda;
+      producer->nslots = 2;
+      current_lambda = producer;
+      Scope* ps = new_scope(s, producer);
+      producer->body = analyze(it.form, ps);
+      current_lambda = saved;
+      seq->body.push_back(primitive_call("call-with-values", {producer, consumer}, it.whole));
+    } else {
+      seq->body.push_back(analyze(it.form, s));
+    }
+  }
+  rec->body = seq;
+  return rec;
+}
+
+// ---------------------------------------------------------------------------
+// Lambda lists: required, [optional default], #:keyword id / [id default], . rest
+// ---------------------------------------------------------------------------
+
+LambdaNode* Analyzer::analyze_lambda(Value formals, Value body, Scope* s, Value name, Value whole, Var* self) {
+  auto lam = arena.make<LambdaNode>();
+  lam->loc = Compiler::location_of(whole);
+  lam->parent = current_lambda;
+  if (name.is_object()) lam->name = root(name);
+  if (self) self->self_lambda = lam;
+  LambdaNode* saved = current_lambda;
+  current_lambda = lam;
+  Scope* ps = new_scope(s, lam);
+
+  struct Pending { Var* var; Value dflt; };
+  std::vector<Pending> req, opt, keys;
+  Var* rest = nullptr;
+  Value l = formals;
+  bool seen_opt = false;
+  std::vector<Value> param_names;
+  auto check_dup = [&](Value id) {
+    for (Value p : param_names)
+      if (p == id) bad_syntax(whole, "duplicate argument name");
+    param_names.push_back(id);
+  };
+  // First collect names so defaults can see earlier parameters: bind in order.
+  std::vector<std::pair<Value, Value>> order;  // (id, default or empty) for req/opt
+  struct KeySpec { Value kw, id, dflt; bool has_default; };
+  std::vector<KeySpec> keyspecs;
+  std::vector<int> kinds;  // 0 req, 1 opt
+  for (; is_pair(l); l = cdr(l)) {
+    Value p = car(l);
+    if (is_keyword(p)) {
+      l = cdr(l);
+      if (!is_pair(l)) bad_syntax(whole);
+      Value spec = car(l);
+      if (is_identifier(spec)) {
+        check_dup(spec);
+        keyspecs.push_back({p, spec, Value(), false});
+      } else if (is_pair(spec) && is_identifier(car(spec)) && is_pair(cdr(spec)) && cdr(cdr(spec)).is_null()) {
+        check_dup(car(spec));
+        keyspecs.push_back({p, car(spec), car(cdr(spec)), true});
+      } else {
+        bad_syntax(whole);
+      }
+      continue;
+    }
+    if (is_identifier(p)) {
+      if (seen_opt) bad_syntax(whole, "bad syntax (default-value expression missing)");
+      check_dup(p);
+      order.emplace_back(p, Value());
+      kinds.push_back(0);
+    } else if (is_pair(p) && is_identifier(car(p)) && is_pair(cdr(p)) && cdr(cdr(p)).is_null()) {
+      seen_opt = true;
+      check_dup(car(p));
+      order.emplace_back(car(p), car(cdr(p)));
+      kinds.push_back(1);
+    } else {
+      bad_syntax(whole);
+    }
+  }
+  Value rest_id;
+  if (!l.is_null()) {
+    if (!is_identifier(l)) bad_syntax(whole);
+    check_dup(l);
+    rest_id = l;
+  }
+  // Slots: required, optional, rest, keywords. Bind in that order; defaults
+  // are analyzed with the parameters bound so far visible (Racket's rule is
+  // that a default sees the earlier parameters).
+  std::vector<Var*> vars;
+  std::vector<Value> defaults;
+  for (size_t i = 0; i < order.size(); ++i) {
+    if (kinds[i] == 0) ++lam->nreq;
+    else ++lam->nopt;
+  }
+  // Create all vars first (slots must be contiguous), but keep them out of
+  // scope until their turn.
+  for (auto& [id, d] : order) {
+    Var* v = arena.var(root(id));
+    v->owner = lam;
+    v->slot = lam->nslots++;
+    vars.push_back(v);
+    defaults.push_back(d);
+  }
+  if (rest_id.is_object()) {
+    rest = arena.var(root(rest_id));
+    rest->owner = lam;
+    rest->slot = lam->nslots++;
+    lam->rest = true;
+  }
+  std::vector<Var*> keyvars;
+  for (auto& k : keyspecs) {
+    Var* v = arena.var(root(k.id));
+    v->owner = lam;
+    v->slot = lam->nslots++;
+    keyvars.push_back(v);
+    lam->keywords.push_back(k.kw);
+    lam->key_required.push_back(!k.has_default);
+  }
+  // Frame info occupies two slots after the parameters.
+  lam->nslots += 2;
+  for (size_t i = 0; i < vars.size(); ++i) {
+    lam->params.push_back(vars[i]);
+    lam->defaults.push_back(defaults[i].is_empty_slot() ? nullptr : analyze(defaults[i], ps));
+    ps->bindings.push_back(Binding{vars[i]->name, vars[i], Value()});
+  }
+  if (rest) {
+    lam->params.push_back(rest);
+    lam->defaults.push_back(nullptr);
+    ps->bindings.push_back(Binding{rest->name, rest, Value()});
+  }
+  for (size_t i = 0; i < keyvars.size(); ++i) {
+    lam->params.push_back(keyvars[i]);
+    lam->defaults.push_back(keyspecs[i].has_default ? analyze(keyspecs[i].dflt, ps) : nullptr);
+    ps->bindings.push_back(Binding{keyvars[i]->name, keyvars[i], Value()});
+  }
+  lam->body = analyze_body(body, ps, whole);
+  current_lambda = saved;
+  return lam;
+}
+
+LambdaNode* Analyzer::analyze_toplevel(Value form) {
+  auto lam = arena.make<LambdaNode>();
+  lam->loc = Compiler::location_of(form);
+  lam->nslots = 2;
+  current_lambda = lam;
+  Scope* s = new_scope(nullptr, lam);
+  lam->body = analyze(form, s);
+  current_lambda = nullptr;
+  return lam;
+}
+
+}  // namespace ergo

@@ -1,0 +1,96 @@
+// analyzer.hpp — scopes, identifier resolution and the analysis of forms into the core tree.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "compile/ast.hpp"
+#include "compile/compiler.hpp"
+
+namespace ergo {
+
+// One lexical contour. Bindings map identifiers (compared with eq?) to a
+// variable or, for let-syntax and internal define-syntax, to a macro.
+struct Binding {
+  Value id;
+  Var* var = nullptr;
+  Value macro;  // a Macro object, or empty
+};
+
+struct Scope {
+  Scope* parent = nullptr;
+  LambdaNode* lambda = nullptr;  // whose frame holds the variables
+  std::vector<Binding> bindings;
+
+  Binding* find_here(Value id) {
+    for (auto it = bindings.rbegin(); it != bindings.rend(); ++it)
+      if (it->id == id) return &*it;
+    return nullptr;
+  }
+};
+
+struct Resolution {
+  enum Kind { Local, Global, LocalMacro, GlobalMacro, Special } kind;
+  Var* var = nullptr;
+  Value cell;        // Global, GlobalMacro
+  Value macro;       // LocalMacro, GlobalMacro
+  SpecialFormFn special = nullptr;
+  Value symbol;      // the symbol for Global/Special
+};
+
+class Analyzer {
+ public:
+  Analyzer(Interp& I, Compiler& C);
+
+  // The top-level form as the body of a lambda of no parameters.
+  LambdaNode* analyze_toplevel(Value form);
+
+  Node* analyze(Value form, Scope* s);
+  // A body with internal definitions (letrec* semantics).
+  Node* analyze_body(Value forms, Scope* s, Value whole);
+  // A sequence of expressions (begin).
+  Node* analyze_seq(Value forms, Scope* s, Value whole);
+  // (lambda formals body ...). self: the letrec variable bound to it, if any.
+  LambdaNode* analyze_lambda(Value formals, Value body, Scope* s, Value name, Value whole, Var* self = nullptr);
+
+  Resolution resolve(Value id, Scope* s);
+  // Does identifier id, in scope s, mean the top-level keyword sym (else, =>)?
+  bool refers_to(Value id, Scope* s, Value sym);
+  // Expand the macro use at the head of form, if any; sets *expanded.
+  Value expand_head(Value form, Scope* s, bool* expanded);
+
+  // Constant node (the value is rooted for the compilation).
+  Node* constant(Value v, Value where = Value());
+  Node* call(Node* fn, std::vector<Node*> args, Value where);
+  Node* call_global(std::string_view name, std::vector<Node*> args, Value where);
+  Node* primitive_call(std::string_view name, std::vector<Node*> args, Value where);
+  Node* void_node() { return constant(kVoid); }
+  Node* local_ref(Var* v, Scope* s);
+  Var* new_var(Value name, Scope* s);
+  Scope* new_scope(Scope* parent, LambdaNode* lambda = nullptr);
+
+  [[noreturn]] void bad_syntax(Value form, const std::string& what = "bad syntax");
+  Value root(Value v) {
+    roots_.push_back(v);
+    return v;
+  }
+  // (list) helpers on data
+  Value list_ref(Value lst, size_t i);
+  size_t list_length(Value lst, Value form);  // proper list or bad syntax
+  Value gensym(const char* base);
+
+  Interp& I;
+  Compiler& C;
+  AstArena arena;
+  LambdaNode* current_lambda = nullptr;
+
+ private:
+  Node* analyze_application(Value form, Scope* s);
+  RootedValues roots_;
+  std::vector<std::unique_ptr<Scope>> scopes_;
+};
+
+// Registers the core special forms (quote, lambda, define, if, let...).
+void register_core_forms(Compiler& C);
+
+}  // namespace ergo

@@ -1,0 +1,147 @@
+// ast.hpp — the core tree that analysis produces and code generation consumes.
+#pragma once
+
+#include <deque>
+#include <memory>
+#include <vector>
+
+#include "core/heap.hpp"
+
+namespace ergo {
+
+struct LambdaNode;
+
+// A lexical variable. Its storage is decided after analysis:
+//  * slot in the frame of its owner lambda;
+//  * boxed when it is captured by a closure and may change after capture
+//    (assigned by set!, or bound by letrec/internal define);
+//  * a letrec variable bound directly to a lambda and never assigned is read
+//    inside that lambda as the running procedure itself (SELF), without
+//    capture.
+struct Var {
+  Value name;  // symbol or Alias
+  LambdaNode* owner = nullptr;
+  int slot = -1;
+  bool captured = false;
+  bool assigned = false;   // by set!
+  bool letrec = false;     // may be read before initialisation
+  LambdaNode* self_lambda = nullptr;
+  bool boxed() const { return captured && (assigned || letrec); }
+  bool self_valid() const { return self_lambda && !assigned; }
+};
+
+enum class NodeKind { Const, LocalRef, GlobalRef, LocalSet, GlobalSet, If, Seq, Lambda, Call, Let, Letrec };
+
+struct Node {
+  explicit Node(NodeKind k) : kind(k) {}
+  virtual ~Node() = default;
+  NodeKind kind;
+  SrcLoc loc;
+};
+
+struct ConstNode : Node {
+  explicit ConstNode(Value v) : Node(NodeKind::Const), value(v) {}
+  Value value;  // kept alive by the compilation's RootedValues
+};
+
+struct LocalRefNode : Node {
+  explicit LocalRefNode(Var* v) : Node(NodeKind::LocalRef), var(v) {}
+  Var* var;
+};
+
+struct GlobalRefNode : Node {
+  explicit GlobalRefNode(Value c) : Node(NodeKind::GlobalRef), cell(c) {}
+  Value cell;
+};
+
+struct LocalSetNode : Node {
+  LocalSetNode(Var* v, Node* val, bool init) : Node(NodeKind::LocalSet), var(v), value(val), is_init(init) {}
+  Var* var;
+  Node* value;
+  bool is_init;  // initialisation of a letrec variable, not a set!
+};
+
+struct GlobalSetNode : Node {
+  GlobalSetNode(Value c, Node* val, bool def) : Node(NodeKind::GlobalSet), cell(c), value(val), define(def) {}
+  Value cell;
+  Node* value;
+  bool define;
+};
+
+struct IfNode : Node {
+  IfNode(Node* c, Node* t, Node* e) : Node(NodeKind::If), test(c), then_(t), else_(e) {}
+  Node* test;
+  Node* then_;
+  Node* else_;
+};
+
+struct SeqNode : Node {
+  SeqNode() : Node(NodeKind::Seq) {}
+  std::vector<Node*> body;
+};
+
+struct LambdaNode : Node {
+  LambdaNode() : Node(NodeKind::Lambda) {}
+  LambdaNode* parent = nullptr;
+  std::vector<Var*> params;       // slot order: required, optional, rest, keywords
+  std::vector<Node*> defaults;    // per param: default expression or null
+  int nreq = 0;
+  int nopt = 0;
+  bool rest = false;
+  std::vector<Value> keywords;    // keyword of each keyword param
+  std::vector<bool> key_required;
+  Node* body = nullptr;
+  Value name;                     // symbol, or empty
+  std::vector<Var*> free;         // captured variables, in closure order
+  int nslots = 0;                 // all variable slots (params first)
+  int free_index(Var* v) const {
+    for (size_t i = 0; i < free.size(); ++i)
+      if (free[i] == v) return int(i);
+    return -1;
+  }
+};
+
+struct CallNode : Node {
+  CallNode() : Node(NodeKind::Call) {}
+  Node* fn = nullptr;
+  std::vector<Node*> args;
+};
+
+// let: inits are evaluated outside the new scope, then bound.
+struct LetNode : Node {
+  LetNode() : Node(NodeKind::Let) {}
+  std::vector<Var*> vars;
+  std::vector<Node*> inits;
+  Node* body = nullptr;
+};
+
+// letrec* / internal definitions: every var starts undefined; the body
+// (usually a Seq of LocalSet inits and expressions) initialises them.
+struct LetrecNode : Node {
+  LetrecNode() : Node(NodeKind::Letrec) {}
+  std::vector<Var*> vars;
+  Node* body = nullptr;
+};
+
+// Owns every node and variable of one compilation.
+class AstArena {
+ public:
+  template <class T, class... A>
+  T* make(A&&... a) {
+    auto p = std::make_unique<T>(std::forward<A>(a)...);
+    T* raw = p.get();
+    nodes_.push_back(std::move(p));
+    return raw;
+  }
+  Var* var(Value name) {
+    vars_.emplace_back();
+    vars_.back().name = name;
+    return &vars_.back();
+  }
+
+ private:
+  std::vector<std::unique_ptr<Node>> nodes_;
+  std::deque<Var> vars_;
+};
+
+}  // namespace ergo

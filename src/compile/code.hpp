@@ -1,0 +1,48 @@
+// code.hpp — the Code object: one compiled lambda body (bytecode + constants).
+#pragma once
+
+#include "core/object.hpp"
+
+namespace ergo {
+
+// Raw payload of a Code object. Pointers refer into the Bytes and Vector
+// objects held in the Code's vals, which the collector keeps alive and never
+// moves.
+struct CodeInfo {
+  const uint32_t* insns;
+  uint32_t ninsns;
+  uint32_t nconsts;
+  Value* consts;
+  const uint64_t* srcmap;  // pairs of (pc, packed SrcLoc), sorted by pc
+  uint32_t nsrcmap;
+  uint16_t nreq;        // required positional parameters
+  uint16_t nopt;        // optional positional parameters ([x default])
+  uint16_t nkeys;       // keyword parameters
+  bool rest;            // a rest parameter collects the other arguments
+  bool simple;          // no optional, rest or keyword parameters
+  uint32_t nparams;     // parameter slots after argument adaptation
+  uint32_t frame_slots; // nparams + 2 (return info) + local slots
+  uint32_t max_stack;   // operand stack depth needed above the frame
+  uint32_t nfree;       // free variables captured by closures of this code
+  SrcLoc loc;           // where the lambda is
+};
+
+// Code vals layout.
+enum CodeVal : uint32_t {
+  kCodeName = 0,     // symbol or #f
+  kCodeConsts,       // Vector
+  kCodeInsns,        // Bytes
+  kCodeSrcmap,       // Bytes
+  kCodeKeywords,     // Vector of keyword objects, in slot order after the positional slots
+  kCodeKeyRequired,  // Vector of booleans, parallel to kCodeKeywords
+  kCodeValCount
+};
+
+inline CodeInfo* code_info(Value code) { return reinterpret_cast<CodeInfo*>(as_generic(code)->raw()); }
+inline Value code_name(Value code) { return as_generic(code)->vals[kCodeName]; }
+
+// Closure: vals[0] = code, vals[1..] = free variable values (or boxes).
+inline Value closure_code(Value c) { return as_generic(c)->vals[0]; }
+inline Value* closure_free(Value c) { return as_generic(c)->vals + 1; }
+
+}  // namespace ergo

@@ -1,0 +1,437 @@
+// codegen.cpp — closure conversion (free variables, boxes) and bytecode emission.
+#include "compile/codegen.hpp"
+#include "compile/compiler.hpp"
+
+#include <unordered_map>
+
+#include "compile/code.hpp"
+#include "vm/opcodes.hpp"
+
+namespace ergo {
+
+namespace {
+
+bool is_ancestor(const LambdaNode* anc, const LambdaNode* l) {
+  for (; l; l = l->parent)
+    if (l == anc) return true;
+  return false;
+}
+
+void add_free(LambdaNode* l, Var* v) {
+  if (l->free_index(v) < 0) l->free.push_back(v);
+}
+
+// Pass 2: which variables each lambda captures.
+void note_use(Var* v, LambdaNode* cur) {
+  if (v->owner == cur) return;
+  if (v->self_valid() && v->self_lambda == cur) return;
+  LambdaNode* stop = v->owner;
+  if (v->self_valid() && is_ancestor(v->self_lambda, cur)) stop = v->self_lambda;
+  else v->captured = true;
+  for (LambdaNode* l = cur; l && l != stop; l = l->parent) add_free(l, v);
+}
+
+void scan(Node* n, LambdaNode* cur) {
+  if (!n) return;
+  switch (n->kind) {
+    case NodeKind::Const:
+    case NodeKind::GlobalRef:
+      return;
+    case NodeKind::LocalRef:
+      note_use(static_cast<LocalRefNode*>(n)->var, cur);
+      return;
+    case NodeKind::LocalSet: {
+      auto s = static_cast<LocalSetNode*>(n);
+      note_use(s->var, cur);
+      scan(s->value, cur);
+      return;
+    }
+    case NodeKind::GlobalSet:
+      scan(static_cast<GlobalSetNode*>(n)->value, cur);
+      return;
+    case NodeKind::If: {
+      auto i = static_cast<IfNode*>(n);
+      scan(i->test, cur);
+      scan(i->then_, cur);
+      scan(i->else_, cur);
+      return;
+    }
+    case NodeKind::Seq:
+      for (Node* b : static_cast<SeqNode*>(n)->body) scan(b, cur);
+      return;
+    case NodeKind::Lambda: {
+      auto l = static_cast<LambdaNode*>(n);
+      for (Node* d : l->defaults) scan(d, l);
+      scan(l->body, l);
+      // variables free in l but not owned by cur are free in cur too
+      for (Var* v : l->free) note_use(v, cur);
+      return;
+    }
+    case NodeKind::Call: {
+      auto c = static_cast<CallNode*>(n);
+      scan(c->fn, cur);
+      for (Node* a : c->args) scan(a, cur);
+      return;
+    }
+    case NodeKind::Let: {
+      auto l = static_cast<LetNode*>(n);
+      for (Node* i : l->inits) scan(i, cur);
+      scan(l->body, cur);
+      return;
+    }
+    case NodeKind::Letrec:
+      scan(static_cast<LetrecNode*>(n)->body, cur);
+      return;
+  }
+}
+
+enum class Ctx { Effect, Value, Tail };
+
+class Emitter {
+ public:
+  Emitter(Interp& I, LambdaNode* lam) : I(I), lam(lam), consts(I.heap) {}
+
+  Value compile() {
+    // prologue: defaults of optional and keyword parameters, then boxes
+    for (size_t i = 0; i < lam->params.size(); ++i) {
+      Node* d = lam->defaults[i];
+      if (!d) continue;
+      Var* v = lam->params[i];
+      size_t at = code.size();
+      emit(encode(OP_JUMP_IF_SUPPLIED, v->slot));
+      code.push_back(0);
+      gen(d, Ctx::Value);
+      emit(encode(OP_LSET, v->slot));
+      pop(1);
+      code[at + 1] = uint32_t(int32_t(code.size() - (at + 2)));
+    }
+    for (Var* v : lam->params)
+      if (v->boxed()) emit(encode(OP_LBOX, v->slot));
+    gen(lam->body, Ctx::Tail);
+    return finish();
+  }
+
+ private:
+  void emit(uint32_t w) { code.push_back(w); }
+  void push(int n = 1) {
+    depth += n;
+    if (depth > max_depth) max_depth = depth;
+  }
+  void pop(int n = 1) { depth -= n; }
+  void mark(SrcLoc loc) {
+    if (loc.known()) {
+      srcmap.push_back(code.size());
+      srcmap.push_back(loc.pack());
+    }
+  }
+  uint32_t konst(Value v) {
+    auto it = const_index.find(v.bits());
+    if (it != const_index.end()) return it->second;
+    uint32_t k = uint32_t(consts.size());
+    consts.push_back(v);
+    const_index.emplace(v.bits(), k);
+    return k;
+  }
+
+  void push_const(Value v) {
+    if (v.is_fixnum() && v.as_fixnum() >= -(1 << 22) && v.as_fixnum() < (1 << 22)) {
+      emit(encode(OP_FIXNUM, int32_t(v.as_fixnum())));
+    } else if (v == kTrue) {
+      emit(encode(OP_TRUE));
+    } else if (v == kFalse) {
+      emit(encode(OP_FALSE));
+    } else if (v == kNull) {
+      emit(encode(OP_NIL));
+    } else if (v == kVoid) {
+      emit(encode(OP_VOID));
+    } else {
+      emit(encode(OP_CONST, int32_t(konst(v))));
+    }
+    push();
+  }
+
+  // Push the raw value of v (a box when v is boxed) as seen from lam.
+  void push_var_raw(Var* v) {
+    if (v->self_valid() && v->self_lambda == lam) {
+      emit(encode(OP_SELF));
+    } else if (v->owner == lam) {
+      emit(encode(OP_LREF, v->slot));
+    } else {
+      emit(encode(OP_FREF, lam->free_index(v)));
+    }
+    push();
+  }
+
+  void ref(Var* v) {
+    if (v->self_valid() && v->self_lambda == lam) {
+      emit(encode(OP_SELF));
+    } else if (v->owner == lam) {
+      if (v->boxed()) {
+        if (v->letrec) {
+          emit(encode(OP_LREF_UNBOX_CHECK, v->slot));
+          emit(konst(identifier_name(v)));
+        } else {
+          emit(encode(OP_LREF_UNBOX, v->slot));
+        }
+      } else if (v->letrec) {
+        emit(encode(OP_LREF_CHECK, v->slot));
+        emit(konst(identifier_name(v)));
+      } else {
+        emit(encode(OP_LREF, v->slot));
+      }
+    } else {
+      int idx = lam->free_index(v);
+      if (v->boxed()) {
+        if (v->letrec) {
+          emit(encode(OP_FREF_UNBOX_CHECK, idx));
+          emit(konst(identifier_name(v)));
+        } else {
+          emit(encode(OP_FREF_UNBOX, idx));
+        }
+      } else {
+        emit(encode(OP_FREF, idx));
+      }
+    }
+    push();
+  }
+
+  static Value identifier_name(Var* v) { return identifier_symbol(v->name); }
+
+  void done(Ctx ctx) {
+    // the node left one value on the stack
+    if (ctx == Ctx::Effect) {
+      emit(encode(OP_POP));
+      pop();
+    } else if (ctx == Ctx::Tail) {
+      emit(encode(OP_RETURN));
+      pop();
+    }
+  }
+
+  void gen(Node* n, Ctx ctx) {
+    switch (n->kind) {
+      case NodeKind::Const: {
+        if (ctx == Ctx::Effect) return;
+        push_const(static_cast<ConstNode*>(n)->value);
+        done(ctx);
+        return;
+      }
+      case NodeKind::LocalRef:
+        if (ctx == Ctx::Effect) return;
+        ref(static_cast<LocalRefNode*>(n)->var);
+        done(ctx);
+        return;
+      case NodeKind::GlobalRef:
+        emit(encode(OP_GREF, int32_t(konst(static_cast<GlobalRefNode*>(n)->cell))));
+        push();
+        done(ctx);
+        return;
+      case NodeKind::LocalSet: {
+        auto s = static_cast<LocalSetNode*>(n);
+        gen(s->value, Ctx::Value);
+        Var* v = s->var;
+        if (v->owner == lam) {
+          emit(encode(v->boxed() ? OP_LSET_BOX : OP_LSET, v->slot));
+        } else {
+          emit(encode(OP_FSET_BOX, lam->free_index(v)));
+        }
+        pop();
+        if (ctx != Ctx::Effect) {
+          push_const(kVoid);
+          done(ctx);
+        }
+        return;
+      }
+      case NodeKind::GlobalSet: {
+        auto s = static_cast<GlobalSetNode*>(n);
+        gen(s->value, Ctx::Value);
+        mark(s->loc);
+        emit(encode(s->define ? OP_GDEF : OP_GSET, int32_t(konst(s->cell))));
+        pop();
+        if (ctx != Ctx::Effect) {
+          push_const(kVoid);
+          done(ctx);
+        }
+        return;
+      }
+      case NodeKind::If: {
+        auto i = static_cast<IfNode*>(n);
+        gen(i->test, Ctx::Value);
+        size_t jf = code.size();
+        emit(encode(OP_JUMPF));
+        pop();
+        int d0 = depth;
+        gen(i->then_, ctx);
+        if (ctx == Ctx::Tail) {
+          patch(jf);
+          depth = d0;
+          gen(i->else_, ctx);
+        } else {
+          size_t je = code.size();
+          emit(encode(OP_JUMP));
+          patch(jf);
+          depth = d0;
+          gen(i->else_, ctx);
+          patch(je);
+        }
+        return;
+      }
+      case NodeKind::Seq: {
+        auto s = static_cast<SeqNode*>(n);
+        for (size_t k = 0; k + 1 < s->body.size(); ++k) gen(s->body[k], Ctx::Effect);
+        if (s->body.empty()) {
+          if (ctx != Ctx::Effect) {
+            push_const(kVoid);
+            done(ctx);
+          }
+        } else {
+          gen(s->body.back(), ctx);
+        }
+        return;
+      }
+      case NodeKind::Lambda: {
+        auto l = static_cast<LambdaNode*>(n);
+        Emitter child(I, l);
+        Value code_obj = child.compile();
+        if (l->free.empty()) {
+          // no free variables: one closure serves every evaluation
+          Generic* c = I.heap.make_generic(Type::Closure, 1, 0);
+          c->vals[0] = code_obj;
+          if (ctx == Ctx::Effect) return;
+          push_const(Value::object(c));
+          done(ctx);
+          return;
+        }
+        for (Var* v : l->free) push_var_raw(v);
+        emit(encode(OP_CLOSURE, int32_t(konst(code_obj))));
+        emit(uint32_t(l->free.size()));
+        pop(int(l->free.size()));
+        push();
+        done(ctx);
+        return;
+      }
+      case NodeKind::Call: {
+        auto c = static_cast<CallNode*>(n);
+        int argc = int(c->args.size());
+        if (c->fn->kind == NodeKind::GlobalRef) {
+          Value cell = static_cast<GlobalRefNode*>(c->fn)->cell;
+          Op op = Op(I.inline_op_for(cell, argc));
+          if (op != OP_NOP) {
+            for (Node* a : c->args) gen(a, Ctx::Value);
+            // room for the procedure slot if the instruction falls back to a call
+            if (depth + 1 > max_depth) max_depth = depth + 1;
+            mark(c->loc);
+            emit(encode(op, int32_t(konst(cell))));
+            pop(argc);
+            push();
+            done(ctx);
+            return;
+          }
+        }
+        gen(c->fn, Ctx::Value);
+        for (Node* a : c->args) gen(a, Ctx::Value);
+        mark(c->loc);
+        emit(encode(ctx == Ctx::Tail ? OP_TCALL : OP_CALL, argc));
+        pop(argc + 1);
+        if (ctx == Ctx::Tail) return;
+        push();
+        if (ctx == Ctx::Effect) {
+          emit(encode(OP_POP));
+          pop();
+        }
+        return;
+      }
+      case NodeKind::Let: {
+        auto l = static_cast<LetNode*>(n);
+        // inits first (they cannot see the new variables), then store
+        for (Node* i : l->inits) gen(i, Ctx::Value);
+        for (size_t k = l->vars.size(); k-- > 0;) {
+          emit(encode(OP_LSET, l->vars[k]->slot));
+          pop();
+        }
+        for (Var* v : l->vars)
+          if (v->boxed()) emit(encode(OP_LBOX, v->slot));
+        gen(l->body, ctx);
+        return;
+      }
+      case NodeKind::Letrec: {
+        auto l = static_cast<LetrecNode*>(n);
+        for (Var* v : l->vars) {
+          push_const(kUndefined);
+          emit(encode(OP_LSET, v->slot));
+          pop();
+          if (v->boxed()) emit(encode(OP_LBOX, v->slot));
+        }
+        gen(l->body, ctx);
+        return;
+      }
+    }
+  }
+
+  void patch(size_t at) {
+    int32_t off = int32_t(code.size() - (at + 1));
+    code[at] = encode(insn_op(code[at]), off);
+  }
+
+  Value finish();
+
+  Interp& I;
+  LambdaNode* lam;
+  std::vector<uint32_t> code;
+  RootedValues consts;
+  std::unordered_map<uint64_t, uint32_t> const_index;
+  std::vector<uint64_t> srcmap;
+  int depth = 0;
+  int max_depth = 0;
+};
+
+Value Emitter::finish() {
+  Heap& h = I.heap;
+  Generic* insns = h.make_generic(Type::Bytes, 0, uint32_t(code.size() * 4));
+  std::memcpy(insns->raw(), code.data(), code.size() * 4);
+  Generic* cv = h.make_generic(Type::Vector, uint32_t(consts.size()), 0);
+  for (size_t i = 0; i < consts.size(); ++i) cv->vals[i] = consts[i];
+  Generic* sm = h.make_generic(Type::Bytes, 0, uint32_t(srcmap.size() * 8));
+  std::memcpy(sm->raw(), srcmap.data(), srcmap.size() * 8);
+  Generic* kws = h.make_generic(Type::Vector, uint32_t(lam->keywords.size()), 0);
+  Generic* req = h.make_generic(Type::Vector, uint32_t(lam->keywords.size()), 0);
+  for (size_t i = 0; i < lam->keywords.size(); ++i) {
+    kws->vals[i] = lam->keywords[i];
+    req->vals[i] = Value::boolean(lam->key_required[i]);
+  }
+  Generic* c = h.make_generic(Type::Code, kCodeValCount, sizeof(CodeInfo));
+  c->vals[kCodeName] = lam->name.is_object() ? lam->name : kFalse;
+  c->vals[kCodeConsts] = Value::object(cv);
+  c->vals[kCodeInsns] = Value::object(insns);
+  c->vals[kCodeSrcmap] = Value::object(sm);
+  c->vals[kCodeKeywords] = Value::object(kws);
+  c->vals[kCodeKeyRequired] = Value::object(req);
+  auto* ci = reinterpret_cast<CodeInfo*>(c->raw());
+  ci->insns = reinterpret_cast<const uint32_t*>(insns->raw());
+  ci->ninsns = uint32_t(code.size());
+  ci->consts = cv->vals;
+  ci->nconsts = uint32_t(consts.size());
+  ci->srcmap = reinterpret_cast<const uint64_t*>(sm->raw());
+  ci->nsrcmap = uint32_t(srcmap.size() / 2);
+  ci->nreq = uint16_t(lam->nreq);
+  ci->nopt = uint16_t(lam->nopt);
+  ci->nkeys = uint16_t(lam->keywords.size());
+  ci->rest = lam->rest;
+  ci->simple = lam->nopt == 0 && !lam->rest && lam->keywords.empty();
+  ci->nparams = uint32_t(lam->params.size());
+  ci->frame_slots = uint32_t(lam->nslots);
+  ci->max_stack = uint32_t(max_depth + 4);
+  ci->nfree = uint32_t(lam->free.size());
+  ci->loc = lam->loc;
+  return Value::object(c);
+}
+
+}  // namespace
+
+Value generate_code(Interp& I, LambdaNode* top) {
+  scan(top, top);
+  Emitter e(I, top);
+  return e.compile();
+}
+
+}  // namespace ergo

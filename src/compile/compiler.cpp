@@ -1,0 +1,60 @@
+// compiler.cpp — the Compiler front door: top-level forms, macro objects, special-form table.
+#include "compile/compiler.hpp"
+
+#include "compile/analyzer.hpp"
+#include "compile/code.hpp"
+#include "compile/codegen.hpp"
+#include "read/printer.hpp"
+
+namespace ergo {
+
+Compiler::Compiler(Interp& interp) : I(interp) { register_core_forms(*this); }
+
+SrcLoc Compiler::location_of(Value form) {
+  if (is_pair(form) && form.as_object()->has(kPairHasLoc)) return SrcLoc::unpack(form.as_object()->payload());
+  return {};
+}
+
+void Compiler::define_special_form(std::string_view name, SpecialFormFn fn) {
+  special_forms_[I.intern(name).bits()] = fn;
+}
+
+SpecialFormFn Compiler::special_form(Value symbol) const {
+  auto it = special_forms_.find(symbol.bits());
+  return it == special_forms_.end() ? nullptr : it->second;
+}
+
+Value Compiler::make_macro(Value transformer, MacroKind kind, Value name) {
+  Generic* g = I.heap.make_generic(Type::Macro, 3, 0);
+  g->vals[0] = transformer;
+  g->vals[1] = Value::fixnum(int(kind));
+  g->vals[2] = name;
+  return Value::object(g);
+}
+
+void Compiler::define_native_macro(std::string_view name, PrimFn fn) {
+  Value prim = I.make_primitive_object(name, fn, 1, 1, 0, 0);
+  Value m = make_macro(prim, MacroKind::Native, I.intern(name));
+  I.define_global_cell(I.global_cell(name), m);
+}
+
+Value Compiler::compile_toplevel(Value form) {
+  Analyzer A(I, *this);
+  LambdaNode* top = A.analyze_toplevel(form);
+  Value code = generate_code(I, top);
+  Generic* c = I.heap.make_generic(Type::Closure, 1, 0);
+  c->vals[0] = code;
+  return Value::object(c);
+}
+
+Value Compiler::expand_once(Value form, bool* expanded) {
+  Analyzer A(I, *this);
+  return A.expand_head(form, nullptr, expanded);
+}
+
+void Compiler::syntax_error(Value form, const std::string& message) {
+  Analyzer A(I, *this);
+  A.bad_syntax(form, message);
+}
+
+}  // namespace ergo

@@ -1,0 +1,70 @@
+// compiler.hpp — from data to Code: macro expansion, analysis, code generation.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <unordered_map>
+
+#include "compile/ast.hpp"
+#include "core/interp.hpp"
+
+namespace ergo {
+
+struct Scope;
+class Analyzer;
+
+// Macro objects (Type::Macro), vals [transformer, kind, name]:
+enum class MacroKind : int {
+  Procedure = 0,    // define-macro: (transformer arg ...) on the cdr of the form
+  SyntaxRules = 1,  // transformer is the syntax-rules spec (see syntax_rules.hpp)
+  Native = 2,       // transformer is a Primitive called on the whole form
+  FormProcedure = 3 // a Scheme procedure called on the whole form
+};
+
+// A special form handled by the analyzer itself: builds the tree for `form`.
+using SpecialFormFn = Node* (*)(Analyzer& A, Value form, Scope* scope);
+
+class Compiler {
+ public:
+  explicit Compiler(Interp& I);
+
+  // Compile one top-level form (already known not to be a top-level begin)
+  // into a closure of no arguments.
+  Value compile_toplevel(Value form);
+
+  // Expand macros at the head of form until it is not a macro use. Returns
+  // the form unchanged when the head is not a macro.
+  Value expand_once(Value form, bool* expanded);
+
+  // Macros.
+  Value make_macro(Value transformer, MacroKind kind, Value name);
+  void define_native_macro(std::string_view name, PrimFn fn);
+
+  // Special forms (looked up by the symbol their head resolves to).
+  void define_special_form(std::string_view name, SpecialFormFn fn);
+  SpecialFormFn special_form(Value symbol) const;
+
+  // The closure of the Scheme procedure that raises syntax errors uniformly.
+  [[noreturn]] void syntax_error(Value form, const std::string& message);
+
+  Interp& interp() { return I; }
+
+  // Source location of a form (the pair's header), or unknown.
+  static SrcLoc location_of(Value form);
+
+  // Scheme-visible gensym counter for macro renaming.
+  uint64_t alias_counter = 0;
+
+ private:
+  Interp& I;
+  std::unordered_map<uint64_t, SpecialFormFn> special_forms_;
+};
+
+// Identifiers: a symbol, or an Alias introduced by a hygienic macro.
+bool is_identifier(Value v);
+// The symbol an identifier ultimately stands for.
+Value identifier_symbol(Value id);
+// syntax->datum: replace every Alias in a datum by its symbol.
+Value strip_aliases(Interp& I, Value datum);
+
+}  // namespace ergo

@@ -1,0 +1,553 @@
+// interp.cpp — Interp construction, globals, evaluation entry points, allocation helpers.
+#include "core/interp.hpp"
+
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "compile/analyzer.hpp"
+#include "compile/code.hpp"
+#include "compile/compiler.hpp"
+#include "expand/syntax_rules.hpp"
+#include "core/embedded.hpp"
+#include "read/printer.hpp"
+#include "read/reader.hpp"
+#include "runtime/hash.hpp"
+#include "runtime/port.hpp"
+#include "runtime/structs.hpp"
+#include "vm/opcodes.hpp"
+#include "vm/vm.hpp"
+
+namespace ergo {
+
+namespace {
+
+size_t default_stack_bytes() {
+  // The Scheme stack may use a quarter of physical memory (at most 8 GB).
+  long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
+  size_t phys = pages > 0 && page > 0 ? size_t(pages) * size_t(page) : (size_t(4) << 30);
+  size_t want = phys / 4;
+  if (want > (size_t(8) << 30)) want = size_t(8) << 30;
+  if (want < (size_t(256) << 20)) want = size_t(256) << 20;
+  return want;
+}
+
+std::string dirname_of(const std::string& path) {
+  size_t slash = path.rfind('/');
+  if (slash == std::string::npos) return ".";
+  if (slash == 0) return "/";
+  return path.substr(0, slash);
+}
+
+}  // namespace
+
+Interp::Interp() : symbols(heap), roots(heap), inflight(heap, kFalse) {
+  heap.add_root_scanner(this);
+  main_stack_.base = __builtin_frame_address(0);
+  // The conservative scan covers this thread's stack up to the frame that
+  // created the Interp; the CLI creates it near the base of its thread.
+  {
+    pthread_attr_t attr;
+    if (pthread_getattr_np(pthread_self(), &attr) == 0) {
+      void* addr;
+      size_t size;
+      if (pthread_attr_getstack(&attr, &addr, &size) == 0) main_stack_.base = static_cast<char*>(addr) + size;
+      pthread_attr_destroy(&attr);
+    }
+  }
+  heap.add_thread_stack(&main_stack_);
+  heap.set_current_thread(&main_stack_);
+
+  sym.quote = intern("quote");
+  sym.quasiquote = intern("quasiquote");
+  sym.unquote = intern("unquote");
+  sym.unquote_splicing = intern("unquote-splicing");
+  sym.lambda = intern("lambda");
+  sym.define = intern("define");
+  sym.else_ = intern("else");
+  sym.arrow = intern("=>");
+  sym.dot = intern(".");
+  sym.ellipsis = intern("...");
+  sym.underscore = intern("_");
+  sym.syntax_quote = intern("syntax");
+
+  vm_ = std::make_unique<Vm>(*this, default_stack_bytes());
+  compiler_ = std::make_unique<Compiler>(*this);
+
+  // Standard ports.
+  stdout_port = make_port_object(*this, new FdPort("stdout", 1, Port::kOutput, false));
+  stderr_port = make_port_object(*this, new FdPort("stderr", 2, Port::kOutput, false, true));
+  stdin_port = make_port_object(*this, new FdPort("stdin", 0, Port::kInput, false));
+  auto make_param = [&](Value v) {
+    Generic* g = heap.make_generic(Type::Parameter, 2, 0);
+    g->vals[0] = v;
+    g->vals[1] = kFalse;
+    return Value::object(g);
+  };
+  param_current_output = make_param(stdout_port);
+  param_current_error = make_param(stderr_port);
+  param_current_input = make_param(stdin_port);
+
+  register_core_primitives(*this);
+  for (auto& ip : kInlinePrims) {
+    Value p = builtin(ip.name);
+    inline_originals_[ip.op] = p;
+    inline_by_symbol_[intern(ip.name).bits()] = {uint8_t(ip.op), ip.nargs};
+  }
+  for (auto& lib : embedded_libraries()) eval_string(lib.text, lib.name);
+}
+
+Interp::~Interp() {
+  if (stdout_port.is_object()) port_of(stdout_port)->flush();
+  if (stderr_port.is_object()) port_of(stderr_port)->flush();
+  compiler_.reset();
+  vm_.reset();
+  heap.remove_thread_stack(&main_stack_);
+  heap.remove_root_scanner(this);
+}
+
+void Interp::scan_roots(Heap& h) {
+  h.mark_value(stdout_port);
+  h.mark_value(stderr_port);
+  h.mark_value(stdin_port);
+  h.mark_value(param_current_output);
+  h.mark_value(param_current_error);
+  h.mark_value(param_current_input);
+  for (Value t : exn_types_) h.mark_value(t);
+  for (auto& [name, v] : builtins_) h.mark_value(v);
+}
+
+// ---------------------------------------------------------------------------
+// Globals and primitives
+// ---------------------------------------------------------------------------
+
+void Interp::define_global(std::string_view name, Value v) { define_global_cell(global_cell(name), v); }
+
+Value Interp::global_value(std::string_view name) { return cell_value(global_cell(name)); }
+
+void Interp::define_global_cell(Value cell, Value v) { heap.store(cell.as_object(), &cell_value(cell), v); }
+
+void Interp::set_global(Value cell, Value v) { heap.store(cell.as_object(), &cell_value(cell), v); }
+
+void Interp::throw_undefined_global(Value symbol) {
+  throw_exn(*this, ExnKind::Variable,
+            std::string(symbol_name(symbol)) +
+                ": undefined;\n cannot reference an identifier before its definition\n  in module: top-level");
+}
+
+Value Interp::make_primitive_object(std::string_view name, PrimFn fn, int min_args, int max_args, uint16_t flags,
+                                    uint16_t vm_op) {
+  Generic* g = heap.make_generic(Type::Primitive, 1, sizeof(PrimitiveInfo));
+  g->vals[0] = intern(name);
+  auto* info = reinterpret_cast<PrimitiveInfo*>(g->raw());
+  info->fn = fn;
+  info->min_args = int16_t(min_args);
+  info->max_args = int16_t(max_args);
+  info->vm_op = vm_op;
+  info->flags = flags;
+  return Value::object(g);
+}
+
+Value Interp::make_primitive_with_data(std::string_view name, PrimFn fn, int min_args, int max_args,
+                                       std::initializer_list<Value> data) {
+  Generic* g = heap.make_generic(Type::Primitive, uint32_t(1 + data.size()), sizeof(PrimitiveInfo));
+  g->vals[0] = intern(name);
+  size_t i = 1;
+  for (Value d : data) g->vals[i++] = d;
+  auto* info = reinterpret_cast<PrimitiveInfo*>(g->raw());
+  info->fn = fn;
+  info->min_args = int16_t(min_args);
+  info->max_args = int16_t(max_args);
+  info->vm_op = 0;
+  info->flags = 0;
+  return Value::object(g);
+}
+
+Value Interp::define_primitive(std::string_view name, PrimFn fn, int min_args, int max_args, uint16_t flags,
+                               uint16_t vm_op) {
+  Value p = make_primitive_object(name, fn, min_args, max_args, flags, vm_op);
+  builtins_[std::string(name)] = p;
+  define_global(name, p);
+  return p;
+}
+
+void Interp::define_primitives(const PrimDef* defs, size_t n) {
+  for (size_t i = 0; i < n; ++i)
+    define_primitive(defs[i].name, defs[i].fn, defs[i].min_args, defs[i].max_args, defs[i].flags);
+}
+
+Value Interp::builtin(std::string_view name) const {
+  auto it = builtins_.find(std::string(name));
+  if (it == builtins_.end()) return kFalse;
+  return it->second;
+}
+
+uint8_t Interp::inline_op_for(Value cell, int argc) const {
+  auto it = inline_by_symbol_.find(cell_symbol(cell).bits());
+  if (it == inline_by_symbol_.end() || it->second.second != argc) return OP_NOP;
+  if (cell_value(cell) != inline_originals_[it->second.first]) return OP_NOP;
+  return it->second.first;
+}
+
+// ---------------------------------------------------------------------------
+// Evaluation
+// ---------------------------------------------------------------------------
+
+Value Interp::apply(Value proc, const Value* args, int argc) { return vm_->apply(proc, args, argc); }
+
+Value Interp::eval(Value datum) {
+  RootedValue keep(heap, datum);
+  for (;;) {
+    bool expanded = false;
+    Value form = compiler_->expand_once(datum, &expanded);
+    if (expanded) {
+      datum = form;
+      keep.set(datum);
+      continue;
+    }
+    break;
+  }
+  if (is_pair(datum) && car(datum) == intern("begin") && compiler_->special_form(intern("begin"))) {
+    Value result = kVoid;
+    RootedValue rest(heap, cdr(datum));
+    for (Value l = cdr(datum); is_pair(l); l = cdr(l)) {
+      rest.set(l);
+      result = eval(car(l));
+    }
+    return result;
+  }
+  Value thunk = compiler_->compile_toplevel(datum);
+  return apply(thunk, nullptr, 0);
+}
+
+Value Interp::eval_string(std::string_view text, std::string_view source_name) {
+  uint32_t fid = file_id(std::string(source_name));
+  StringInputPort port{std::string(text), std::string(source_name)};
+  Reader r(*this, port, fid);
+  Value result = kVoid;
+  for (;;) {
+    Value d = r.read();
+    if (d.is_eof()) break;
+    result = eval(d);
+  }
+  return result;
+}
+
+Value Interp::load_file(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) {
+    throw_exn(*this, ExnKind::Filesystem,
+              "open-input-file: cannot open input file\n  path: " + path + "\n  system error: No such file or directory; errno=2");
+  }
+  std::stringstream ss;
+  ss << f.rdbuf();
+  load_dirs.push_back(dirname_of(path));
+  struct Pop {
+    std::vector<std::string>& v;
+    ~Pop() { v.pop_back(); }
+  } pop{load_dirs};
+  uint32_t fid = file_id(path);
+  StringInputPort port{ss.str(), path};
+  Reader r(*this, port, fid);
+  Value result = kVoid;
+  for (;;) {
+    Value d = r.read();
+    if (d.is_eof()) break;
+    result = eval(d);
+  }
+  return result;
+}
+
+Value Interp::include_forms(Value form) {
+  SrcLoc loc = Compiler::location_of(form);
+  std::string base = loc.known() ? dirname_of(file_name(loc.file)) : (load_dirs.empty() ? "." : load_dirs.back());
+  RootedValues all(heap);
+  for (Value l = cdr(form); is_pair(l); l = cdr(l)) {
+    Value f = car(l);
+    if (!is_string(f)) compiler_->syntax_error(form, "bad syntax (not a path string)");
+    std::string rel = utf8_encode(std::u32string_view(string_data(f), string_length(f)));
+    std::string path = !rel.empty() && rel[0] == '/' ? rel : base + "/" + rel;
+    std::ifstream in(path, std::ios::binary);
+    if (!in) {
+      std::string where = format_srcloc(loc);
+      throw_exn(*this, ExnKind::Filesystem,
+                (where.empty() ? "" : where + ": ") + "include: cannot open file\n  path: " + path);
+    }
+    std::stringstream ss;
+    ss << in.rdbuf();
+    StringInputPort port{ss.str(), path};
+    Reader r(*this, port, file_id(path));
+    for (;;) {
+      Value d = r.read();
+      if (d.is_eof()) break;
+      all.push_back(d);
+    }
+  }
+  return list_from(all.vec().data(), all.size());
+}
+
+// ---------------------------------------------------------------------------
+// Macros
+// ---------------------------------------------------------------------------
+
+Value Interp::expand_macro(Value macro, Value form, bool global) {
+  (void)global;
+  Generic* m = as_generic(macro);
+  Value transformer = m->vals[0];
+  switch (MacroKind(m->vals[1].as_fixnum())) {
+    case MacroKind::Procedure: {
+      RootedValues args(heap);
+      Value l = cdr(form);
+      for (; is_pair(l); l = cdr(l)) args.push_back(strip_aliases(*this, car(l)));
+      if (!l.is_null()) compiler_->syntax_error(form, "bad syntax (illegal use of `.`)");
+      return apply(transformer, args.vec().data(), int(args.size()));
+    }
+    case MacroKind::SyntaxRules:
+      return expand_syntax_rules(*this, transformer, form);
+    case MacroKind::Native:
+    case MacroKind::FormProcedure:
+      return apply(transformer, &form, 1);
+  }
+  return form;
+}
+
+std::pair<Value, Value> Interp::local_macro_definition(Value form, Analyzer& A, Scope* s) {
+  Value head = identifier_symbol(car(form));
+  std::string_view h = symbol_name(head);
+  bool global = s == nullptr || s->parent == nullptr;
+  if (h == "define-syntax-rule") {
+    // (define-syntax-rule (name . pattern) template)
+    Value pat = is_pair(cdr(form)) ? car(cdr(form)) : kFalse;
+    if (!is_pair(pat) || !is_identifier(car(pat)) || !is_pair(cdr(cdr(form))))
+      compiler_->syntax_error(form, "bad syntax");
+    Value tmpl = car(cdr(cdr(form)));
+    Value rules = list({intern("syntax-rules"), kNull, list({pat, tmpl})});
+    A.root(rules);
+    return {car(pat), compiler_->make_macro(make_syntax_rules(*this, rules, global), MacroKind::SyntaxRules, car(pat))};
+  }
+  if (h == "define-macro") {
+    // (define-macro (name . args) body ...) or (define-macro name proc-expr)
+    Value target = is_pair(cdr(form)) ? car(cdr(form)) : kFalse;
+    Value proc;
+    Value name;
+    if (is_pair(target)) {
+      name = car(target);
+      Value lam = heap.cons(sym.lambda, heap.cons(cdr(target), cdr(cdr(form))));
+      A.root(lam);
+      proc = eval(strip_aliases(*this, lam));
+    } else if (is_identifier(target) && is_pair(cdr(cdr(form)))) {
+      name = target;
+      proc = eval(strip_aliases(*this, car(cdr(cdr(form)))));
+    } else {
+      compiler_->syntax_error(form, "bad syntax");
+    }
+    return {name, compiler_->make_macro(proc, MacroKind::Procedure, name)};
+  }
+  // (define-syntax name rhs) or (define-syntax (name stx) body ...)
+  Value target = is_pair(cdr(form)) ? car(cdr(form)) : kFalse;
+  if (!is_pair(cdr(form)) || !is_pair(cdr(cdr(form)))) compiler_->syntax_error(form, "bad syntax");
+  Value name = target;
+  Value rhs = car(cdr(cdr(form)));
+  if (is_pair(target)) {
+    name = car(target);
+    rhs = heap.cons(sym.lambda, heap.cons(cdr(target), cdr(cdr(form))));
+    A.root(rhs);
+  }
+  if (!is_identifier(name)) compiler_->syntax_error(form, "bad syntax");
+  if (is_pair(rhs) && is_identifier(car(rhs)) && identifier_symbol(car(rhs)) == intern("syntax-rules")) {
+    return {name, compiler_->make_macro(make_syntax_rules(*this, rhs, global), MacroKind::SyntaxRules, name)};
+  }
+  if (is_pair(rhs) && is_identifier(car(rhs)) && identifier_symbol(car(rhs)) == intern("er-macro-transformer")) {
+    compiler_->syntax_error(form, "er-macro-transformer is not supported");
+  }
+  // A procedure of the whole form (datum in, datum out).
+  Value proc = eval(strip_aliases(*this, rhs));
+  return {name, compiler_->make_macro(proc, MacroKind::FormProcedure, name)};
+}
+
+// ---------------------------------------------------------------------------
+// Files and locations
+// ---------------------------------------------------------------------------
+
+uint32_t Interp::file_id(const std::string& path) {
+  auto it = file_ids_.find(path);
+  if (it != file_ids_.end()) return it->second;
+  files_.push_back(path);
+  uint32_t id = uint32_t(files_.size());  // ids start at 1
+  file_ids_.emplace(path, id);
+  return id;
+}
+
+const std::string& Interp::file_name(uint32_t id) const {
+  static const std::string unknown;
+  if (id == 0 || id > files_.size()) return unknown;
+  return files_[id - 1];
+}
+
+std::string Interp::format_srcloc(SrcLoc loc) const {
+  if (!loc.known()) return {};
+  const std::string& f = file_name(loc.file);
+  if (f.empty()) return {};
+  return f + ":" + std::to_string(loc.line) + ":" + std::to_string(loc.col);
+}
+
+// ---------------------------------------------------------------------------
+// Ports
+// ---------------------------------------------------------------------------
+
+Value Interp::current_output() { return as_generic(param_current_output)->vals[0]; }
+Value Interp::current_error() { return as_generic(param_current_error)->vals[0]; }
+Value Interp::current_input() { return as_generic(param_current_input)->vals[0]; }
+Port& Interp::output_port() { return *port_of(current_output()); }
+Port& Interp::error_port() { return *port_of(current_error()); }
+
+// ---------------------------------------------------------------------------
+// Allocation helpers
+// ---------------------------------------------------------------------------
+
+Value Interp::make_string(std::u32string_view s) {
+  Generic* g = heap.make_generic(Type::String, 0, uint32_t(s.size() * 4));
+  std::memcpy(g->raw(), s.data(), s.size() * 4);
+  return Value::object(g);
+}
+
+Value Interp::make_string(std::string_view utf8) { return make_string(std::u32string_view(utf8_decode(utf8))); }
+
+Value Interp::make_string_filled(size_t n, char32_t c) {
+  Generic* g = heap.make_generic(Type::String, 0, uint32_t(n * 4));
+  auto* d = reinterpret_cast<char32_t*>(g->raw());
+  for (size_t i = 0; i < n; ++i) d[i] = c;
+  return Value::object(g);
+}
+
+Value Interp::make_vector(size_t n, Value fill) {
+  Generic* g = heap.make_generic(Type::Vector, uint32_t(n), 0);
+  for (size_t i = 0; i < n; ++i) g->vals[i] = fill;
+  return Value::object(g);
+}
+
+Value Interp::make_bytes(size_t n) { return Value::object(heap.make_generic(Type::Bytes, 0, uint32_t(n))); }
+
+Value Interp::make_box(Value v) {
+  Generic* g = heap.make_generic(Type::Box, 1, 0);
+  g->vals[0] = v;
+  return Value::object(g);
+}
+
+Value Interp::make_values(const Value* v, size_t n) {
+  if (n == 1) return v[0];
+  Generic* g = heap.make_generic(Type::Values, uint32_t(n), 0);
+  for (size_t i = 0; i < n; ++i) g->vals[i] = v[i];
+  return Value::object(g);
+}
+
+Value Interp::list(std::initializer_list<Value> xs) { return list_from(xs.begin(), xs.size()); }
+
+Value Interp::list_from(const Value* xs, size_t n, Value tail) {
+  Value l = tail;
+  for (size_t i = n; i-- > 0;) l = heap.cons(xs[i], l);
+  return l;
+}
+
+Value Interp::make_native(void* ptr, void (*finalize)(void*), const char* kind, uint32_t nvals, Type type) {
+  Generic* g = heap.make_generic(type, nvals, sizeof(NativeSlot));
+  auto* slot = reinterpret_cast<NativeSlot*>(g->raw());
+  slot->ptr = ptr;
+  slot->finalize = finalize;
+  slot->kind = kind;
+  if (finalize) heap.register_finalizer(g);
+  return Value::object(g);
+}
+
+Value Interp::make_hash_literal(const std::string& kind, Value pairs) {
+  HashKind k = kind == "hasheq" ? HashKind::Eq : kind == "hasheqv" ? HashKind::Eqv : HashKind::Equal;
+  Value h = make_hash_table(*this, k, false);
+  for (Value l = pairs; is_pair(l); l = cdr(l)) {
+    Value p = car(l);
+    if (is_pair(p)) hash_put(*this, h, car(p), cdr(p));
+  }
+  return h;
+}
+
+// ---------------------------------------------------------------------------
+// Exceptions
+// ---------------------------------------------------------------------------
+
+Value Interp::make_exn(ExnKind k, std::string_view message) {
+  Value fields[2] = {make_string(message), kFalse};
+  return make_struct(*this, exn_type(k), fields, 2);
+}
+
+void Interp::annotate_exn(Value exn) {
+  if (!is_type(exn, Type::Struct) || !struct_is_a(exn, exn_type(ExnKind::Fail))) {
+    if (!is_type(exn, Type::Struct) || struct_nfields(exn) < 2) return;
+  }
+  if (struct_nfields(exn) < 2 || !struct_fields(exn)[1].is_false()) return;
+  // Innermost first; frames in the embedded libraries (lib/ergo) are left
+  // out so that the location names the user's code.
+  auto frames = vm_->backtrace(16);
+  SrcLoc here = vm_->current_location();
+  frames.insert(frames.begin(), here);
+  RootedValues locs(heap);
+  for (auto& f : frames) {
+    std::string s = format_srcloc(f);
+    if (s.empty() || s.rfind("ergo/", 0) == 0) continue;
+    locs.push_back(make_string(s));
+  }
+  heap.store(exn.as_object(), &struct_fields(exn)[1], list_from(locs.vec().data(), locs.size()));
+}
+
+Value Interp::struct_procedure(Value s) {
+  Value st = struct_type_of(s);
+  for (; is_type(st, Type::StructType); st = as_generic(st)->vals[kStSuper]) {
+    Value p = as_generic(st)->vals[kStProcedure];
+    if (!p.is_false() && !p.is_empty_slot()) return p;
+  }
+  return kFalse;
+}
+
+std::string Interp::arity_description(Value proc) {
+  if (is_closure(proc)) {
+    const CodeInfo* ci = code_info(closure_code(proc));
+    if (ci->rest) return "at least " + std::to_string(ci->nreq);
+    if (ci->nopt) return "";
+    return std::to_string(ci->nreq);
+  }
+  if (is_primitive(proc)) {
+    auto* info = reinterpret_cast<const PrimitiveInfo*>(as_generic(proc)->raw());
+    if (info->max_args < 0) return "at least " + std::to_string(info->min_args);
+    if (info->max_args != info->min_args) return "";
+    return std::to_string(info->min_args);
+  }
+  if (is_type(proc, Type::Parameter)) return "";
+  return "";
+}
+
+std::string Interp::describe_uncaught(Value payload) {
+  std::string msg;
+  std::string where;
+  if (is_type(payload, Type::Struct) && struct_nfields(payload) >= 2 && is_string(struct_fields(payload)[0]) &&
+      struct_is_a(payload, exn_type(ExnKind::Fail))) {
+    Value m = struct_fields(payload)[0];
+    msg = utf8_encode(std::u32string_view(string_data(m), string_length(m)));
+    Value marks = struct_fields(payload)[1];
+    if (is_pair(marks) && is_string(car(marks))) {
+      Value w = car(marks);
+      where = utf8_encode(std::u32string_view(string_data(w), string_length(w)));
+    }
+  } else if (is_type(payload, Type::Struct) && struct_nfields(payload) >= 1 && is_string(struct_fields(payload)[0])) {
+    Value m = struct_fields(payload)[0];
+    msg = utf8_encode(std::u32string_view(string_data(m), string_length(m)));
+  } else {
+    msg = "uncaught exception: " + print_to_string(*this, payload, PrintStyle::Print);
+  }
+  // Syntax and read errors carry their location in the message already.
+  bool located = is_type(payload, Type::Struct) && (struct_is_a(payload, exn_type(ExnKind::Syntax)) ||
+                                                    struct_is_a(payload, exn_type(ExnKind::Read)));
+  if (!where.empty() && !located) return where + ": " + msg;
+  return msg;
+}
+
+}  // namespace ergo

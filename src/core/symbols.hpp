@@ -1,0 +1,37 @@
+// symbols.hpp — interning of symbols and keywords, and global cells.
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <unordered_map>
+
+#include "core/heap.hpp"
+
+namespace ergo {
+
+// Symbols and keywords are interned per Interp and never collected: the
+// table reports them all as roots, so C++ code may keep Symbol pointers in
+// its own maps (the compiler's special-form table does).
+class SymbolTable : public RootScanner {
+ public:
+  explicit SymbolTable(Heap& heap) : heap_(heap) { heap_.add_root_scanner(this); }
+  ~SymbolTable() override { heap_.remove_root_scanner(this); }
+
+  Value intern(std::string_view name);
+  Value keyword(std::string_view name);
+  // A fresh uninterned symbol (gensym).
+  Value uninterned(std::string_view name);
+  // The global variable cell of a symbol, created on first use. A new cell
+  // holds kUndefined.
+  Value global_cell(Value symbol);
+
+  void scan_roots(Heap& heap) override;
+
+ private:
+  Value make_symbol(std::string_view name);
+  Heap& heap_;
+  std::unordered_map<std::string, Value> symbols_;
+  std::unordered_map<std::string, Value> keywords_;
+};
+
+}  // namespace ergo

@@ -1,0 +1,365 @@
+// control_prims.cpp — procedures of control: apply, values, continuations, errors, parameters.
+#include <chrono>
+
+#include "compile/code.hpp"
+#include "compile/compiler.hpp"
+#include "read/printer.hpp"
+#include "runtime/format.hpp"
+#include "runtime/hash.hpp"
+#include "runtime/numbers.hpp"
+#include "runtime/port.hpp"
+#include "runtime/structs.hpp"
+#include "vm/vm.hpp"
+
+namespace ergo {
+
+void register_list_primitives(Interp& I);
+void register_string_primitives(Interp& I);
+void register_vector_primitives(Interp& I);
+void register_io_primitives(Interp& I);
+void register_misc_primitives(Interp& I);
+
+namespace {
+
+Value p_vm_placeholder(Interp&, Value*, int) { return kVoid; }
+
+// (%case-lambda clause-closure ...)
+Value p_case_lambda(Interp& I, Value* a, int n) {
+  Generic* g = I.heap.make_generic(Type::CaseLambda, uint32_t(n + 1), 0);
+  g->vals[0] = kFalse;
+  for (int i = 0; i < n; ++i) g->vals[1 + i] = a[i];
+  return Value::object(g);
+}
+
+Value p_handlers(Interp& I, Value*, int) { return I.vm().handlers; }
+Value p_set_handlers(Interp& I, Value* a, int) {
+  I.vm().handlers = a[0];
+  return kVoid;
+}
+Value p_winders(Interp& I, Value*, int) { return I.vm().winders; }
+Value p_set_winders(Interp& I, Value* a, int) {
+  I.vm().winders = a[0];
+  return kVoid;
+}
+Value p_set_raise(Interp& I, Value* a, int) {
+  I.vm().raise_proc = a[0];
+  return kVoid;
+}
+
+[[noreturn]] Value p_uncaught(Interp& I, Value* a, int) {
+  I.inflight.set(a[0]);
+  throw UncaughtException{a[0]};
+}
+
+Value p_void(Interp&, Value*, int) { return kVoid; }
+
+bool is_procedure(Value v) {
+  if (!v.is_object()) return false;
+  switch (v.as_object()->type()) {
+    case Type::Closure:
+    case Type::Primitive:
+    case Type::CaseLambda:
+    case Type::Continuation:
+    case Type::Parameter:
+      return true;
+    default:
+      return false;
+  }
+}
+
+Value p_procedure_p(Interp& I, Value* a, int) {
+  if (is_type(a[0], Type::Struct)) return Value::boolean(!I.struct_procedure(a[0]).is_false());
+  return Value::boolean(is_procedure(a[0]));
+}
+
+// (error 'who "fmt" v ...) | (error "message" irritant ...) | (error 'sym)
+Value p_error(Interp& I, Value* a, int n) {
+  if (is_symbol(a[0])) {
+    if (n >= 2 && is_string(a[1])) {
+      std::string msg = std::string(symbol_name(a[0])) + ": " + format_directives(I, "error", a[1], a + 2, n - 2);
+      throw_exn(I, ExnKind::Fail, msg);
+    }
+    std::string msg = "error: " + std::string(symbol_name(a[0]));
+    for (int i = 1; i < n; ++i) msg += " " + print_to_string(I, a[i], PrintStyle::Print);
+    if (n == 1) msg = std::string(symbol_name(a[0]));
+    throw_exn(I, ExnKind::Fail, msg);
+  }
+  if (is_string(a[0])) {
+    std::string msg = string_utf8(a[0]);
+    for (int i = 1; i < n; ++i) msg += " " + print_to_string(I, a[i], PrintStyle::Print);
+    throw_exn(I, ExnKind::Fail, msg);
+  }
+  std::string msg = "error: " + print_to_string(I, a[0], PrintStyle::Print);
+  throw_exn(I, ExnKind::Fail, msg);
+}
+
+// (raise-argument-error 'who "expected" v) or (raise-argument-error 'who "expected" k v ...)
+Value p_raise_argument_error(Interp& I, Value* a, int n) {
+  if (!is_symbol(a[0])) throw_wrong_type(I, "raise-argument-error", "symbol?", a[0]);
+  if (!is_string(a[1])) throw_wrong_type(I, "raise-argument-error", "string?", a[1]);
+  std::string who(symbol_name(a[0])), expected = string_utf8(a[1]);
+  if (n == 3) throw_wrong_type(I, who, expected, a[2]);
+  int64_t k;
+  if (!num::to_int64(a[2], &k) || k < 0 || k + 3 >= n) throw_wrong_type(I, "raise-argument-error", "exact-nonnegative-integer?", a[2]);
+  throw_wrong_type_at(I, who, expected, int(k), a + 3, n - 3);
+}
+
+Value p_raise_user_error(Interp& I, Value* a, int n) {
+  if (is_symbol(a[0]) && n >= 2 && is_string(a[1])) {
+    std::string msg = std::string(symbol_name(a[0])) + ": " + format_directives(I, "raise-user-error", a[1], a + 2, n - 2);
+    throw_exn(I, ExnKind::User, msg);
+  }
+  if (is_string(a[0])) {
+    std::string msg = string_utf8(a[0]);
+    for (int i = 1; i < n; ++i) msg += " " + print_to_string(I, a[i], PrintStyle::Print);
+    throw_exn(I, ExnKind::User, msg);
+  }
+  throw_exn(I, ExnKind::User, print_to_string(I, a[0], PrintStyle::Display));
+}
+
+// (make-parameter v [guard])
+Value p_make_parameter(Interp& I, Value* a, int n) {
+  Value v = a[0];
+  Value guard = n > 1 ? a[1] : kFalse;
+  if (!guard.is_false()) v = I.call1(guard, v);
+  Generic* g = I.heap.make_generic(Type::Parameter, 2, 0);
+  g->vals[0] = v;
+  g->vals[1] = guard;
+  return Value::object(g);
+}
+
+Value p_parameter_guard(Interp&, Value* a, int) {
+  if (!is_type(a[0], Type::Parameter)) return kFalse;
+  return as_generic(a[0])->vals[1];
+}
+
+Value p_parameter_p(Interp&, Value* a, int) { return Value::boolean(is_type(a[0], Type::Parameter)); }
+
+// Promises: vals [state, value-or-thunk]; state #t forced, #f pending.
+Value p_make_lazy_promise(Interp& I, Value* a, int) {
+  Generic* g = I.heap.make_generic(Type::Promise, 2, 0);
+  g->vals[0] = kFalse;
+  g->vals[1] = a[0];
+  return Value::object(g);
+}
+Value p_make_promise(Interp& I, Value* a, int) {
+  if (is_type(a[0], Type::Promise)) return a[0];
+  Generic* g = I.heap.make_generic(Type::Promise, 2, 0);
+  g->vals[0] = kTrue;
+  g->vals[1] = a[0];
+  return Value::object(g);
+}
+Value p_force(Interp& I, Value* a, int) {
+  Value p = a[0];
+  if (!is_type(p, Type::Promise)) return p;
+  while (as_generic(p)->vals[0].is_false()) {
+    Value thunk = as_generic(p)->vals[1];
+    Value r = I.call0(thunk);
+    if (as_generic(p)->vals[0].is_true()) break;  // forced re-entrantly
+    if (is_type(r, Type::Promise)) {
+      // delay-force chain: adopt the inner promise's state
+      Generic* inner = as_generic(r);
+      I.heap.store(p.as_object(), &as_generic(p)->vals[0], inner->vals[0]);
+      I.heap.store(p.as_object(), &as_generic(p)->vals[1], inner->vals[1]);
+      continue;
+    }
+    I.heap.store(p.as_object(), &as_generic(p)->vals[1], r);
+    as_generic(p)->vals[0] = kTrue;
+  }
+  return as_generic(p)->vals[1];
+}
+Value p_promise_p(Interp&, Value* a, int) { return Value::boolean(is_type(a[0], Type::Promise)); }
+
+Value p_eval(Interp& I, Value* a, int) { return I.eval(a[0]); }
+
+Value p_load(Interp& I, Value* a, int) {
+  if (!is_string(a[0])) throw_wrong_type(I, "load", "path-string?", a[0]);
+  std::string path = string_utf8(a[0]);
+  if (!path.empty() && path[0] != '/' && !I.load_dirs.empty()) path = I.load_dirs.back() + "/" + path;
+  return I.load_file(path);
+}
+
+Value p_procedure_arity(Interp& I, Value* a, int) {
+  Value f = a[0];
+  if (is_closure(f)) {
+    const CodeInfo* ci = code_info(closure_code(f));
+    if (ci->rest) return I.list({I.intern("arity-at-least"), Value::fixnum(ci->nreq)});
+    if (ci->nopt) {
+      RootedValues xs(I.heap);
+      for (int k = ci->nreq; k <= ci->nreq + ci->nopt; ++k) xs.push_back(Value::fixnum(k));
+      return I.list_from(xs.vec().data(), xs.size());
+    }
+    return Value::fixnum(ci->nreq);
+  }
+  if (is_primitive(f)) {
+    auto* info = reinterpret_cast<const PrimitiveInfo*>(as_generic(f)->raw());
+    if (info->max_args < 0) return I.list({I.intern("arity-at-least"), Value::fixnum(info->min_args)});
+    if (info->max_args == info->min_args) return Value::fixnum(info->min_args);
+    RootedValues xs(I.heap);
+    for (int k = info->min_args; k <= info->max_args; ++k) xs.push_back(Value::fixnum(k));
+    return I.list_from(xs.vec().data(), xs.size());
+  }
+  if (!is_procedure(f)) throw_wrong_type(I, "procedure-arity", "procedure?", f);
+  return I.list({I.intern("arity-at-least"), Value::fixnum(0)});
+}
+
+Value p_procedure_arity_includes(Interp& I, Value* a, int) {
+  Value f = a[0];
+  int64_t k;
+  if (!num::to_int64(a[1], &k)) throw_wrong_type(I, "procedure-arity-includes?", "exact-nonnegative-integer?", a[1]);
+  if (is_closure(f)) {
+    const CodeInfo* ci = code_info(closure_code(f));
+    return Value::boolean(k >= ci->nreq && (ci->rest || k <= ci->nreq + ci->nopt));
+  }
+  if (is_primitive(f)) {
+    auto* info = reinterpret_cast<const PrimitiveInfo*>(as_generic(f)->raw());
+    return Value::boolean(k >= info->min_args && (info->max_args < 0 || k <= info->max_args));
+  }
+  if (is_type(f, Type::CaseLambda)) {
+    auto g = as_generic(f);
+    for (uint32_t i = 1; i < g->nvals; ++i) {
+      const CodeInfo* ci = code_info(closure_code(g->vals[i]));
+      if (k >= ci->nreq && (ci->rest || k <= ci->nreq + ci->nopt)) return kTrue;
+    }
+    return kFalse;
+  }
+  if (is_type(f, Type::Parameter)) return Value::boolean(k <= 1);
+  if (!is_procedure(f)) throw_wrong_type(I, "procedure-arity-includes?", "procedure?", f);
+  return kTrue;
+}
+
+Value p_exit(Interp& I, Value* a, int n) {
+  int code = 0;
+  if (n > 0) {
+    int64_t c;
+    if (num::to_int64(a[0], &c)) code = int(c & 0xff);
+    else if (a[0].is_false()) code = 1;
+  }
+  port_of(I.stdout_port)->flush();
+  port_of(I.stderr_port)->flush();
+  Port& out = I.output_port();
+  out.flush();
+  std::fflush(nullptr);
+  std::_Exit(code);
+}
+
+Value p_gensym(Interp& I, Value* a, int n) {
+  std::string base = "g";
+  if (n > 0) {
+    if (is_symbol(a[0])) base = std::string(symbol_name(a[0]));
+    else if (is_string(a[0])) base = string_utf8(a[0]);
+  }
+  return I.symbols.uninterned(base + std::to_string(++I.gensym_counter));
+}
+
+// (%time-apply thunk) -> prints Racket's time line to current output, returns the values
+Value p_time_thunk(Interp& I, Value* a, int) {
+  using clock = std::chrono::steady_clock;
+  auto t0 = clock::now();
+  std::clock_t c0 = std::clock();
+  double gc0 = I.heap.stats().gc_ms;
+  Value r = I.call0(a[0]);
+  double gc1 = I.heap.stats().gc_ms;
+  auto t1 = clock::now();
+  std::clock_t c1 = std::clock();
+  long real = long(std::chrono::duration<double, std::milli>(t1 - t0).count());
+  long cpu = long(double(c1 - c0) * 1000.0 / CLOCKS_PER_SEC);
+  long gc = long(gc1 - gc0);
+  I.output_port().write("cpu time: " + std::to_string(cpu) + " real time: " + std::to_string(real) +
+                        " gc time: " + std::to_string(gc) + "\n");
+  return r;
+}
+
+Value p_exn_struct_types(Interp& I, Value*, int) {
+  (void)I;
+  return kVoid;
+}
+
+void define_exn_types(Interp& I) {
+  Value names = I.list({I.intern("message"), I.intern("continuation-marks")});
+  Value exn = make_struct_type(I, I.intern("exn"), kFalse, 2, true, false, names);
+  I.roots.push_back(exn);
+  auto sub = [&](const char* name, Value super) {
+    Value t = make_struct_type(I, I.intern(name), super, 0, true, false, kNull);
+    I.roots.push_back(t);
+    return t;
+  };
+  Value fail = sub("exn:fail", exn);
+  Value contract = sub("exn:fail:contract", fail);
+  I.set_exn_type(ExnKind::Fail, fail);
+  I.set_exn_type(ExnKind::Contract, contract);
+  I.set_exn_type(ExnKind::Arity, sub("exn:fail:contract:arity", contract));
+  I.set_exn_type(ExnKind::DivideByZero, sub("exn:fail:contract:divide-by-zero", contract));
+  I.set_exn_type(ExnKind::Variable, sub("exn:fail:contract:variable", contract));
+  I.set_exn_type(ExnKind::Syntax, sub("exn:fail:syntax", fail));
+  Value read = sub("exn:fail:read", fail);
+  I.set_exn_type(ExnKind::Read, read);
+  I.set_exn_type(ExnKind::ReadEof, sub("exn:fail:read:eof", read));
+  I.set_exn_type(ExnKind::Filesystem, sub("exn:fail:filesystem", fail));
+  I.set_exn_type(ExnKind::Network, sub("exn:fail:network", fail));
+  I.set_exn_type(ExnKind::OutOfMemory, sub("exn:fail:out-of-memory", fail));
+  I.set_exn_type(ExnKind::User, sub("exn:fail:user", fail));
+  I.set_exn_type(ExnKind::Break, sub("exn:break", exn));
+  I.define_global("struct:exn", exn);
+  // The exn types are bound as struct:NAME; predicates and accessors come
+  // from the struct primitives (register_struct_primitives).
+  const std::pair<const char*, ExnKind> kinds[] = {
+      {"exn:fail", ExnKind::Fail},           {"exn:fail:contract", ExnKind::Contract},
+      {"exn:fail:contract:arity", ExnKind::Arity}, {"exn:fail:contract:divide-by-zero", ExnKind::DivideByZero},
+      {"exn:fail:contract:variable", ExnKind::Variable}, {"exn:fail:syntax", ExnKind::Syntax},
+      {"exn:fail:read", ExnKind::Read},      {"exn:fail:read:eof", ExnKind::ReadEof},
+      {"exn:fail:filesystem", ExnKind::Filesystem}, {"exn:fail:network", ExnKind::Network},
+      {"exn:fail:out-of-memory", ExnKind::OutOfMemory}, {"exn:fail:user", ExnKind::User},
+      {"exn:break", ExnKind::Break}};
+  for (auto& [name, kind] : kinds) I.define_global(std::string("struct:") + name, I.exn_type(kind));
+}
+
+const PrimDef kControlPrims[] = {
+    {"%case-lambda", p_case_lambda, 0, -1},
+    {"%handlers", p_handlers, 0, 0},
+    {"%set-handlers!", p_set_handlers, 1, 1},
+    {"%winders", p_winders, 0, 0},
+    {"%set-winders!", p_set_winders, 1, 1},
+    {"%set-raise-procedure!", p_set_raise, 1, 1},
+    {"%uncaught", p_uncaught, 1, 1},
+    {"void", p_void, 0, -1},
+    {"procedure?", p_procedure_p, 1, 1},
+    {"error", p_error, 1, -1},
+    {"raise-argument-error", p_raise_argument_error, 3, -1},
+    {"raise-user-error", p_raise_user_error, 1, -1},
+    {"make-parameter", p_make_parameter, 1, 2},
+    {"%parameter-guard", p_parameter_guard, 1, 1},
+    {"parameter?", p_parameter_p, 1, 1},
+    {"%make-lazy-promise", p_make_lazy_promise, 1, 1},
+    {"make-promise", p_make_promise, 1, 1},
+    {"force", p_force, 1, 1},
+    {"promise?", p_promise_p, 1, 1},
+    {"eval", p_eval, 1, 2},
+    {"load", p_load, 1, 1},
+    {"procedure-arity", p_procedure_arity, 1, 1},
+    {"procedure-arity-includes?", p_procedure_arity_includes, 2, 2},
+    {"exit", p_exit, 0, 1},
+    {"gensym", p_gensym, 0, 1},
+    {"%time-thunk", p_time_thunk, 1, 1},
+};
+
+}  // namespace
+
+void register_core_primitives(Interp& I) {
+  define_exn_types(I);
+  I.define_primitive("apply", p_vm_placeholder, 2, -1, kPrimKeywords, VM_APPLY);
+  I.define_primitive("values", p_vm_placeholder, 0, -1, 0, VM_VALUES);
+  I.define_primitive("%apply-values", p_vm_placeholder, 2, 2, 0, VM_APPLY_VALUES);
+  I.define_primitive("%call/cc", p_vm_placeholder, 1, 1, 0, VM_CALLCC);
+  I.define_primitives(kControlPrims);
+  num::register_primitives(I);
+  register_list_primitives(I);
+  register_string_primitives(I);
+  register_vector_primitives(I);
+  register_hash_primitives(I);
+  register_struct_primitives(I);
+  register_io_primitives(I);
+  register_misc_primitives(I);
+}
+
+}  // namespace ergo

@@ -1,0 +1,237 @@
+// port.cpp — buffered byte and character I/O for file descriptors and strings.
+#include "runtime/port.hpp"
+
+#include <poll.h>
+#include <unistd.h>
+
+#include <cerrno>
+
+namespace ergo {
+
+void utf8_append(std::string& out, char32_t c) {
+  if (c < 0x80) {
+    out.push_back(char(c));
+  } else if (c < 0x800) {
+    out.push_back(char(0xc0 | (c >> 6)));
+    out.push_back(char(0x80 | (c & 0x3f)));
+  } else if (c < 0x10000) {
+    out.push_back(char(0xe0 | (c >> 12)));
+    out.push_back(char(0x80 | ((c >> 6) & 0x3f)));
+    out.push_back(char(0x80 | (c & 0x3f)));
+  } else {
+    out.push_back(char(0xf0 | (c >> 18)));
+    out.push_back(char(0x80 | ((c >> 12) & 0x3f)));
+    out.push_back(char(0x80 | ((c >> 6) & 0x3f)));
+    out.push_back(char(0x80 | (c & 0x3f)));
+  }
+}
+
+std::u32string utf8_decode(std::string_view s) {
+  std::u32string out;
+  out.reserve(s.size());
+  for (size_t i = 0; i < s.size();) {
+    unsigned char c = static_cast<unsigned char>(s[i]);
+    char32_t cp;
+    size_t n;
+    if (c < 0x80) { cp = c; n = 1; }
+    else if ((c >> 5) == 6) { cp = c & 0x1f; n = 2; }
+    else if ((c >> 4) == 14) { cp = c & 0x0f; n = 3; }
+    else if ((c >> 3) == 30) { cp = c & 0x07; n = 4; }
+    else { out.push_back(0xfffd); ++i; continue; }
+    if (i + n > s.size()) { out.push_back(0xfffd); break; }
+    bool ok = true;
+    for (size_t k = 1; k < n; ++k) {
+      unsigned char d = static_cast<unsigned char>(s[i + k]);
+      if ((d >> 6) != 2) { ok = false; break; }
+      cp = (cp << 6) | (d & 0x3f);
+    }
+    if (!ok) { out.push_back(0xfffd); ++i; continue; }
+    out.push_back(cp);
+    i += n;
+  }
+  return out;
+}
+
+std::string utf8_encode(std::u32string_view s) {
+  std::string out;
+  out.reserve(s.size());
+  for (char32_t c : s) utf8_append(out, c);
+  return out;
+}
+
+// ---------------------------------------------------------------------------
+// Port
+// ---------------------------------------------------------------------------
+
+void Port::write(std::string_view utf8) {
+  if (utf8.empty()) return;
+  put(utf8);
+  size_t nl = utf8.rfind('\n');
+  if (nl == std::string_view::npos) {
+    for (unsigned char c : utf8) if ((c & 0xc0) != 0x80) ++column_;
+  } else {
+    column_ = 0;
+    for (unsigned char c : utf8.substr(nl + 1)) if ((c & 0xc0) != 0x80) ++column_;
+  }
+}
+
+void Port::write_char(char32_t c) {
+  std::string s;
+  utf8_append(s, c);
+  write(s);
+}
+
+bool Port::fill() {
+  if (eof_) return false;
+  if (inpos_ < inbuf_.size()) return true;
+  inbuf_.resize(4096);
+  inpos_ = 0;
+  size_t n = get(inbuf_.data(), inbuf_.size());
+  inbuf_.resize(n);
+  if (n == 0) {
+    eof_ = true;
+    return false;
+  }
+  return true;
+}
+
+int Port::read_byte() {
+  if (inpos_ >= inbuf_.size() && !fill()) {
+    eof_ = false;  // a later read may see more (terminals, sockets)
+    return -1;
+  }
+  unsigned char c = static_cast<unsigned char>(inbuf_[inpos_++]);
+  if (c == '\n') { ++line_; col_ = 0; }
+  else if ((c & 0xc0) != 0x80) ++col_;
+  return c;
+}
+
+int Port::peek_byte() {
+  if (inpos_ >= inbuf_.size() && !fill()) {
+    eof_ = false;
+    return -1;
+  }
+  return static_cast<unsigned char>(inbuf_[inpos_]);
+}
+
+int32_t Port::read_char() {
+  int c = read_byte();
+  if (c < 0x80) return c;
+  int n = (c >> 5) == 6 ? 1 : (c >> 4) == 14 ? 2 : (c >> 3) == 30 ? 3 : 0;
+  if (n == 0) return 0xfffd;
+  int32_t cp = c & (0x3f >> n);
+  for (int k = 0; k < n; ++k) {
+    int d = peek_byte();
+    if (d < 0 || (d >> 6) != 2) return 0xfffd;
+    read_byte();
+    cp = (cp << 6) | (d & 0x3f);
+  }
+  return cp;
+}
+
+int32_t Port::peek_char() {
+  int c = peek_byte();
+  if (c < 0x80) return c;
+  // Decode without consuming: the rest of a character is in the buffer or
+  // arrives with it.
+  int n = (c >> 5) == 6 ? 1 : (c >> 4) == 14 ? 2 : (c >> 3) == 30 ? 3 : 0;
+  if (n == 0) return 0xfffd;
+  while (inbuf_.size() - inpos_ < size_t(n) + 1) {
+    std::string more(4096, '\0');
+    size_t got = get(more.data(), more.size());
+    if (got == 0) return 0xfffd;
+    inbuf_.erase(0, inpos_);
+    inpos_ = 0;
+    inbuf_.append(more.data(), got);
+  }
+  int32_t cp = c & (0x3f >> n);
+  for (int k = 1; k <= n; ++k) cp = (cp << 6) | (static_cast<unsigned char>(inbuf_[inpos_ + k]) & 0x3f);
+  return cp;
+}
+
+bool Port::char_ready() { return inpos_ < inbuf_.size(); }
+
+// ---------------------------------------------------------------------------
+// FdPort
+// ---------------------------------------------------------------------------
+
+FdPort::FdPort(std::string name, int fd, unsigned direction, bool owns_fd, bool unbuffered)
+    : Port(std::move(name), direction), fd_(fd), owns_fd_(owns_fd), unbuffered_(unbuffered) {}
+
+FdPort::~FdPort() {
+  if (!closed_) flush();
+  if (owns_fd_ && fd_ >= 0) ::close(fd_);
+}
+
+void FdPort::put(std::string_view bytes) {
+  outbuf_.append(bytes);
+  if (unbuffered_ || outbuf_.size() >= 8192) flush();
+}
+
+void FdPort::flush() {
+  size_t off = 0;
+  while (off < outbuf_.size()) {
+    ssize_t n = ::write(fd_, outbuf_.data() + off, outbuf_.size() - off);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      break;  // the peer is gone: drop the output
+    }
+    off += size_t(n);
+  }
+  outbuf_.clear();
+}
+
+void FdPort::close() {
+  if (closed_) return;
+  flush();
+  closed_ = true;
+  if (owns_fd_ && fd_ >= 0) {
+    ::close(fd_);
+    fd_ = -1;
+  }
+}
+
+size_t FdPort::get(char* buf, size_t n) {
+  if (fd_ < 0) return 0;
+  for (;;) {
+    ssize_t got = ::read(fd_, buf, n);
+    if (got < 0) {
+      if (errno == EINTR) continue;
+      return 0;
+    }
+    return size_t(got);
+  }
+}
+
+bool FdPort::char_ready() {
+  if (Port::char_ready()) return true;
+  if (fd_ < 0) return true;
+  struct pollfd p{fd_, POLLIN, 0};
+  return ::poll(&p, 1, 0) > 0;
+}
+
+size_t StringInputPort::get(char* buf, size_t n) {
+  size_t k = std::min(n, text_.size() - pos_);
+  std::memcpy(buf, text_.data() + pos_, k);
+  pos_ += k;
+  return k;
+}
+
+// ---------------------------------------------------------------------------
+// Heap objects
+// ---------------------------------------------------------------------------
+
+namespace {
+void delete_port(void* p) { delete static_cast<Port*>(p); }
+}  // namespace
+
+Value make_port_object(Interp& I, Port* port) {
+  return I.make_native(port, delete_port, "port", 0, Type::Port);
+}
+
+Port* port_of(Value v) {
+  auto slot = reinterpret_cast<NativeSlot*>(as_generic(v)->raw());
+  return static_cast<Port*>(slot->ptr);
+}
+
+}  // namespace ergo

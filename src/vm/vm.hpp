@@ -1,0 +1,94 @@
+// vm.hpp — the bytecode virtual machine of one interpreter thread.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "compile/code.hpp"
+#include "core/interp.hpp"
+#include "vm/opcodes.hpp"
+
+namespace ergo {
+
+// Primitives that the VM itself carries out, because they call procedures
+// or capture the stack (PrimitiveInfo::vm_op).
+enum VmOp : uint16_t {
+  VM_NONE = 0,
+  VM_APPLY,          // (apply f a ... lst)
+  VM_VALUES,         // (values v ...)
+  VM_APPLY_VALUES,   // (%apply-values f vals): call f with the values of vals
+  VM_CALLCC,         // (%call/cc f)
+};
+
+// The C++ exception that unwinds nested VM runs when a continuation captured
+// in an outer run is invoked from an inner one.
+struct ContinuationJump {
+  Value continuation;
+  Value value;
+};
+
+// Thrown by the default (outermost) exception handler: an exception nobody
+// handled. The payload is also held in Interp::inflight.
+struct UncaughtException {
+  Value payload;
+};
+
+// Each interpreter thread owns one Vm. Its value stack is a reserved range
+// of address space (pages are committed as the stack deepens), so Scheme
+// recursion depth is bounded by memory, never by the C++ stack: a Scheme call
+// never becomes a C++ call. A C++ primitive that calls back into Scheme
+// (Interp::apply) nests a new run of the dispatch loop on the same stack.
+//
+// The collector scans [stack_base, sp) precisely. Invariant: the dispatch
+// loop stores its sp into sp_ before anything that may allocate.
+class Vm : public RootScanner {
+ public:
+  Vm(Interp& I, size_t stack_bytes);
+  ~Vm() override;
+  Vm(const Vm&) = delete;
+  Vm& operator=(const Vm&) = delete;
+
+  // Call proc with args from C++; returns its value (a Values object for
+  // several values).
+  Value apply(Value proc, const Value* args, int argc);
+
+  void scan_roots(Heap& heap) override;
+
+  // Dynamic state of the thread.
+  Value handlers = kNull;  // exception handler procedures, innermost first
+  Value winders = kNull;   // dynamic-wind frames, innermost first
+  Value raise_proc;        // the Scheme procedure that raises (set by the prelude)
+
+  // Source location of the instruction running in the innermost frame, and
+  // of every active call frame (innermost first) for error context.
+  SrcLoc current_location() const;
+  std::vector<SrcLoc> backtrace(size_t max_frames) const;
+
+  size_t depth_slots() const { return size_t(sp_ - stack_base_); }
+  int level() const { return level_; }
+
+  // A procedure's name for messages (#<procedure:name>), or empty.
+  static std::string procedure_name(Value proc);
+
+ private:
+  friend class Interp;
+  Value run(Value* callee_slot, int argc);
+  [[noreturn]] void throw_not_procedure(Value f, Value* args, int argc);
+  void adapt_arguments(Value callee, Value code, Value* args, int argc);
+  void check_stack(Value* top);
+  Value capture_continuation(Value* sp_after, Value* fp, int pc_off);
+
+  Interp& I;
+  Value* stack_base_ = nullptr;
+  Value* stack_limit_ = nullptr;
+  size_t stack_bytes_ = 0;
+
+  // Synchronised state (see the class comment).
+  Value* sp_ = nullptr;
+  Value* fp_ = nullptr;
+  const uint32_t* pc_ = nullptr;
+  int level_ = 0;
+  Value* level_base_ = nullptr;  // sp at the start of the innermost run
+};
+
+}  // namespace ergo

@@ -1,0 +1,25 @@
+# tests/CMakeLists.txt — unit tests (Catch2), Scheme tests, CLI tests, conformance.
+find_package(Catch2 REQUIRED)
+file(GLOB ERGO_UNIT_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp")
+if(ERGO_UNIT_SOURCES)
+  add_executable(ergo_unit_tests ${ERGO_UNIT_SOURCES})
+  target_include_directories(ergo_unit_tests PRIVATE "${CMAKE_SOURCE_DIR}/src")
+  target_link_libraries(ergo_unit_tests PRIVATE ergo_core Catch2::Catch2)
+  add_test(NAME unit COMMAND ergo_unit_tests)
+endif()
+
+# Scheme-level tests: each tests/scheme/*.scm prints "ok N" lines and fails
+# with a nonzero status (see tests/scheme/harness.scm).
+file(GLOB ERGO_SCHEME_TESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/scheme/test-*.scm")
+foreach(t ${ERGO_SCHEME_TESTS})
+  get_filename_component(name ${t} NAME_WE)
+  add_test(NAME scheme-${name}
+           COMMAND $<TARGET_FILE:ergo> -f ${CMAKE_CURRENT_SOURCE_DIR}/scheme/harness.scm -f ${t} -e "(test-summary)"
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/scheme)
+endforeach()
+
+# The book's conformance corpus, when ../shared/conformance is present. The
+# cases listed in conformance/must-pass.txt must pass; the rest are reported.
+add_test(NAME conformance
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/conformance/run-conformance.sh $<TARGET_FILE:ergo>
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})

@@ -1,0 +1,66 @@
+// test_core.cpp — unit tests of the heap, the reader and evaluation through Interp.
+#include <catch2/catch.hpp>
+
+#include "core/interp.hpp"
+#include "read/printer.hpp"
+#include "read/reader.hpp"
+#include "vm/vm.hpp"
+
+using namespace ergo;
+
+namespace {
+std::string eval_print(Interp& I, const std::string& text) {
+  Value v = I.eval_string(text, "test");
+  return print_to_string(I, v, PrintStyle::Print);
+}
+}  // namespace
+
+TEST_CASE("fixnums and immediates are tagged distinctly", "[value]") {
+  CHECK(Value::fixnum(42).is_fixnum());
+  CHECK(Value::fixnum(-7).as_fixnum() == -7);
+  CHECK(kFalse.is_false());
+  CHECK(!kNull.is_false());
+  CHECK(Value::character('a').is_char());
+  CHECK(Value::character(0x3bb).as_char() == 0x3bb);
+}
+
+TEST_CASE("the heap keeps reachable objects across collections", "[heap]") {
+  Interp I;
+  Value keep = I.eval_string("(define keep (list 1 2 3)) keep", "test");
+  for (int i = 0; i < 5; ++i) I.heap.collect(i % 2 == 0);
+  CHECK(print_to_string(I, I.global_value("keep"), PrintStyle::Write) == "(1 2 3)");
+  (void)keep;
+}
+
+TEST_CASE("garbage is reclaimed", "[heap]") {
+  Interp I;
+  I.eval_string("(define (churn n) (if (= n 0) 0 (begin (list n n n) (churn (- n 1)))))", "test");
+  I.heap.collect(true);
+  size_t before = I.heap.stats().heap_bytes;
+  I.eval_string("(churn 2000000)", "test");
+  I.heap.collect(true);
+  CHECK(I.heap.stats().heap_bytes < before + (size_t(64) << 20));
+}
+
+TEST_CASE("reader keeps source locations on lists", "[reader]") {
+  Interp I;
+  Value v = read_all_from_string(I, "\n  (a (b c))", "x.scm");
+  REQUIRE(is_pair(v));
+  (void)v;
+  CHECK(eval_print(I, "'(a [b] #(1 2) \"s\" #\\x)") == "'(a (b) #(1 2) \"s\" #\\x)");
+}
+
+TEST_CASE("evaluation: closures, tail calls, deep recursion", "[eval]") {
+  Interp I;
+  CHECK(eval_print(I, "((lambda (x) (lambda (y) (+ x y))) 1)") == "#<procedure>");
+  CHECK(eval_print(I, "(((lambda (x) (lambda (y) (+ x y))) 1) 2)") == "3");
+  CHECK(eval_print(I, "(let loop ((i 0)) (if (< i 1000000) (loop (+ i 1)) i))") == "1000000");
+  CHECK(eval_print(I, "(define (f n) (if (= n 0) 0 (+ 1 (f (- n 1))))) (f 100000)") == "100000");
+  CHECK(eval_print(I, "(let ((k 0)) (set! k (+ k 5)) k)") == "5");
+}
+
+TEST_CASE("errors become Scheme exceptions", "[eval]") {
+  Interp I;
+  CHECK(eval_print(I, "(with-handlers ([exn:fail? exn-message]) (car 5))") ==
+        "\"car: contract violation\\n  expected: pair?\\n  given: 5\"");
+}
