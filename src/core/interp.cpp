@@ -10,6 +10,8 @@
 #include "compile/analyzer.hpp"
 #include "compile/code.hpp"
 #include "compile/compiler.hpp"
+#include "ergo/bat.hpp"
+#include "ergo/ergo.hpp"
 #include "expand/syntax_rules.hpp"
 #include "core/embedded.hpp"
 #include "read/printer.hpp"
@@ -91,6 +93,7 @@ Interp::Interp() : symbols(heap), roots(heap), inflight(heap, kFalse) {
   param_current_input = make_param(stdin_port);
 
   register_core_primitives(*this);
+  register_ergo(*this);
   for (auto& ip : kInlinePrims) {
     Value p = builtin(ip.name);
     inline_originals_[ip.op] = p;
@@ -102,6 +105,7 @@ Interp::Interp() : symbols(heap), roots(heap), inflight(heap, kFalse) {
 Interp::~Interp() {
   if (stdout_port.is_object()) port_of(stdout_port)->flush();
   if (stderr_port.is_object()) port_of(stderr_port)->flush();
+  extensions.clear();
   compiler_.reset();
   vm_.reset();
   heap.remove_thread_stack(&main_stack_);
@@ -129,7 +133,15 @@ Value Interp::global_value(std::string_view name) { return cell_value(global_cel
 
 void Interp::define_global_cell(Value cell, Value v) { heap.store(cell.as_object(), &cell_value(cell), v); }
 
-void Interp::set_global(Value cell, Value v) { heap.store(cell.as_object(), &cell_value(cell), v); }
+void Interp::set_global(Value cell, Value v) {
+  // set! of a fluent during a search is undone on backtracking, like any
+  // change of the state.
+  if (cell.as_object()->has(kCellFluent) && ergo) {
+    ergo->set_fluent(cell, v);
+    return;
+  }
+  heap.store(cell.as_object(), &cell_value(cell), v);
+}
 
 void Interp::throw_undefined_global(Value symbol) {
   throw_exn(*this, ExnKind::Variable,

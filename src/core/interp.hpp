@@ -167,6 +167,12 @@ class Interp : public RootScanner {
   // "2", "at least 1", or "" when Racket shows no expectation (ranges).
   std::string arity_description(Value proc);
 
+  // --- subsystems owned by the Interp (the ERGO engine, online state) ---
+  struct Extension {
+    virtual ~Extension() = default;
+  };
+  std::vector<std::unique_ptr<Extension>> extensions;  // destroyed before the heap
+
   // --- misc state ---
   std::vector<std::string> command_line_args;
   uint64_t gensym_counter = 0;

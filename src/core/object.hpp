@@ -60,7 +60,8 @@ enum class Type : uint8_t {
   Regexp,       // raw: NativeSlot whose ptr is a compiled regexp; vals: [source string]
   Environment,
   ProgramNode,  // an ERGO program: see ergo/program.hpp
-  Action,
+  Action,       // an ERGO action definition: see ergo/bat.hpp
+  ErgoFrame,    // a success or failure continuation of the ERGO machine: see ergo/machine.cpp
   Channel,
   Thread,
   Semaphore,

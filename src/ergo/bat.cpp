@@ -1,0 +1,279 @@
+// bat.cpp — fluents and actions: define-fluent(s), define-action, legal-action?, change-state.
+#include "ergo/bat.hpp"
+
+#include "compile/compiler.hpp"
+#include "read/printer.hpp"
+#include "runtime/port.hpp"
+
+namespace ergo {
+
+ErgoState::ErgoState(Interp& interp) : I(interp) { I.heap.add_root_scanner(this); }
+
+ErgoState::~ErgoState() { I.heap.remove_root_scanner(this); }
+
+ErgoState& ergo_state(Interp& I) { return *I.ergo; }
+
+void ErgoState::scan_roots(Heap& heap) {
+  for (Value c : fluents) heap.mark_value(c);
+  for (auto& [k, v] : actions) heap.mark_value(v);
+  for (auto& t : trail) {
+    heap.mark_value(t.cell);
+    heap.mark_value(t.old);
+  }
+  heap.mark_value(states);
+}
+
+// ---------------------------------------------------------------------------
+// Fluents and states
+// ---------------------------------------------------------------------------
+
+namespace {
+[[noreturn]] void bat_error(Interp& I, const std::string& msg) { throw_exn(I, ExnKind::Fail, "BAT-ERROR: " + msg); }
+}  // namespace
+
+bool ErgoState::is_fluent(Value symbol) const {
+  if (!is_symbol(symbol)) return false;
+  Value cell = as_generic(symbol)->vals[0];
+  return cell.is_object() && cell.as_object()->has(kCellFluent);
+}
+
+void ErgoState::register_fluent(Value sym) {
+  if (!is_symbol(sym)) bat_error(I, print_to_string(I, sym, PrintStyle::Display) + " is not a symbol");
+  if (is_fluent(sym)) bat_error(I, std::string(symbol_name(sym)) + " is already used");
+  Value cell = I.symbols.global_cell(sym);
+  cell.as_object()->set(kCellFluent);
+  fluents.push_back(cell);
+}
+
+Value ErgoState::current_state_vector() {
+  size_t n = fluents.size();
+  Value v = I.make_vector(n, kFalse);
+  for (size_t i = 0; i < n; ++i) vector_data(v)[i] = cell_value(fluents[n - 1 - i]);
+  return v;
+}
+
+void ErgoState::restore_state_vector(Value v) {
+  size_t n = fluents.size();
+  if (!is_vector(v) || vector_length(v) != n) throw_wrong_type(I, "restore-state", "state vector", v);
+  for (size_t i = 0; i < n; ++i) set_fluent(fluents[n - 1 - i], vector_data(v)[i]);
+}
+
+RootedValues ErgoState::snapshot() const {
+  RootedValues s(I.heap);
+  s.vec().reserve(fluents.size() + 1);
+  for (Value c : fluents) s.push_back(cell_value(c));
+  s.push_back(states);
+  return s;
+}
+
+void ErgoState::restore_snapshot(const RootedValues& s) {
+  size_t n = std::min(fluents.size(), s.size() - 1);
+  for (size_t i = 0; i < n; ++i) I.heap.store(fluents[i].as_object(), &cell_value(fluents[i]), s[i]);
+  states = s[s.size() - 1];
+}
+
+void ErgoState::undo_to(size_t mark) {
+  while (trail.size() > mark) {
+    TrailEntry& t = trail.back();
+    if (t.cell.is_empty_slot()) {
+      states = t.old;  // the list of states (define-states)
+    } else {
+      I.heap.store(t.cell.as_object(), &cell_value(t.cell), t.old);
+    }
+    trail.pop_back();
+  }
+}
+
+// ---------------------------------------------------------------------------
+// Actions
+// ---------------------------------------------------------------------------
+
+Value ErgoState::action_definition(Value action) {
+  Value name = is_pair(action) ? car(action) : action;
+  if (!is_symbol(name)) return kFalse;
+  auto it = actions.find(name.bits());
+  return it == actions.end() ? kFalse : it->second;
+}
+
+Value ErgoState::call_with_args(Value proc, Value action) {
+  if (!is_pair(action)) return I.call0(proc);
+  Value args[16];
+  int n = 0;
+  RootedValues many(I.heap);
+  for (Value l = cdr(action); is_pair(l); l = cdr(l)) {
+    if (n < 16) args[n] = car(l);
+    else if (n == 16) {
+      for (int k = 0; k < 16; ++k) many.push_back(args[k]);
+      many.push_back(car(l));
+    } else {
+      many.push_back(car(l));
+    }
+    ++n;
+  }
+  if (n <= 16) return I.apply(proc, args, n);
+  return I.apply(proc, many.vec().data(), int(many.size()));
+}
+
+Value ErgoState::legal(Value action) {
+  Value def = action_definition(action);
+  if (def.is_false()) return kTrue;
+  Value pre = as_generic(def)->vals[kActPrereq];
+  if (pre.is_false()) return kTrue;
+  return call_with_args(pre, action);
+}
+
+Value ErgoState::sensing_value(Value action) {
+  Value def = action_definition(action);
+  if (def.is_false()) return kFalse;
+  Value sen = as_generic(def)->vals[kActSensing];
+  if (sen.is_false()) return kFalse;
+  return call_with_args(sen, action);
+}
+
+void ErgoState::change_state(Value action) {
+  Value def = action_definition(action);
+  if (def.is_false()) return;
+  Value effects = as_generic(def)->vals[kActEffects];
+  size_t n = vector_length(effects) / 2;
+  if (n == 0) return;
+  auto* info = reinterpret_cast<ActionInfo*>(as_generic(def)->raw());
+  if (info->sequential || n == 1) {
+    for (size_t i = 0; i < n; ++i) {
+      Value v = call_with_args(vector_data(effects)[2 * i + 1], action);
+      set_fluent(vector_data(effects)[2 * i], v);
+    }
+    return;
+  }
+  // simultaneous: compute every new value in the old state, then store
+  Value fixed[8];
+  RootedValues more(I.heap);
+  for (size_t i = 0; i < n; ++i) {
+    Value v = call_with_args(vector_data(effects)[2 * i + 1], action);
+    if (i < 8) fixed[i] = v;
+    else more.push_back(v);
+  }
+  for (size_t i = 0; i < n; ++i) set_fluent(vector_data(effects)[2 * i], i < 8 ? fixed[i] : more[i - 8]);
+}
+
+namespace {
+
+// --- primitives ----------------------------------------------------------------
+
+Value p_register_fluent(Interp& I, Value* a, int) {
+  ergo_state(I).register_fluent(a[0]);
+  return kVoid;
+}
+
+// (%ergo-define-action 'name prereq sensing sequential? (vector cell proc ...))
+Value p_define_action(Interp& I, Value* a, int) {
+  ErgoState& E = ergo_state(I);
+  Generic* g = I.heap.make_generic(Type::Action, kActValCount, sizeof(ActionInfo));
+  g->vals[kActName] = a[0];
+  g->vals[kActPrereq] = a[1];
+  g->vals[kActSensing] = a[2];
+  g->vals[kActEffects] = a[4];
+  reinterpret_cast<ActionInfo*>(g->raw())->sequential = a[3].is_true();
+  E.actions[a[0].bits()] = Value::object(g);
+  return kVoid;
+}
+
+// (%ergo-fluent-cell 'sym): the cell of a defined fluent (errors otherwise)
+Value p_fluent_cell(Interp& I, Value* a, int) {
+  ErgoState& E = ergo_state(I);
+  if (!E.is_fluent(a[0]))
+    throw_exn(I, ExnKind::Fail, "BAT-ERROR: " + print_to_string(I, a[0], PrintStyle::Display) +
+                                    " is not defined as a fluent");
+  return as_generic(a[0])->vals[0];
+}
+
+Value p_legal_action(Interp& I, Value* a, int) { return ergo_state(I).legal(a[0]); }
+
+Value p_change_state(Interp& I, Value* a, int) {
+  ergo_state(I).change_state(a[0]);
+  return kVoid;
+}
+
+Value p_sensing_value(Interp& I, Value* a, int) { return ergo_state(I).sensing_value(a[0]); }
+
+Value p_current_state(Interp& I, Value*, int) { return ergo_state(I).current_state_vector(); }
+
+Value p_restore_state(Interp& I, Value* a, int) {
+  ergo_state(I).restore_state_vector(a[0]);
+  return kVoid;
+}
+
+// (%save-state-excursion thunk): run thunk, then put every fluent back.
+Value p_save_state_excursion(Interp& I, Value* a, int) {
+  ErgoState& E = ergo_state(I);
+  RootedValues saved = E.snapshot();
+  Value r = I.call0(a[0]);
+  RootedValue keep(I.heap, r);
+  Value states = E.states;
+  E.restore_snapshot(saved);
+  // The list of states is not brought back (as the book's implementation).
+  E.states = states;
+  return keep.get();
+}
+
+// (display-execution show acts)
+Value p_display_execution(Interp& I, Value* a, int) {
+  ErgoState& E = ergo_state(I);
+  Value show = a[0], acts = a[1];
+  Port& out = I.output_port();
+  if (acts.is_false()) {
+    out.write("No list of actions given.\n");
+    return kVoid;
+  }
+  RootedValues saved = E.snapshot();
+  struct Restore {
+    ErgoState& E;
+    RootedValues& s;
+    ~Restore() { E.restore_snapshot(s); }
+  } restore{E, saved};
+  I.output_port().write("    The first state is:\n");
+  I.call0(show);
+  for (Value l = acts; is_pair(l); l = cdr(l)) {
+    std::string line = "\n    Executing action ";
+    print_value(I, line, car(l), PrintStyle::Display);
+    line += ".";
+    I.output_port().write(line);
+    E.change_state(car(l));
+    I.output_port().write("  The resulting state is:\n");
+    I.call0(show);
+  }
+  I.output_port().write("\n    That was the final state.\n");
+  return kVoid;
+}
+
+Value p_reset_states(Interp& I, Value*, int) {
+  ergo_state(I).states = kFalse;
+  return kVoid;
+}
+
+const PrimDef kBatPrims[] = {
+    {"%ergo-register-fluent", p_register_fluent, 1, 1},
+    {"%ergo-define-action", p_define_action, 5, 5},
+    {"%ergo-fluent-cell", p_fluent_cell, 1, 1},
+    {"%ergo-reset-states", p_reset_states, 0, 0},
+    {"legal-action?", p_legal_action, 1, 2},
+    {"change-state", p_change_state, 1, 2},
+    {"sensing-value", p_sensing_value, 1, 2},
+    {"current-state", p_current_state, 0, 0},
+    {"restore-state", p_restore_state, 1, 1},
+    {"%save-state-excursion", p_save_state_excursion, 1, 1},
+    {"display-execution", p_display_execution, 2, 2},
+};
+
+}  // namespace
+
+void register_bat_forms(Interp& I);
+
+void register_bat(Interp& I) {
+  auto state = std::make_unique<ErgoState>(I);
+  I.ergo = state.get();
+  I.extensions.push_back(std::move(state));
+  I.define_primitives(kBatPrims);
+  register_bat_forms(I);
+}
+
+}  // namespace ergo

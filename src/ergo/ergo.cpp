@@ -1,0 +1,19 @@
+// ergo.cpp — registration of every part of the ERGO engine.
+#include "ergo/ergo.hpp"
+
+#include "ergo/bat.hpp"
+#include "ergo/machine.hpp"
+#include "ergo/program.hpp"
+#include "ergo/simplan.hpp"
+
+namespace ergo {
+
+void register_ergo(Interp& I) {
+  register_bat(I);
+  register_program_primitives(I);
+  register_program_forms(I);
+  register_machine(I);
+  register_simplan(I);
+}
+
+}  // namespace ergo

@@ -1,0 +1,566 @@
+// machine.cpp — the ERGO search machine: program nodes, success and failure continuations, the trail.
+#include "ergo/machine.hpp"
+
+#include "ergo/bat.hpp"
+#include "ergo/program.hpp"
+#include "read/printer.hpp"
+#include "read/reader.hpp"
+#include "runtime/port.hpp"
+
+namespace ergo {
+
+// The machine follows the book's continuation semantics exactly, as a loop
+// instead of nested calls. Its registers are the program to run, the success
+// continuation (what to do when that program has made its step or finished:
+// it receives the remaining program, or #f when nothing remains), the failure
+// continuation (where to backtrack), and the history of actions.
+//
+// Both continuations are immutable linked frames (ErgoFrame objects), so a
+// choice point captures them by reference. A choice point also records the
+// trail mark and the history length; backtracking to it undoes the fluent
+// changes above the mark. No C++ recursion happens per step: Scheme code
+// (conditions, action expressions, procedures returning programs) is called
+// through Interp::apply and returns before the next step.
+//
+// Sequences are atomic (the continuation runs the rest at once) until a :conc
+// or :monitor starts; then they are divisible: after each part the remaining
+// program is handed to the success continuation, which is where :conc
+// interleaves and :monitor runs its monitors.
+
+namespace {
+
+enum FrameKind : int {
+  // success frames: vals [kind, unused, ...]
+  kSuccTop,     // end of the program: the final action of the mode
+  kSuccAtomic,  // [p2, next]: run p2 (after the remaining program, if any)
+  kSuccPlus,    // [compose, p, next]: hand next the remaining program composed with p
+  // failure frames: vals [kind, has-choice-point (bool), ...]
+  kFailBottom,  // no alternative left
+  kFailPost,    // [thunk, next]: (:<< ...) code, then keep failing
+  kFailChoose,  // [thunks, index, succ, next, mark, hist]: the next alternative of :choose
+  kFailConc,    // [b1, b2, succ, next, mark, hist]: let b2 take the first step instead
+  kFailForSome, // [elements, body, succ, next, mark, hist]: the next element
+  kFailStar,    // [body, count, succ, next, mark, hist]: one more repetition
+};
+
+// How kSuccPlus composes the remaining program c with its p.
+enum Compose : int {
+  kComposeSeq,      // (divisible sequence c p)
+  kComposeConc,     // (conc2 c p): c stepped last, so it is tried first
+  kComposeMonitor,  // (monitor2 p c): run the monitor p before c's next step
+};
+
+inline int frame_kind(Value f) { return int(as_generic(f)->vals[0].as_fixnum()); }
+inline Value fop(Value f, int i) { return as_generic(f)->vals[2 + i]; }
+inline bool has_choice(Value fail) { return as_generic(fail)->vals[1].is_true(); }
+
+class Machine {
+ public:
+  Machine(Interp& I, DoMode mode, OnlineHooks* online, size_t trail_base)
+      : I(I), E(ergo_state(I)), mode_(mode), online_(online), trail_base_(trail_base), hist_(I.heap) {}
+
+  Value run(Value program);
+
+ private:
+  Value frame(FrameKind k, Value flag, std::initializer_list<Value> ops) {
+    Generic* g = I.heap.make_generic(Type::ErgoFrame, uint32_t(2 + ops.size()), 0);
+    g->vals[0] = Value::fixnum(k);
+    g->vals[1] = flag;
+    uint32_t i = 2;
+    for (Value v : ops) g->vals[i++] = v;
+    return Value::object(g);
+  }
+  void set_fail(Value f) {
+    fail_ = f;
+    E.trail_on = has_choice(f);
+  }
+  Value mark() const { return Value::fixnum(int64_t(E.trail_mark())); }
+  Value hist_len() const { return Value::fixnum(int64_t(hist_.size())); }
+  // Back to a choice point: undo the fluents and the history.
+  void restore_to(Value mark, Value hlen) {
+    E.undo_to(size_t(mark.as_fixnum()));
+    hist_.vec().resize(size_t(hlen.as_fixnum()));
+  }
+
+  Value call0(Value thunk) { return I.call0(thunk); }
+  Value program_from(Value thunk, const char* who) {
+    Value p = I.call0(thunk);
+    check_program(I, who, p);
+    return p;
+  }
+  Value as_element_list(Value v, const char* who);
+  Value compose(int how, Value c, Value p);
+
+  // A step: the action a (or #f for a test) is performed if legal.
+  enum class Next { Run, Succ, Fail, Done };
+  Next step(Value action);
+  Next final();
+
+  Interp& I;
+  ErgoState& E;
+  DoMode mode_;
+  OnlineHooks* online_;
+  size_t trail_base_;  // trail entries below belong to an enclosing search
+
+  Value prog_, succ_, fail_, c_;
+  RootedValues hist_;  // actions performed, oldest first
+  Value result_ = kFalse;
+  int64_t count_ = 0;
+};
+
+Value Machine::as_element_list(Value v, const char* who) {
+  if (v.is_fixnum()) {
+    // a count n means 0..n-1
+    Value l = kNull;
+    for (int64_t i = v.as_fixnum() - 1; i >= 0; --i) l = I.heap.cons(Value::fixnum(i), l);
+    return l;
+  }
+  Value t = v;
+  while (is_pair(t)) t = cdr(t);
+  if (!t.is_null()) throw_wrong_type(I, who, "(or/c list? exact-nonnegative-integer?)", v);
+  return v;
+}
+
+Value Machine::compose(int how, Value c, Value p) {
+  switch (how) {
+    case kComposeSeq: return make_seq(I, c, p, false);
+    case kComposeConc: return make_program(I, ProgKind::Conc2, as_generic(c)->vals[1], {c, p});
+    default: return make_program(I, ProgKind::Monitor2, as_generic(p)->vals[1], {p, c});
+  }
+}
+
+Machine::Next Machine::step(Value a) {
+  if (online_) online_->apply_exogenous();
+  if (a.is_false()) {
+    if (online_) {
+      set_fail(frame(kFailBottom, kFalse, {}));
+      E.trail.resize(trail_base_);
+    }
+    c_ = kFalse;
+    return Next::Succ;
+  }
+  if (E.legal(a).is_false()) return Next::Fail;
+  if (online_) {
+    online_->send_endogenous(a);
+    E.change_state(a);
+    // A step commits: nothing before it can be undone.
+    set_fail(frame(kFailBottom, kFalse, {}));
+    E.trail.resize(trail_base_);
+  } else {
+    E.change_state(a);
+    hist_.push_back(a);
+  }
+  c_ = kFalse;
+  return Next::Succ;
+}
+
+Machine::Next Machine::final() {
+  switch (mode_) {
+    case DoMode::First:
+      result_ = I.list_from(hist_.vec().data(), hist_.size());
+      return Next::Done;
+    case DoMode::Count:
+      ++count_;
+      return Next::Fail;
+    case DoMode::Online:
+      result_ = kVoid;
+      I.error_port().write("Online program complete\n");
+      return Next::Done;
+    case DoMode::Offline: {
+      Value acts = I.list_from(hist_.vec().data(), hist_.size());
+      RootedValue keep(I.heap, acts);
+      std::string s = "\n";
+      print_value(I, s, acts, PrintStyle::Display);
+      s += "\nOK? (y or n) ";
+      Port& out = I.output_port();
+      out.write(s);
+      out.flush();
+      Port& in = *port_of(I.current_input());
+      Reader reader(I, in, 0);
+      Value answer = reader.read();
+      if (answer == I.intern("y")) {
+        result_ = keep.get();
+        return Next::Done;
+      }
+      return Next::Fail;
+    }
+  }
+  return Next::Done;
+}
+
+Value Machine::run(Value program) {
+  prog_ = program;
+  succ_ = frame(kSuccTop, kFalse, {});
+  set_fail(frame(kFailBottom, kFalse, {}));
+  c_ = kFalse;
+  Next next = Next::Run;
+  for (;;) {
+    switch (next) {
+      case Next::Run: {
+        Value p = prog_;
+        switch (prog_kind(p)) {
+          case ProgKind::Nil:
+            c_ = kFalse;
+            next = Next::Succ;
+            break;
+          case ProgKind::Fail:
+            next = Next::Fail;
+            break;
+          case ProgKind::Test: {
+            Value v = call0(prog_op(p, 0));
+            next = v.is_false() ? Next::Fail : step(kFalse);
+            break;
+          }
+          case ProgKind::Act: {
+            Value a = call0(prog_op(p, 0));
+            next = step(a);
+            break;
+          }
+          case ProgKind::Pre:
+            call0(prog_op(p, 0));
+            c_ = kFalse;
+            next = Next::Succ;
+            break;
+          case ProgKind::Post:
+            set_fail(frame(kFailPost, Value::boolean(has_choice(fail_)), {prog_op(p, 0), fail_}));
+            c_ = kFalse;
+            next = Next::Succ;
+            break;
+          case ProgKind::If: {
+            Value v = call0(prog_op(p, 0));
+            prog_ = program_from(v.is_true() ? prog_op(p, 1) : prog_op(p, 2), ":if");
+            break;
+          }
+          case ProgKind::When:
+          case ProgKind::Unless: {
+            Value v = call0(prog_op(p, 0));
+            bool take = prog_kind(p) == ProgKind::When ? v.is_true() : v.is_false();
+            if (take) {
+              prog_ = program_from(prog_op(p, 1), prog_kind(p) == ProgKind::When ? ":when" : ":unless");
+            } else {
+              c_ = kFalse;
+              next = Next::Succ;
+            }
+            break;
+          }
+          case ProgKind::Delay:
+            prog_ = program_from(prog_op(p, 0), ":let");
+            break;
+          case ProgKind::Seq:
+            if (prog_op(p, 2).is_true()) {
+              succ_ = frame(kSuccAtomic, kFalse, {prog_op(p, 1), succ_});
+            } else {
+              succ_ = frame(kSuccPlus, kFalse, {Value::fixnum(kComposeSeq), prog_op(p, 1), succ_});
+            }
+            prog_ = prog_op(p, 0);
+            break;
+          case ProgKind::Choose: {
+            Value thunks = prog_op(p, 0);
+            size_t n = vector_length(thunks);
+            if (n == 0) {
+              next = Next::Fail;
+              break;
+            }
+            if (n > 1) {
+              set_fail(frame(kFailChoose, kTrue,
+                             {thunks, Value::fixnum(1), succ_, fail_, mark(), hist_len()}));
+            }
+            prog_ = program_from(vector_data(thunks)[0], ":choose");
+            break;
+          }
+          case ProgKind::Conc:
+          case ProgKind::Monitor: {
+            bool conc = prog_kind(p) == ProgKind::Conc;
+            E.begin_atomic = false;
+            Value thunks = prog_op(p, 0);
+            size_t n = vector_length(thunks);
+            RootedValues ps(I.heap);
+            for (size_t i = 0; i < n; ++i) ps.push_back(program_from(vector_data(thunks)[i], conc ? ":conc" : ":monitor"));
+            if (n == 0) {
+              c_ = kFalse;
+              next = Next::Succ;
+              break;
+            }
+            Value acc = ps[n - 1];
+            for (size_t i = n - 1; i-- > 0;)
+              acc = make_program(I, conc ? ProgKind::Conc2 : ProgKind::Monitor2, as_generic(p)->vals[1], {ps[i], acc});
+            prog_ = acc;
+            break;
+          }
+          case ProgKind::Conc2: {
+            // (:choose c1 c2): b1 takes the first step, or else b2 does
+            Value b1 = prog_op(p, 0), b2 = prog_op(p, 1);
+            set_fail(frame(kFailConc, kTrue, {b1, b2, succ_, fail_, mark(), hist_len()}));
+            succ_ = frame(kSuccPlus, kFalse, {Value::fixnum(kComposeConc), b2, succ_});
+            prog_ = b1;
+            break;
+          }
+          case ProgKind::Monitor2: {
+            // (:begin p1 p2+), where p2+ runs p2 and then the monitor again
+            Value p1 = prog_op(p, 0), p2 = prog_op(p, 1);
+            Value after = make_program(I, ProgKind::AfterEach, as_generic(p)->vals[1], {p2, p1});
+            prog_ = make_seq(I, p1, after, E.begin_atomic);
+            break;
+          }
+          case ProgKind::AfterEach:
+            succ_ = frame(kSuccPlus, kFalse, {Value::fixnum(kComposeMonitor), prog_op(p, 1), succ_});
+            prog_ = prog_op(p, 0);
+            break;
+          case ProgKind::ForAll: {
+            Value l = as_element_list(call0(prog_op(p, 0)), ":for-all");
+            prog_ = make_program(I, ProgKind::ForAllRest, as_generic(p)->vals[1], {l, prog_op(p, 1)});
+            break;
+          }
+          case ProgKind::ForAllRest: {
+            Value l = prog_op(p, 0);
+            if (!is_pair(l)) {
+              c_ = kFalse;
+              next = Next::Succ;
+              break;
+            }
+            Value body = I.call1(prog_op(p, 1), car(l));
+            check_program(I, ":for-all", body);
+            Value rest = make_program(I, ProgKind::ForAllRest, as_generic(p)->vals[1], {cdr(l), prog_op(p, 1)});
+            prog_ = make_seq(I, body, rest, E.begin_atomic);
+            break;
+          }
+          case ProgKind::ForSome: {
+            Value l = as_element_list(call0(prog_op(p, 0)), ":for-some");
+            if (!is_pair(l)) {
+              next = Next::Fail;
+              break;
+            }
+            if (is_pair(cdr(l))) {
+              set_fail(frame(kFailForSome, kTrue, {cdr(l), prog_op(p, 1), succ_, fail_, mark(), hist_len()}));
+            }
+            Value body = I.call1(prog_op(p, 1), car(l));
+            check_program(I, ":for-some", body);
+            prog_ = body;
+            break;
+          }
+          case ProgKind::While: {
+            Value v = call0(prog_op(p, 0));
+            bool stop = prog_op(p, 2).is_true() ? v.is_true() : v.is_false();
+            if (stop) {
+              c_ = kFalse;
+              next = Next::Succ;
+              break;
+            }
+            Value body = program_from(prog_op(p, 1), prog_op(p, 2).is_true() ? ":until" : ":while");
+            prog_ = make_seq(I, body, p, E.begin_atomic);
+            break;
+          }
+          case ProgKind::Star:
+            prog_ = make_program(I, ProgKind::StarDepth, as_generic(p)->vals[1], {prog_op(p, 0), Value::fixnum(0)});
+            break;
+          case ProgKind::StarDepth: {
+            // (:choose (repeat i body) (star (+ i 1)))
+            Value body = prog_op(p, 0);
+            Value i = prog_op(p, 1);
+            set_fail(frame(kFailStar, kTrue, {body, Value::fixnum(i.as_fixnum() + 1), succ_, fail_, mark(), hist_len()}));
+            prog_ = make_program(I, ProgKind::Repeat, as_generic(p)->vals[1], {body, i});
+            break;
+          }
+          case ProgKind::Repeat: {
+            int64_t i = prog_op(p, 1).as_fixnum();
+            if (i == 0) {
+              c_ = kFalse;
+              next = Next::Succ;
+              break;
+            }
+            Value body = program_from(prog_op(p, 0), ":star");
+            Value rest = make_program(I, ProgKind::Repeat, as_generic(p)->vals[1], {prog_op(p, 0), Value::fixnum(i - 1)});
+            prog_ = make_seq(I, body, rest, E.begin_atomic);
+            break;
+          }
+          case ProgKind::Wait: {
+            Value secs = prog_op(p, 0).is_false() ? kFalse : call0(prog_op(p, 0));
+            if (online_) online_->wait_for_exogenous(secs);
+            next = step(kFalse);
+            break;
+          }
+          case ProgKind::Search: {
+            // find the actions offline first, then perform them one by one
+            Value body = program_from(prog_op(p, 0), ":search");
+            Value acts = run_program(I, body, DoMode::First, nullptr);
+            RootedValue keep(I.heap, acts);
+            Value name = as_generic(p)->vals[1];
+            Value test = make_program(I, ProgKind::Test, name, {I.make_primitive_with_data(
+                                                                   "search-result", [](Interp&, Value* a, int) {
+                                                                     return primitive_data(a, 0);
+                                                                   },
+                                                                   0, 0, {keep.get()})});
+            Value each = I.make_primitive_with_data(
+                "search-step", [](Interp& I2, Value* a, int) {
+                  Value act = a[0];
+                  Value thunk = I2.make_primitive_with_data("search-action", [](Interp&, Value* b, int) {
+                    return primitive_data(b, 0);
+                  }, 0, 0, {act});
+                  return make_program(I2, ProgKind::Act, kFalse, {thunk});
+                },
+                1, 1, {});
+            Value list = acts.is_false() ? kNull : acts;
+            Value all = make_program(I, ProgKind::ForAllRest, name, {list, each});
+            prog_ = make_seq(I, test, all, E.begin_atomic);
+            break;
+          }
+          default:
+            throw_exn(I, ExnKind::Fail, "ergo-do: unknown program node");
+        }
+        break;
+      }
+
+      case Next::Succ: {
+        Value f = succ_;
+        switch (frame_kind(f)) {
+          case kSuccTop:
+            if (!c_.is_false()) {
+              prog_ = c_;
+              next = Next::Run;
+            } else {
+              next = final();
+            }
+            break;
+          case kSuccAtomic:
+            prog_ = c_.is_false() ? fop(f, 0) : make_seq(I, c_, fop(f, 0), true);
+            succ_ = fop(f, 1);
+            next = Next::Run;
+            break;
+          case kSuccPlus:
+            c_ = c_.is_false() ? fop(f, 1) : compose(int(fop(f, 0).as_fixnum()), c_, fop(f, 1));
+            succ_ = fop(f, 2);
+            break;
+          default:
+            throw_exn(I, ExnKind::Fail, "ergo-do: bad success continuation");
+        }
+        break;
+      }
+
+      case Next::Fail: {
+        Value f = fail_;
+        switch (frame_kind(f)) {
+          case kFailBottom:
+            if (online_) {
+              I.error_port().write("WARNING: Online program failure\n");
+              return kFalse;
+            }
+            if (mode_ == DoMode::Count) return Value::fixnum(count_);
+            return kFalse;
+          case kFailPost:
+            set_fail(fop(f, 1));
+            call0(fop(f, 0));
+            break;
+          case kFailChoose: {
+            restore_to(fop(f, 4), fop(f, 5));
+            Value thunks = fop(f, 0);
+            int64_t i = fop(f, 1).as_fixnum();
+            succ_ = fop(f, 2);
+            if (size_t(i + 1) < vector_length(thunks)) {
+              set_fail(frame(kFailChoose, kTrue, {thunks, Value::fixnum(i + 1), succ_, fop(f, 3), fop(f, 4), fop(f, 5)}));
+            } else {
+              set_fail(fop(f, 3));
+            }
+            prog_ = program_from(vector_data(thunks)[i], ":choose");
+            next = Next::Run;
+            break;
+          }
+          case kFailConc: {
+            restore_to(fop(f, 4), fop(f, 5));
+            set_fail(fop(f, 3));
+            succ_ = frame(kSuccPlus, kFalse, {Value::fixnum(kComposeConc), fop(f, 0), fop(f, 2)});
+            prog_ = fop(f, 1);
+            next = Next::Run;
+            break;
+          }
+          case kFailForSome: {
+            restore_to(fop(f, 4), fop(f, 5));
+            Value l = fop(f, 0);
+            succ_ = fop(f, 2);
+            if (is_pair(cdr(l))) {
+              set_fail(frame(kFailForSome, kTrue, {cdr(l), fop(f, 1), succ_, fop(f, 3), fop(f, 4), fop(f, 5)}));
+            } else {
+              set_fail(fop(f, 3));
+            }
+            Value body = I.call1(fop(f, 1), car(l));
+            check_program(I, ":for-some", body);
+            prog_ = body;
+            next = Next::Run;
+            break;
+          }
+          case kFailStar: {
+            restore_to(fop(f, 4), fop(f, 5));
+            set_fail(fop(f, 3));
+            succ_ = fop(f, 2);
+            prog_ = make_program(I, ProgKind::StarDepth, kFalse, {fop(f, 0), fop(f, 1)});
+            next = Next::Run;
+            break;
+          }
+          default:
+            throw_exn(I, ExnKind::Fail, "ergo-do: bad failure continuation");
+        }
+        break;
+      }
+
+      case Next::Done:
+        if (mode_ == DoMode::Count) return Value::fixnum(count_);
+        return result_;
+    }
+  }
+}
+
+// (ergo-do [#:mode m] program)
+Value p_ergo_do(Interp& I, Value* a, int n) {
+  Value mode = I.intern("first");
+  Value program = kUndefined;
+  for (int i = 0; i < n; ++i) {
+    if (is_keyword(a[i]) && i + 1 < n) {
+      if (keyword_name(a[i]) != "mode")
+        throw_contract(I, "ergo-do", "unknown keyword #:" + std::string(keyword_name(a[i])));
+      mode = a[++i];
+    } else {
+      program = a[i];
+    }
+  }
+  if (!is_program(program)) throw_exn(I, ExnKind::Fail, "Argument to ergo-do is not an ERGO program");
+  DoMode m;
+  if (mode == I.intern("first")) m = DoMode::First;
+  else if (mode == I.intern("offline")) m = DoMode::Offline;
+  else if (mode == I.intern("count")) m = DoMode::Count;
+  else if (mode == I.intern("online")) m = DoMode::Online;
+  else
+    throw_exn(I, ExnKind::Fail,
+              print_to_string(I, mode, PrintStyle::Display) + " is incorrect mode of execution");
+  if (m == DoMode::Online) {
+    Value online = I.global_value("%ergo-do-online");
+    if (online.is_undefined()) throw_exn(I, ExnKind::Fail, "ergo-do: online execution is not available");
+    return I.call1(online, program);
+  }
+  return run_program(I, program, m, nullptr);
+}
+
+}  // namespace
+
+Value run_program(Interp& I, Value program, DoMode mode, OnlineHooks* online) {
+  ErgoState& E = ergo_state(I);
+  RootedValues saved = E.snapshot();
+  size_t trail_base = E.trail.size();
+  bool saved_trail_on = E.trail_on;
+  struct Restore {
+    ErgoState& E;
+    RootedValues& saved;
+    size_t base;
+    bool on;
+    ~Restore() {
+      E.undo_to(base);
+      E.restore_snapshot(saved);
+      E.trail_on = on;
+    }
+  } restore{E, saved, trail_base, saved_trail_on};
+  E.begin_atomic = true;
+  Machine m(I, mode, online, trail_base);
+  return m.run(program);
+}
+
+void register_machine(Interp& I) { I.define_primitive("ergo-do", p_ergo_do, 1, 3, kPrimKeywords); }
+
+}  // namespace ergo

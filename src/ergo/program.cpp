@@ -1,0 +1,146 @@
+// program.cpp — building ERGO program nodes: the constructors behind :act, :begin, :choose...
+#include "ergo/program.hpp"
+
+#include "ergo/bat.hpp"
+#include "read/printer.hpp"
+#include "runtime/port.hpp"
+
+namespace ergo {
+
+Value make_program(Interp& I, ProgKind kind, Value name, std::initializer_list<Value> ops) {
+  Generic* g = I.heap.make_generic(Type::ProgramNode, uint32_t(2 + ops.size()), 0);
+  g->vals[0] = Value::fixnum(int(kind));
+  g->vals[1] = name;
+  uint32_t i = 2;
+  for (Value v : ops) g->vals[i++] = v;
+  return Value::object(g);
+}
+
+Value make_seq(Interp& I, Value p1, Value p2, bool atomic) {
+  return make_program(I, ProgKind::Seq, as_generic(p1)->vals[1], {p1, p2, Value::boolean(atomic)});
+}
+
+void check_program(Interp& I, const char* who, Value v) {
+  if (!is_program(v)) throw_wrong_type(I, who, "ERGO program", v);
+}
+
+Value program_nil(Interp& I) { return I.global_value("%ergo-nil"); }
+Value program_fail(Interp& I) { return I.global_value("%ergo-fail"); }
+
+namespace {
+
+// The name argument of the constructors is the last one.
+Value name_arg(Value* a, int n) { return a[n - 1]; }
+
+void check_procedure(Interp& I, const char* who, Value v) {
+  if (!(is_closure(v) || is_primitive(v) || is_type(v, Type::CaseLambda)))
+    throw_wrong_type(I, who, "procedure?", v);
+}
+
+#define ONE_THUNK(fname, kind, who)                       \
+  Value fname(Interp& I, Value* a, int n) {               \
+    check_procedure(I, who, a[0]);                        \
+    return make_program(I, kind, name_arg(a, n), {a[0]}); \
+  }
+ONE_THUNK(p_test, ProgKind::Test, ":test")
+ONE_THUNK(p_act, ProgKind::Act, ":act")
+ONE_THUNK(p_pre, ProgKind::Pre, ":>>")
+ONE_THUNK(p_post, ProgKind::Post, ":<<")
+ONE_THUNK(p_delay, ProgKind::Delay, ":let")
+ONE_THUNK(p_star, ProgKind::Star, ":star")
+ONE_THUNK(p_search, ProgKind::Search, ":search")
+#undef ONE_THUNK
+
+Value p_if(Interp& I, Value* a, int n) { return make_program(I, ProgKind::If, name_arg(a, n), {a[0], a[1], a[2]}); }
+Value p_when(Interp& I, Value* a, int n) { return make_program(I, ProgKind::When, name_arg(a, n), {a[0], a[1]}); }
+Value p_unless(Interp& I, Value* a, int n) {
+  return make_program(I, ProgKind::Unless, name_arg(a, n), {a[0], a[1]});
+}
+Value p_for_all(Interp& I, Value* a, int n) {
+  return make_program(I, ProgKind::ForAll, name_arg(a, n), {a[0], a[1]});
+}
+Value p_for_some(Interp& I, Value* a, int n) {
+  return make_program(I, ProgKind::ForSome, name_arg(a, n), {a[0], a[1]});
+}
+Value p_while(Interp& I, Value* a, int n) {
+  return make_program(I, ProgKind::While, name_arg(a, n), {a[0], a[1], a[2]});
+}
+Value p_wait(Interp& I, Value* a, int n) { return make_program(I, ProgKind::Wait, name_arg(a, n), {a[0]}); }
+
+// (%p-begin name p ...): right-nested sequence, atomic or divisible by the
+// engine's current setting; (:begin) is :nil and (:begin p) is p.
+Value build_sequence(Interp& I, const char* who, Value name, Value* ps, int n, bool atomic, bool trailing_nil) {
+  for (int i = 0; i < n; ++i) check_program(I, who, ps[i]);
+  Value acc = trailing_nil ? program_nil(I) : (n > 0 ? ps[n - 1] : program_nil(I));
+  int last = trailing_nil ? n : n - 1;
+  for (int i = last - 1; i >= 0; --i) acc = make_program(I, ProgKind::Seq, name, {ps[i], acc, Value::boolean(atomic)});
+  return acc;
+}
+Value p_begin(Interp& I, Value* a, int n) {
+  return build_sequence(I, ":begin", a[0], a + 1, n - 1, ergo_state(I).begin_atomic, false);
+}
+Value p_atomic(Interp& I, Value* a, int n) { return build_sequence(I, ":atomic", a[0], a + 1, n - 1, true, true); }
+
+Value thunk_vector(Interp& I, Value* a, int n) {
+  Value v = I.make_vector(size_t(n), kFalse);
+  for (int i = 0; i < n; ++i) vector_data(v)[i] = a[i];
+  return v;
+}
+Value p_choose(Interp& I, Value* a, int n) {
+  return make_program(I, ProgKind::Choose, a[0], {thunk_vector(I, a + 1, n - 1)});
+}
+Value p_conc(Interp& I, Value* a, int n) {
+  return make_program(I, ProgKind::Conc, a[0], {thunk_vector(I, a + 1, n - 1)});
+}
+Value p_monitor(Interp& I, Value* a, int n) {
+  return make_program(I, ProgKind::Monitor, a[0], {thunk_vector(I, a + 1, n - 1)});
+}
+
+Value p_program_p(Interp&, Value* a, int) { return Value::boolean(is_program(a[0])); }
+
+// (ergo-begin-atomic! flag)
+Value p_begin_atomic(Interp& I, Value* a, int) {
+  ergo_state(I).begin_atomic = a[0].is_true();
+  return kVoid;
+}
+
+const PrimDef kProgramPrims[] = {
+    {"%p-test", p_test, 2, 2},         {"%p-act", p_act, 2, 2},           {"%p-pre", p_pre, 2, 2},
+    {"%p-post", p_post, 2, 2},         {"%p-delay", p_delay, 2, 2},       {"%p-star", p_star, 2, 2},
+    {"%p-search", p_search, 2, 2},     {"%p-if", p_if, 4, 4},             {"%p-when", p_when, 3, 3},
+    {"%p-unless", p_unless, 3, 3},     {"%p-for-all", p_for_all, 3, 3},   {"%p-for-some", p_for_some, 3, 3},
+    {"%p-while", p_while, 4, 4},       {"%p-wait", p_wait, 2, 2},         {"%p-begin", p_begin, 1, -1},
+    {"%p-atomic", p_atomic, 1, -1},    {"%p-choose", p_choose, 1, -1},    {"%p-conc", p_conc, 1, -1},
+    {"%p-monitor", p_monitor, 1, -1},  {"ergo-program?", p_program_p, 1, 1},
+    {"ergo-begin-atomic!", p_begin_atomic, 1, 1},
+};
+
+void print_program(Interp&, std::string& out, Value v, PrintStyle) {
+  Value name = as_generic(v)->vals[1];
+  if (is_string(name)) {
+    out += "#<procedure:";
+    const char32_t* d = string_data(name);
+    for (size_t i = 0, n = string_length(name); i < n; ++i) utf8_append(out, d[i]);
+    out += '>';
+  } else {
+    out += "#<procedure>";
+  }
+}
+
+}  // namespace
+
+void register_program_primitives(Interp& I) {
+  I.define_primitives(kProgramPrims);
+  // Named as the book's implementation names them (#<procedure::nil>).
+  Value nil = make_program(I, ProgKind::Nil, I.make_string(":nil"), {});
+  Value fail = make_program(I, ProgKind::Fail, I.make_string(":fail"), {});
+  I.roots.push_back(nil);
+  I.roots.push_back(fail);
+  I.define_global("%ergo-nil", nil);
+  I.define_global("%ergo-fail", fail);
+  I.define_global(":nil", nil);
+  I.define_global(":fail", fail);
+  I.print_hook(Type::ProgramNode) = print_program;
+}
+
+}  // namespace ergo

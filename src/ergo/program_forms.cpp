@@ -1,0 +1,204 @@
+// program_forms.cpp — the program forms (:act :test :begin :choose :conc ...) as native macros.
+#include "ergo/form_builder.hpp"
+#include "ergo/program.hpp"
+
+namespace ergo {
+
+namespace {
+
+// The name a program prints with: the location of the form that built it,
+// as Racket names a procedure made at a source location.
+Value location_name(FormBuilder& B, Value form) {
+  SrcLoc loc = Compiler::location_of(form);
+  if (!loc.known()) return kFalse;
+  const std::string& file = B.I.file_name(loc.file);
+  if (file.empty()) return kFalse;
+  size_t slash = file.rfind('/');
+  std::string base = slash == std::string::npos ? file : file.substr(slash + 1);
+  return B.str(".../" + base + ":" + std::to_string(loc.line) + ":" + std::to_string(loc.col));
+}
+
+Value args_of(Value form) { return cdr(form); }
+
+std::vector<Value> parts(Interp& I, Value form) { return list_elements(I, cdr(form), form); }
+
+void need(Interp& I, Value form, bool ok) {
+  if (!ok) I.compiler().syntax_error(form, "bad syntax");
+}
+
+// (begin-form p ...) as data: (:begin p ...) with this form's location
+Value begin_of(FormBuilder& B, Value body_list) { return B.located(B.cons(B.kw(":begin"), body_list)); }
+
+// (:test e) (:act e) (:>> e ...) (:<< e ...)
+Value one_thunk(Interp& I, Value form, const char* ctor, bool single) {
+  FormBuilder B(I, form);
+  auto ps = parts(I, form);
+  if (single) need(I, form, ps.size() == 1);
+  Value th = B.located(B.thunk_body(args_of(form)));
+  return B.located(B.list({B.kw(ctor), th, location_name(B, form)}));
+}
+Value m_test(Interp& I, Value* a, int) { return one_thunk(I, a[0], "%p-test", true); }
+Value m_act(Interp& I, Value* a, int) { return one_thunk(I, a[0], "%p-act", true); }
+Value m_pre(Interp& I, Value* a, int) { return one_thunk(I, a[0], "%p-pre", false); }
+Value m_post(Interp& I, Value* a, int) { return one_thunk(I, a[0], "%p-post", false); }
+
+// (:if c p q)
+Value m_if(Interp& I, Value* a, int) {
+  Value form = a[0];
+  FormBuilder B(I, form);
+  auto ps = parts(I, form);
+  need(I, form, ps.size() == 3);
+  return B.located(B.list({B.kw("%p-if"), B.located(B.thunk(ps[0])), B.located(B.thunk(ps[1])),
+                           B.located(B.thunk(ps[2])), location_name(B, form)}));
+}
+
+// (:when c p ...) (:unless c p ...)
+Value when_unless(Interp& I, Value form, const char* ctor) {
+  FormBuilder B(I, form);
+  auto ps = parts(I, form);
+  need(I, form, ps.size() >= 1);
+  Value body = begin_of(B, cdr(cdr(form)));
+  return B.located(B.list({B.kw(ctor), B.located(B.thunk(ps[0])), B.located(B.thunk(body)), location_name(B, form)}));
+}
+Value m_when(Interp& I, Value* a, int) { return when_unless(I, a[0], "%p-when"); }
+Value m_unless(Interp& I, Value* a, int) { return when_unless(I, a[0], "%p-unless"); }
+
+// (:let ((v e) ...) p ...) and (:let name ((v e) ...) p ...)
+Value m_let(Interp& I, Value* a, int) {
+  Value form = a[0];
+  FormBuilder B(I, form);
+  auto ps = parts(I, form);
+  need(I, form, ps.size() >= 1);
+  Value let_form;
+  if (is_identifier(ps[0])) {
+    need(I, form, ps.size() >= 2);
+    Value body = begin_of(B, cdr(cdr(cdr(form))));
+    let_form = B.located(B.list({B.kw("let"), ps[0], ps[1], body}));
+  } else {
+    Value body = begin_of(B, cdr(cdr(form)));
+    let_form = B.located(B.list({B.kw("let"), ps[0], body}));
+  }
+  return B.located(B.list({B.kw("%p-delay"), B.located(B.thunk(let_form)), location_name(B, form)}));
+}
+
+// (:begin p ...) (:atomic p ...): the parts are evaluated now
+Value sequence(Interp& I, Value form, const char* ctor) {
+  FormBuilder B(I, form);
+  parts(I, form);
+  return B.located(B.cons(B.kw(ctor), B.cons(location_name(B, form), cdr(form))));
+}
+Value m_begin(Interp& I, Value* a, int) { return sequence(I, a[0], "%p-begin"); }
+Value m_atomic(Interp& I, Value* a, int) { return sequence(I, a[0], "%p-atomic"); }
+
+// (:choose p ...) (:conc p ...) (:monitor p ...): each part as a thunk
+Value thunks(Interp& I, Value form, const char* ctor) {
+  FormBuilder B(I, form);
+  auto ps = parts(I, form);
+  std::vector<Value> out{B.kw(ctor), location_name(B, form)};
+  for (Value p : ps) out.push_back(B.located(B.thunk(p)));
+  return B.located(B.list_from(out));
+}
+Value m_choose(Interp& I, Value* a, int) { return thunks(I, a[0], "%p-choose"); }
+Value m_conc(Interp& I, Value* a, int) { return thunks(I, a[0], "%p-conc"); }
+Value m_monitor(Interp& I, Value* a, int) { return thunks(I, a[0], "%p-monitor"); }
+
+// (:for-all v e p ...) (:for-some v e p ...)
+Value for_form(Interp& I, Value form, const char* ctor) {
+  FormBuilder B(I, form);
+  auto ps = parts(I, form);
+  need(I, form, ps.size() >= 2 && is_identifier(ps[0]));
+  Value body = begin_of(B, cdr(cdr(cdr(form))));
+  Value proc = B.located(B.lambda(B.list({ps[0]}), B.list({body})));
+  return B.located(B.list({B.kw(ctor), B.located(B.thunk(ps[1])), proc, location_name(B, form)}));
+}
+Value m_for_all(Interp& I, Value* a, int) { return for_form(I, a[0], "%p-for-all"); }
+Value m_for_some(Interp& I, Value* a, int) { return for_form(I, a[0], "%p-for-some"); }
+
+// (:while c p ...) (:until c p ...)
+Value loop_form(Interp& I, Value form, bool until) {
+  FormBuilder B(I, form);
+  auto ps = parts(I, form);
+  need(I, form, ps.size() >= 1);
+  Value body = begin_of(B, cdr(cdr(form)));
+  return B.located(B.list({B.kw("%p-while"), B.located(B.thunk(ps[0])), B.located(B.thunk(body)),
+                           Value::boolean(until), location_name(B, form)}));
+}
+Value m_while(Interp& I, Value* a, int) { return loop_form(I, a[0], false); }
+Value m_until(Interp& I, Value* a, int) { return loop_form(I, a[0], true); }
+
+// (:star p ...) (:search p ...)
+Value body_thunk_form(Interp& I, Value form, const char* ctor) {
+  FormBuilder B(I, form);
+  parts(I, form);
+  Value body = begin_of(B, cdr(form));
+  return B.located(B.list({B.kw(ctor), B.located(B.thunk(body)), location_name(B, form)}));
+}
+Value m_star(Interp& I, Value* a, int) { return body_thunk_form(I, a[0], "%p-star"); }
+Value m_search(Interp& I, Value* a, int) { return body_thunk_form(I, a[0], "%p-search"); }
+
+// (:wait) (:wait seconds)
+Value m_wait(Interp& I, Value* a, int) {
+  Value form = a[0];
+  FormBuilder B(I, form);
+  auto ps = parts(I, form);
+  need(I, form, ps.size() <= 1);
+  Value secs = ps.empty() ? kFalse : B.located(B.thunk(ps[0]));
+  return B.located(B.list({B.kw("%p-wait"), secs, location_name(B, form)}));
+}
+
+// (::act e): :act with messages on standard error on success and failure
+Value m_trace_act(Interp& I, Value* a, int) {
+  Value form = a[0];
+  FormBuilder B(I, form);
+  auto ps = parts(I, form);
+  need(I, form, ps.size() == 1);
+  Value e = ps[0];
+  Value post = B.located(B.list({B.kw(":<<"), B.list({B.kw("eprintf"), B.str("Failure at action ~a\n"), e})}));
+  Value act = B.located(B.list({B.kw(":act"), e}));
+  Value pre = B.located(B.list({B.kw(":>>"), B.list({B.kw("eprintf"), B.str("Success at action ~a\n"), e})}));
+  return B.located(B.list({B.kw(":begin"), post, act, pre}));
+}
+
+// (::test c): :test with messages naming the condition
+Value m_trace_test(Interp& I, Value* a, int) {
+  Value form = a[0];
+  FormBuilder B(I, form);
+  auto ps = parts(I, form);
+  need(I, form, ps.size() == 1);
+  Value c = ps[0];
+  Value qc = B.quote(strip_aliases(I, c));
+  Value post = B.located(B.list({B.kw(":<<"), B.list({B.kw("eprintf"), B.str("Failure at test of ~a\n"), qc})}));
+  Value test = B.located(B.list({B.kw(":test"), c}));
+  Value pre = B.located(B.list({B.kw(":>>"), B.list({B.kw("eprintf"), B.str("Success at test of ~a\n"), qc})}));
+  return B.located(B.list({B.kw(":begin"), post, test, pre}));
+}
+
+}  // namespace
+
+void register_program_forms(Interp& I) {
+  Compiler& C = I.compiler();
+  C.define_native_macro(":test", m_test);
+  C.define_native_macro(":act", m_act);
+  C.define_native_macro(":>>", m_pre);
+  C.define_native_macro(":<<", m_post);
+  C.define_native_macro(":if", m_if);
+  C.define_native_macro(":when", m_when);
+  C.define_native_macro(":unless", m_unless);
+  C.define_native_macro(":let", m_let);
+  C.define_native_macro(":begin", m_begin);
+  C.define_native_macro(":atomic", m_atomic);
+  C.define_native_macro(":choose", m_choose);
+  C.define_native_macro(":conc", m_conc);
+  C.define_native_macro(":monitor", m_monitor);
+  C.define_native_macro(":for-all", m_for_all);
+  C.define_native_macro(":for-some", m_for_some);
+  C.define_native_macro(":while", m_while);
+  C.define_native_macro(":until", m_until);
+  C.define_native_macro(":star", m_star);
+  C.define_native_macro(":search", m_search);
+  C.define_native_macro(":wait", m_wait);
+  C.define_native_macro("::act", m_trace_act);
+  C.define_native_macro("::test", m_trace_test);
+}
+
+}  // namespace ergo
