@@ -315,6 +315,13 @@ class Emitter {
         int argc = int(c->args.size());
         if (c->fn->kind == NodeKind::GlobalRef) {
           Value cell = static_cast<GlobalRefNode*>(c->fn)->cell;
+          Value folded;
+          if (fold_constructor(cell, c, &folded)) {
+            if (ctx == Ctx::Effect) return;
+            push_const(folded);
+            done(ctx);
+            return;
+          }
           Op op = Op(I.inline_op_for(cell, argc));
           if (op != OP_NOP) {
             for (Node* a : c->args) gen(a, Ctx::Value);
@@ -367,6 +374,47 @@ class Emitter {
       }
     }
   }
+
+  // The value of a node known at compile time: a constant, or a closure
+  // over no variables (built now).
+  bool static_value(Node* n, Value* out) {
+    if (n->kind == NodeKind::Const) {
+      *out = static_cast<ConstNode*>(n)->value;
+      return true;
+    }
+    if (n->kind == NodeKind::Lambda) {
+      auto l = static_cast<LambdaNode*>(n);
+      if (!l->free.empty()) return false;
+      Emitter child(I, l);
+      Value code_obj = child.compile();
+      Generic* c = I.heap.make_generic(Type::Closure, 1, 0);
+      c->vals[0] = code_obj;
+      *out = Value::object(c);
+      return true;
+    }
+    return false;
+  }
+
+  // A call of a foldable constructor (kPrimFoldable) on static arguments is
+  // evaluated once, now.
+  bool fold_constructor(Value cell, CallNode* c, Value* out) {
+    Value f = cell_value(cell);
+    if (!is_primitive(f)) return false;
+    auto* info = reinterpret_cast<const PrimitiveInfo*>(as_generic(f)->raw());
+    if (!(info->flags & kPrimFoldable)) return false;
+    int argc = int(c->args.size());
+    if (argc < info->min_args || (info->max_args >= 0 && argc > info->max_args)) return false;
+    RootedValues args(I.heap);
+    for (Node* a : c->args) {
+      Value v;
+      if (!static_value(a, &v)) return false;
+      args.push_back(v);
+    }
+    *out = I.apply(f, args.vec().data(), argc);
+    consts_keep(*out);
+    return true;
+  }
+  void consts_keep(Value v) { konst(v); }
 
   void patch(size_t at) {
     int32_t off = int32_t(code.size() - (at + 1));

@@ -57,6 +57,7 @@ Heap::Heap() {
   reserve_bytes_ = want;
   if (memory_limit_ > want) memory_limit_ = want;
   if (const char* s = std::getenv("ERGO_GC_STRESS")) set_stress(unsigned(std::atoi(s)));
+  if (const char* s = std::getenv("ERGO_NURSERY_KB")) minor_budget_ = size_t(std::atol(s)) << 10;
 }
 
 Heap::~Heap() {

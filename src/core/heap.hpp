@@ -213,7 +213,7 @@ class Heap {
   RootedValues* rooted_head_ = nullptr;
 
   size_t bytes_since_gc_ = 0;
-  size_t minor_budget_ = 8u << 20;
+  size_t minor_budget_ = 2u << 20;
   size_t old_bytes_ = 0;        // bytes marked (old) after the last collection
   size_t full_threshold_ = 64u << 20;
   size_t memory_limit_ = size_t(16) << 30;

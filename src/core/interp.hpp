@@ -42,6 +42,10 @@ struct PrimitiveInfo {
 // Primitive flag: accepts #:keyword arguments (sort, ergo-do...), so the VM
 // passes keywords through as ordinary arguments.
 constexpr uint16_t kPrimKeywords = 1;
+// Primitive flag: a pure constructor of an immutable value. Called with
+// arguments that are all constants (or closures over no variables), the
+// compiler calls it once at compile time and uses the result as a constant.
+constexpr uint16_t kPrimFoldable = 2;
 
 struct PrimDef {
   const char* name;

@@ -32,7 +32,7 @@ enum class Type : uint8_t {
   Pair,
   Flonum,
   // generic layout from here on
-  Symbol,       // vals: [global cell or empty]; raw: u64 hash, utf-8 name
+  Symbol,       // vals: [global cell or empty, ERGO action or #f]; raw: u64 hash, utf-8 name
   Keyword,      // vals: []; raw: utf-8 name (without "#:")
   String,       // vals: []; raw: char32_t code points (the length is nraw/4)
   Bytes,        // raw: bytes
@@ -162,8 +162,9 @@ inline Value car(Value v) { return as_pair(v)->car; }
 inline Value cdr(Value v) { return as_pair(v)->cdr; }
 inline double flonum_value(Value v) { return static_cast<Flonum*>(v.as_object())->value; }
 
-// Symbol: vals[0] is its global Cell (empty until first needed);
-// raw = u64 hash followed by the utf-8 name.
+// Symbol: vals[0] is its global Cell (empty until first needed), vals[1] the
+// ERGO action defined under this name (#f if none); raw = u64 hash followed by
+// the utf-8 name.
 inline std::string_view symbol_name(Value sym) {
   auto g = as_generic(sym);
   return std::string_view(reinterpret_cast<const char*>(g->raw() + 8), g->nraw - 8);

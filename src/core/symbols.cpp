@@ -15,7 +15,8 @@ uint64_t hash_bytes(std::string_view s) {
 }  // namespace
 
 Value SymbolTable::make_symbol(std::string_view name) {
-  Generic* g = heap_.make_generic(Type::Symbol, 1, uint32_t(8 + name.size()));
+  Generic* g = heap_.make_generic(Type::Symbol, 2, uint32_t(8 + name.size()));
+  g->vals[1] = kFalse;
   uint64_t h = hash_bytes(name);
   std::memcpy(g->raw(), &h, 8);
   std::memcpy(g->raw() + 8, name.data(), name.size());

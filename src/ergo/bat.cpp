@@ -4,6 +4,8 @@
 #include "compile/compiler.hpp"
 #include "read/printer.hpp"
 #include "runtime/port.hpp"
+#include "runtime/structs.hpp"
+#include "vm/vm.hpp"
 
 namespace ergo {
 
@@ -91,35 +93,46 @@ void ErgoState::undo_to(size_t mark) {
 Value ErgoState::action_definition(Value action) {
   Value name = is_pair(action) ? car(action) : action;
   if (!is_symbol(name)) return kFalse;
-  auto it = actions.find(name.bits());
-  return it == actions.end() ? kFalse : it->second;
+  return as_generic(name)->vals[1];
 }
 
 Value ErgoState::call_with_args(Value proc, Value action) {
   if (!is_pair(action)) return I.call0(proc);
-  Value args[16];
+  Value args[8];
   int n = 0;
+  Value l = cdr(action);
+  for (; is_pair(l) && n < 8; l = cdr(l)) args[n++] = car(l);
+  if (!is_pair(l)) return I.apply(proc, args, n);
+  // more than 8 arguments (rare)
   RootedValues many(I.heap);
-  for (Value l = cdr(action); is_pair(l); l = cdr(l)) {
-    if (n < 16) args[n] = car(l);
-    else if (n == 16) {
-      for (int k = 0; k < 16; ++k) many.push_back(args[k]);
-      many.push_back(car(l));
-    } else {
-      many.push_back(car(l));
-    }
-    ++n;
-  }
-  if (n <= 16) return I.apply(proc, args, n);
+  for (Value x = cdr(action); is_pair(x); x = cdr(x)) many.push_back(car(x));
   return I.apply(proc, many.vec().data(), int(many.size()));
 }
+
+namespace {
+// An uncaught error inside an action's procedure names the action: a line is
+// added to the exn's message ("  while computing the prerequisite of ...").
+void add_action_context(Interp& I, Value payload, const char* what, Value action) {
+  if (!is_type(payload, Type::Struct) || struct_nfields(payload) < 1 || !is_string(struct_fields(payload)[0])) return;
+  Value m = struct_fields(payload)[0];
+  std::string msg = utf8_encode(std::u32string_view(string_data(m), string_length(m)));
+  if (msg.find("\n  in action: ") != std::string::npos) return;  // innermost action only
+  msg += "\n  in action: " + print_to_string(I, action, PrintStyle::Write) + " (" + what + ")";
+  I.heap.store(payload.as_object(), &struct_fields(payload)[0], I.make_string(msg));
+}
+}  // namespace
 
 Value ErgoState::legal(Value action) {
   Value def = action_definition(action);
   if (def.is_false()) return kTrue;
   Value pre = as_generic(def)->vals[kActPrereq];
   if (pre.is_false()) return kTrue;
-  return call_with_args(pre, action);
+  try {
+    return call_with_args(pre, action);
+  } catch (UncaughtException& e) {
+    add_action_context(I, e.payload, "its prerequisite", action);
+    throw;
+  }
 }
 
 Value ErgoState::sensing_value(Value action) {
@@ -131,6 +144,15 @@ Value ErgoState::sensing_value(Value action) {
 }
 
 void ErgoState::change_state(Value action) {
+  try {
+    apply_effects(action);
+  } catch (UncaughtException& e) {
+    add_action_context(I, e.payload, "its effects", action);
+    throw;
+  }
+}
+
+void ErgoState::apply_effects(Value action) {
   Value def = action_definition(action);
   if (def.is_false()) return;
   Value effects = as_generic(def)->vals[kActEffects];
@@ -145,14 +167,15 @@ void ErgoState::change_state(Value action) {
     return;
   }
   // simultaneous: compute every new value in the old state, then store
-  Value fixed[8];
-  RootedValues more(I.heap);
-  for (size_t i = 0; i < n; ++i) {
-    Value v = call_with_args(vector_data(effects)[2 * i + 1], action);
-    if (i < 8) fixed[i] = v;
-    else more.push_back(v);
+  if (n <= 8) {
+    Value fixed[8];
+    for (size_t i = 0; i < n; ++i) fixed[i] = call_with_args(vector_data(effects)[2 * i + 1], action);
+    for (size_t i = 0; i < n; ++i) set_fluent(vector_data(effects)[2 * i], fixed[i]);
+    return;
   }
-  for (size_t i = 0; i < n; ++i) set_fluent(vector_data(effects)[2 * i], i < 8 ? fixed[i] : more[i - 8]);
+  RootedValues values(I.heap);
+  for (size_t i = 0; i < n; ++i) values.push_back(call_with_args(vector_data(effects)[2 * i + 1], action));
+  for (size_t i = 0; i < n; ++i) set_fluent(vector_data(effects)[2 * i], values[i]);
 }
 
 namespace {
@@ -174,6 +197,8 @@ Value p_define_action(Interp& I, Value* a, int) {
   g->vals[kActEffects] = a[4];
   reinterpret_cast<ActionInfo*>(g->raw())->sequential = a[3].is_true();
   E.actions[a[0].bits()] = Value::object(g);
+  Generic* sym = as_generic(a[0]);
+  I.heap.store(sym, &sym->vals[1], Value::object(g));
   return kVoid;
 }
 

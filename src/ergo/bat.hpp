@@ -85,6 +85,7 @@ class ErgoState : public Interp::Extension, public RootScanner {
   void scan_roots(Heap& heap) override;
 
  private:
+  void apply_effects(Value action);
   // apply a definition's procedure to the action's arguments
   Value call_with_args(Value proc, Value action);
 };

@@ -6,6 +6,7 @@
 #include "read/printer.hpp"
 #include "read/reader.hpp"
 #include "runtime/port.hpp"
+#include "vm/vm.hpp"
 
 namespace ergo {
 
@@ -82,9 +83,13 @@ class Machine {
     hist_.vec().resize(size_t(hlen.as_fixnum()));
   }
 
-  Value call0(Value thunk) { return I.call0(thunk); }
+  Value call0(Value thunk) {
+    Value v;
+    if (Vm::trivial_thunk_value(thunk, &v)) return v;
+    return I.call0(thunk);
+  }
   Value program_from(Value thunk, const char* who) {
-    Value p = I.call0(thunk);
+    Value p = call0(thunk);
     check_program(I, who, p);
     return p;
   }

@@ -98,20 +98,31 @@ Value p_monitor(Interp& I, Value* a, int n) {
 
 Value p_program_p(Interp&, Value* a, int) { return Value::boolean(is_program(a[0])); }
 
+// (%p-check-program p): p, which must be a program (a one-part :begin)
+Value p_check_program(Interp& I, Value* a, int) {
+  check_program(I, ":begin", a[0]);
+  return a[0];
+}
+
 // (ergo-begin-atomic! flag)
 Value p_begin_atomic(Interp& I, Value* a, int) {
   ergo_state(I).begin_atomic = a[0].is_true();
   return kVoid;
 }
 
+// The node constructors are foldable (see kPrimFoldable): a program built
+// from constant parts is built once, at compile time. :begin and :atomic are
+// not: a :begin depends on whether a :conc is running when it is built.
+constexpr uint16_t F = kPrimFoldable;
 const PrimDef kProgramPrims[] = {
-    {"%p-test", p_test, 2, 2},         {"%p-act", p_act, 2, 2},           {"%p-pre", p_pre, 2, 2},
-    {"%p-post", p_post, 2, 2},         {"%p-delay", p_delay, 2, 2},       {"%p-star", p_star, 2, 2},
-    {"%p-search", p_search, 2, 2},     {"%p-if", p_if, 4, 4},             {"%p-when", p_when, 3, 3},
-    {"%p-unless", p_unless, 3, 3},     {"%p-for-all", p_for_all, 3, 3},   {"%p-for-some", p_for_some, 3, 3},
-    {"%p-while", p_while, 4, 4},       {"%p-wait", p_wait, 2, 2},         {"%p-begin", p_begin, 1, -1},
-    {"%p-atomic", p_atomic, 1, -1},    {"%p-choose", p_choose, 1, -1},    {"%p-conc", p_conc, 1, -1},
-    {"%p-monitor", p_monitor, 1, -1},  {"ergo-program?", p_program_p, 1, 1},
+    {"%p-test", p_test, 2, 2, F},         {"%p-act", p_act, 2, 2, F},           {"%p-pre", p_pre, 2, 2, F},
+    {"%p-post", p_post, 2, 2, F},         {"%p-delay", p_delay, 2, 2, F},       {"%p-star", p_star, 2, 2, F},
+    {"%p-search", p_search, 2, 2, F},     {"%p-if", p_if, 4, 4, F},             {"%p-when", p_when, 3, 3, F},
+    {"%p-unless", p_unless, 3, 3, F},     {"%p-for-all", p_for_all, 3, 3, F},   {"%p-for-some", p_for_some, 3, 3, F},
+    {"%p-while", p_while, 4, 4, F},       {"%p-wait", p_wait, 2, 2, F},         {"%p-begin", p_begin, 1, -1},
+    {"%p-atomic", p_atomic, 1, -1},       {"%p-choose", p_choose, 1, -1, F},    {"%p-conc", p_conc, 1, -1, F},
+    {"%p-monitor", p_monitor, 1, -1, F},  {"ergo-program?", p_program_p, 1, 1},
+    {"%p-check-program", p_check_program, 1, 1, F},
     {"ergo-begin-atomic!", p_begin_atomic, 1, 1},
 };
 

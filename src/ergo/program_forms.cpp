@@ -81,10 +81,16 @@ Value m_let(Interp& I, Value* a, int) {
   return B.located(B.list({B.kw("%p-delay"), B.located(B.thunk(let_form)), location_name(B, form)}));
 }
 
-// (:begin p ...) (:atomic p ...): the parts are evaluated now
+// (:begin p ...) (:atomic p ...): the parts are evaluated now. (:begin p)
+// is p itself and (:begin) is :nil, as in the book's implementation; the
+// constructor still checks that p is a program.
 Value sequence(Interp& I, Value form, const char* ctor) {
   FormBuilder B(I, form);
-  parts(I, form);
+  auto ps = parts(I, form);
+  if (std::string_view(ctor) == "%p-begin") {
+    if (ps.empty()) return B.kw(":nil");
+    if (ps.size() == 1) return B.located(B.list({B.kw("%p-check-program"), ps[0]}));
+  }
   return B.located(B.cons(B.kw(ctor), B.cons(location_name(B, form), cdr(form))));
 }
 Value m_begin(Interp& I, Value* a, int) { return sequence(I, a[0], "%p-begin"); }

@@ -112,6 +112,28 @@ std::vector<SrcLoc> Vm::backtrace(size_t max_frames) const {
   return out;
 }
 
+bool Vm::trivial_thunk_value(Value thunk, Value* out) {
+  if (!is_closure(thunk)) return false;
+  const CodeInfo* ci = code_info(closure_code(thunk));
+  if (ci->ninsns != 2 || !ci->simple || ci->nreq != 0 || insn_op(ci->insns[1]) != OP_RETURN) return false;
+  uint32_t w = ci->insns[0];
+  switch (insn_op(w)) {
+    case OP_GREF: {
+      Value v = cell_value(ci->consts[insn_ua(w)]);
+      if (v.is_undefined()) return false;  // let the call raise the error
+      *out = v;
+      return true;
+    }
+    case OP_CONST: *out = ci->consts[insn_ua(w)]; return true;
+    case OP_FIXNUM: *out = Value::fixnum(insn_a(w)); return true;
+    case OP_TRUE: *out = kTrue; return true;
+    case OP_FALSE: *out = kFalse; return true;
+    case OP_NIL: *out = kNull; return true;
+    case OP_VOID: *out = kVoid; return true;
+    default: return false;
+  }
+}
+
 void Vm::throw_not_procedure(Value f, Value* args, int argc) {
   (void)args;
   (void)argc;

@@ -54,6 +54,10 @@ class Vm : public RootScanner {
 
   void scan_roots(Heap& heap) override;
 
+  // When calling the thunk would only read a global variable or a constant,
+  // store that value in *out and return true (callers skip the VM entry).
+  static bool trivial_thunk_value(Value thunk, Value* out);
+
   // Dynamic state of the thread.
   Value handlers = kNull;  // exception handler procedures, innermost first
   Value winders = kNull;   // dynamic-wind frames, innermost first
