@@ -7,6 +7,7 @@
 #include "runtime/port.hpp"
 #include "runtime/structs.hpp"
 #include "vm/vm.hpp"
+#include "online/threads.hpp"
 
 namespace ergo {
 
@@ -34,6 +35,8 @@ bool Engine::guarded(const std::function<void()>& f) {
     last_error_ = "continuation application: attempt to jump into a finished computation";
   } catch (OutOfMemory&) {
     last_error_ = "out of memory";
+  } catch (ThreadKilled&) {
+    last_error_ = "the main thread was killed";
   }
   // The dynamic state of the failed evaluation is gone.
   I.vm().handlers = kNull;

@@ -35,9 +35,11 @@ struct Job {
 void report(ergo::Engine& engine) {
   engine.flush();
   std::fprintf(stderr, "%s\n", engine.last_error().c_str());
+  std::fflush(stderr);
 }
 
 void run(Job* job) {
+  // Every early return below must flush: see the end of main.
   std::vector<std::string> args(job->argv + 1, job->argv + job->argc);
   if (!args.empty() && (args[0] == "-h" || args[0] == "--help")) {
     std::fputs(kUsage, stdout);
@@ -47,7 +49,10 @@ void run(Job* job) {
     std::printf("ERGO %s\n", ergo::version());
     return;
   }
-  ergo::Engine engine;
+  // The engine is never destroyed: the process ends with _Exit once its
+  // output is flushed, so threads still blocked (online interfaces) cannot
+  // outlive the interpreter they belong to.
+  ergo::Engine& engine = *new ergo::Engine;
   bool want_repl = args.empty();
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
@@ -119,5 +124,6 @@ int main(int argc, char** argv) {
   }
   pthread_attr_destroy(&attr);
   std::fflush(stdout);
-  return job.status;
+  std::fflush(stderr);
+  std::_Exit(job.status);
 }

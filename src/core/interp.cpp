@@ -12,6 +12,7 @@
 #include "compile/compiler.hpp"
 #include "ergo/bat.hpp"
 #include "ergo/ergo.hpp"
+#include "online/threads.hpp"
 #include "expand/syntax_rules.hpp"
 #include "core/embedded.hpp"
 #include "read/printer.hpp"
@@ -47,7 +48,7 @@ std::string dirname_of(const std::string& path) {
 
 Interp::Interp() : symbols(heap), roots(heap), inflight(heap, kFalse) {
   heap.add_root_scanner(this);
-  main_stack_.base = __builtin_frame_address(0);
+  main_thread_.stack.base = __builtin_frame_address(0);
   // The conservative scan covers this thread's stack up to the frame that
   // created the Interp; the CLI creates it near the base of its thread.
   {
@@ -55,12 +56,12 @@ Interp::Interp() : symbols(heap), roots(heap), inflight(heap, kFalse) {
     if (pthread_getattr_np(pthread_self(), &attr) == 0) {
       void* addr;
       size_t size;
-      if (pthread_attr_getstack(&attr, &addr, &size) == 0) main_stack_.base = static_cast<char*>(addr) + size;
+      if (pthread_attr_getstack(&attr, &addr, &size) == 0) main_thread_.stack.base = static_cast<char*>(addr) + size;
       pthread_attr_destroy(&attr);
     }
   }
-  heap.add_thread_stack(&main_stack_);
-  heap.set_current_thread(&main_stack_);
+  heap.add_thread_stack(&main_thread_.stack);
+  gil.acquire(*this, main_thread_);
 
   sym.quote = intern("quote");
   sym.quasiquote = intern("quasiquote");
@@ -76,6 +77,7 @@ Interp::Interp() : symbols(heap), roots(heap), inflight(heap, kFalse) {
   sym.syntax_quote = intern("syntax");
 
   vm_ = std::make_unique<Vm>(*this, default_stack_bytes());
+  main_thread_.vm = vm_.get();
   compiler_ = std::make_unique<Compiler>(*this);
 
   // Standard ports.
@@ -94,6 +96,7 @@ Interp::Interp() : symbols(heap), roots(heap), inflight(heap, kFalse) {
 
   register_core_primitives(*this);
   register_ergo(*this);
+  register_thread_primitives(*this);
   for (auto& ip : kInlinePrims) {
     Value p = builtin(ip.name);
     inline_originals_[ip.op] = p;
@@ -108,7 +111,7 @@ Interp::~Interp() {
   extensions.clear();
   compiler_.reset();
   vm_.reset();
-  heap.remove_thread_stack(&main_stack_);
+  heap.remove_thread_stack(&main_thread_.stack);
   heap.remove_root_scanner(this);
 }
 
@@ -207,7 +210,16 @@ uint8_t Interp::inline_op_for(Value cell, int argc) const {
 // Evaluation
 // ---------------------------------------------------------------------------
 
-Value Interp::apply(Value proc, const Value* args, int argc) { return vm_->apply(proc, args, argc); }
+Value Interp::apply(Value proc, const Value* args, int argc) { return current_->vm->apply(proc, args, argc); }
+
+void Interp::safe_point() {
+  if (break_requested.exchange(0)) throw_exn(*this, ExnKind::Break, "user break");
+  if (current_->kill_requested && attention.load() > 0) {
+    attention.fetch_sub(1);
+    throw ThreadKilled{};
+  }
+  if (gil.waiting() > 0) gil.maybe_yield(*this, *current_);
+}
 
 Value Interp::eval(Value datum) {
   RootedValue keep(heap, datum);
@@ -499,8 +511,8 @@ void Interp::annotate_exn(Value exn) {
   if (struct_nfields(exn) < 2 || !struct_fields(exn)[1].is_false()) return;
   // Innermost first; frames in the embedded libraries (lib/ergo) are left
   // out so that the location names the user's code.
-  auto frames = vm_->backtrace(16);
-  SrcLoc here = vm_->current_location();
+  auto frames = vm().backtrace(16);
+  SrcLoc here = vm().current_location();
   frames.insert(frames.begin(), here);
   RootedValues locs(heap);
   for (auto& f : frames) {

@@ -11,6 +11,7 @@
 #include "core/error.hpp"
 #include "core/heap.hpp"
 #include "core/symbols.hpp"
+#include "online/gil.hpp"
 
 namespace ergo {
 
@@ -73,7 +74,20 @@ class Interp : public RootScanner {
   WellKnown sym{};
 
   // --- the running thread's VM ---
-  Vm& vm() { return *vm_; }
+  Vm& vm() { return *current_->vm; }
+
+  // --- threads (see online/gil.hpp) ---
+  Gil gil;
+  ThreadContext& current_thread() { return *current_; }
+  void set_current_thread(ThreadContext* t) { current_ = t; }
+  // Set (from any thread or a signal handler) to make the running thread
+  // stop at its next safe point: a user break (Ctrl-C).
+  std::atomic<int> break_requested{0};
+  // Pending events for safe points (kill-thread requests not yet handled).
+  std::atomic<int> attention{0};
+  // Called by the VM at a safe point when another thread waits for the GIL
+  // or a break is pending.
+  void safe_point();
   Compiler& compiler() { return *compiler_; }
 
   // --- globals ---
@@ -192,7 +206,9 @@ class Interp : public RootScanner {
   void scan_roots(Heap& heap) override;
 
  private:
-  std::unique_ptr<Vm> vm_;
+  std::unique_ptr<Vm> vm_;  // the main thread's
+  ThreadContext main_thread_;
+  ThreadContext* current_ = &main_thread_;
   std::unordered_map<std::string, Value> builtins_;  // values also rooted via roots
   std::unordered_map<uint64_t, std::pair<uint8_t, int>> inline_by_symbol_;
   Value inline_originals_[256]{};
@@ -201,7 +217,6 @@ class Interp : public RootScanner {
   std::vector<std::string> files_;
   std::unordered_map<std::string, uint32_t> file_ids_;
   Value exn_types_[int(ExnKind::Break) + 1]{};
-  ThreadStack main_stack_;
 };
 
 // The i-th data Value of the primitive being called (args as given to PrimFn).

@@ -310,6 +310,14 @@ Value Vm::run(Value* entry_slot, int entry_argc) {
           SYNC();
           adapt_arguments(f, code, nfp, argc);
         }
+        if (__builtin_expect(I.gil.waiting() | I.break_requested.load(std::memory_order_relaxed) |
+                                 I.attention.load(std::memory_order_relaxed), 0)) {
+          // a safe point: another thread waits for the lock, or a break
+          e_base = call_slot; e_tail = tail; e_ret_fp = ret_fp; e_ret_pc = ret_pc;
+          sp = nfp + nci->nparams;
+          SYNC();
+          I.safe_point();
+        }
         uint32_t np = nci->nparams;
         nfp[np] = ret_fp;
         nfp[np + 1] = ret_pc;
