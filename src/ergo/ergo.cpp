@@ -2,6 +2,7 @@
 #include "ergo/ergo.hpp"
 
 #include "ergo/bat.hpp"
+#include "ergo/game.hpp"
 #include "ergo/machine.hpp"
 #include "ergo/program.hpp"
 #include "ergo/simplan.hpp"
@@ -14,6 +15,7 @@ void register_ergo(Interp& I) {
   register_program_forms(I);
   register_machine(I);
   register_simplan(I);
+  register_games(I);
 }
 
 }  // namespace ergo
