@@ -16,34 +16,42 @@ std::string display(Interp& I, Value v) { return print_to_string(I, v, PrintStyl
 
 // Split a keyword-passing primitive's arguments: the positional ones into
 // pos (exactly npos of them) and #:static, #:depth, #:infinity (and #:first?
-// when first is given) into spec.
+// when first is given) into spec. Errors read as Racket's for a procedure
+// with these keyword arguments.
 void parse_game_args(Interp& I, const char* who, Value* a, int n, Value* pos, int npos, GameSpec& spec,
                      bool* first) {
   int got = 0;
   for (int i = 0; i < n; ++i) {
-    if (is_keyword(a[i]) && i + 1 < n) {
-      std::string_view k = keyword_name(a[i]);
-      Value v = a[++i];
-      if (k == "static") {
-        spec.statics = v;
-      } else if (k == "depth") {
-        spec.depth = v;
-      } else if (k == "infinity") {
-        spec.infinity = v;
-      } else if (k == "first?" && first) {
-        *first = v.is_true();
-      } else {
-        throw_exn(I, ExnKind::Contract,
-                  std::string("application: procedure does not expect an argument with given keyword\n  procedure: ") +
-                      who + "\n  given keyword: #:" + std::string(k));
-      }
-    } else if (got < npos) {
-      pos[got++] = a[i];
+    if (!is_keyword(a[i])) {
+      if (got < npos) pos[got] = a[i];
+      ++got;
+      continue;
+    }
+    std::string k(keyword_name(a[i]));
+    if (i + 1 == n)
+      throw_exn(I, ExnKind::Contract, std::string(who) + ": missing argument expression after keyword\n  keyword: #:" + k);
+    Value v = a[++i];
+    if (k == "static") {
+      spec.statics = v;
+    } else if (k == "depth") {
+      spec.depth = v;
+    } else if (k == "infinity") {
+      spec.infinity = v;
+    } else if (k == "first?" && first) {
+      *first = v.is_true();
     } else {
-      throw_arity(I, a[-1], a, n);
+      throw_exn(I, ExnKind::Contract,
+                std::string("application: procedure does not expect an argument with given keyword\n  procedure: ") +
+                    who + "\n  given keyword: #:" + k);
     }
   }
-  if (got < npos) throw_arity(I, a[-1], a, n);
+  if (got != npos)
+    throw_exn(I, ExnKind::Arity,
+              std::string(who) +
+                  ": arity mismatch;\n the expected number of arguments does not match the given number\n"
+                  "  expected: " + std::to_string(npos) + " plus optional arguments with keywords " +
+                  (first ? "#:depth, #:first?, #:infinity, and #:static" : "#:depth, #:infinity, and #:static") +
+                  "\n  given: " + std::to_string(got));
 }
 
 // The procedure made by ergo-generate-move: data [winner acts static depth
@@ -146,8 +154,8 @@ Value p_ergo_play_game(Interp& I, Value* a, int n) {
 }
 
 const PrimDef kGamePrims[] = {
-    {"ergo-generate-move", p_ergo_generate_move, 3, -1, kPrimKeywords},
-    {"ergo-play-game", p_ergo_play_game, 3, -1, kPrimKeywords},
+    {"ergo-generate-move", p_ergo_generate_move, 0, -1, kPrimKeywords},
+    {"ergo-play-game", p_ergo_play_game, 0, -1, kPrimKeywords},
 };
 
 }  // namespace

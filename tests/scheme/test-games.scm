@@ -157,7 +157,15 @@
 (test-error "moves that are not a sequence" ((ergo-generate-move never-over 'moves #t)))
 (test-error "an unknown keyword" (ergo-generate-move never-over '() #t #:width 3))
 (test-error "too few arguments" (ergo-generate-move never-over '()))
-(test-error "too many arguments" (ergo-generate-move never-over '() #t #f))
+(test "too many arguments"
+      "ergo-generate-move: arity mismatch;\n the expected number of arguments does not match the given number\n  expected: 3 plus optional arguments with keywords #:depth, #:infinity, and #:static\n  given: 4"
+      (message (lambda () (ergo-generate-move never-over '() #t #f #:depth 2))))
+(test "a keyword without its value" "ergo-generate-move: missing argument expression after keyword\n  keyword: #:depth"
+      (message (lambda () (ergo-generate-move never-over '() #:depth))))
 (test-error "the player takes no arguments" ((ergo-generate-move never-over '() #t) 1))
-(test-error "ergo-play-game: too few arguments" (ergo-play-game never-over '()))
+(test "ergo-play-game: too few arguments"
+      "ergo-play-game: arity mismatch;\n the expected number of arguments does not match the given number\n  expected: 3 plus optional arguments with keywords #:depth, #:first?, #:infinity, and #:static\n  given: 2"
+      (message (lambda () (ergo-play-game never-over '() #:first? #f))))
+(test-error "ergo-play-game: #:first? is not a keyword of ergo-generate-move"
+            (ergo-generate-move never-over '() #t #:first? #f))
 (test "the state after all of this" '(#f 0 ()) (list last scratch path))
