@@ -147,6 +147,11 @@ class Heap {
   void set_current_thread(ThreadStack* t) { current_thread_ = t; }
   ThreadStack* current_thread() const { return current_thread_; }
 
+  // During scan_roots: is this a full collection? In a minor collection a
+  // scanner may skip roots it already reported to an earlier collection and
+  // that have not changed since: those objects are old (see AppendOnlyRoots).
+  bool full_collection() const { return full_marking_; }
+
   // Marking entry points for RootScanner implementations.
   void mark_value(Value v) {
     if (v.is_object()) mark_object(v.as_object());
@@ -265,6 +270,42 @@ class RootedValues {
   std::vector<Value> v_;
   RootedValues* prev_ = nullptr;
   RootedValues* next_ = nullptr;
+};
+
+// A growable array of Values used as a stack (appended to and truncated,
+// never changed in place below its top), scanned as a root. A minor
+// collection scans only the entries added since the previous collection:
+// older entries were marked then and are old now, and old objects are not
+// traced again by a minor collection. So a long history or trail costs the
+// collector nothing per collection.
+class AppendOnlyRoots : public RootScanner {
+ public:
+  explicit AppendOnlyRoots(Heap& heap) : heap_(heap) { heap_.add_root_scanner(this); }
+  ~AppendOnlyRoots() override { heap_.remove_root_scanner(this); }
+  AppendOnlyRoots(const AppendOnlyRoots&) = delete;
+  AppendOnlyRoots& operator=(const AppendOnlyRoots&) = delete;
+
+  void push_back(Value v) { v_.push_back(v); }
+  void truncate(size_t n) {
+    if (n < v_.size()) v_.resize(n);
+    if (scanned_ > n) scanned_ = n;
+  }
+  size_t size() const { return v_.size(); }
+  bool empty() const { return v_.empty(); }
+  Value operator[](size_t i) const { return v_[i]; }
+  Value back() const { return v_.back(); }
+  const Value* data() const { return v_.data(); }
+
+  void scan_roots(Heap& heap) override {
+    size_t from = heap.full_collection() ? 0 : scanned_;
+    for (size_t i = from; i < v_.size(); ++i) heap.mark_value(v_[i]);
+    scanned_ = v_.size();
+  }
+
+ private:
+  Heap& heap_;
+  std::vector<Value> v_;
+  size_t scanned_ = 0;  // entries below were reported to the last collection
 };
 
 // Keeps one Value alive while it is held only in C++ heap memory.

@@ -9,7 +9,7 @@
 
 namespace ergo {
 
-ErgoState::ErgoState(Interp& interp) : I(interp) { I.heap.add_root_scanner(this); }
+ErgoState::ErgoState(Interp& interp) : I(interp), trail_(interp.heap) { I.heap.add_root_scanner(this); }
 
 ErgoState::~ErgoState() { I.heap.remove_root_scanner(this); }
 
@@ -18,10 +18,6 @@ ErgoState& ergo_state(Interp& I) { return *I.ergo; }
 void ErgoState::scan_roots(Heap& heap) {
   for (Value c : fluents) heap.mark_value(c);
   for (auto& [k, v] : actions) heap.mark_value(v);
-  for (auto& t : trail) {
-    heap.mark_value(t.cell);
-    heap.mark_value(t.old);
-  }
   heap.mark_value(states);
 }
 
@@ -75,15 +71,17 @@ void ErgoState::restore_snapshot(const RootedValues& s) {
 }
 
 void ErgoState::undo_to(size_t mark) {
-  while (trail.size() > mark) {
-    TrailEntry& t = trail.back();
-    if (t.cell.is_empty_slot()) {
-      states = t.old;  // the list of states (define-states)
+  size_t n = trail_.size();
+  while (n > mark) {
+    Value cell = trail_[n - 2], old = trail_[n - 1];
+    if (cell.is_empty_slot()) {
+      states = old;  // the list of states (define-states)
     } else {
-      I.heap.store(t.cell.as_object(), &cell_value(t.cell), t.old);
+      I.heap.store(cell.as_object(), &cell_value(cell), old);
     }
-    trail.pop_back();
+    n -= 2;
   }
+  trail_.truncate(n);
 }
 
 // ---------------------------------------------------------------------------

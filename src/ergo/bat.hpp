@@ -45,7 +45,10 @@ class ErgoState : public Interp::Extension, public RootScanner {
   void register_fluent(Value symbol);  // errors as the book's BAT-ERROR
   // Store a new fluent value, trailing the old one when a search may undo it.
   void set_fluent(Value cell, Value v) {
-    if (trail_on) trail.push_back({cell, cell_value(cell)});
+    if (trail_on) {
+      trail_.push_back(cell);
+      trail_.push_back(cell_value(cell));
+    }
     I.heap.store(cell.as_object(), &cell_value(cell), v);
   }
   // All fluent values, in the book's current-state order (last defined first).
@@ -65,14 +68,20 @@ class ErgoState : public Interp::Extension, public RootScanner {
   Value sensing_value(Value action);
 
   // --- trail ---
-  struct TrailEntry {
-    Value cell;
-    Value old;
-  };
-  std::vector<TrailEntry> trail;
+  // Entries are pairs (cell, old value); an empty cell slot stands for the
+  // list of states. The trail is scanned incrementally by the collector.
   bool trail_on = false;
-  size_t trail_mark() const { return trail.size(); }
+  size_t trail_mark() const { return trail_.size(); }
   void undo_to(size_t mark);
+  // Forget entries above mark without undoing them (a committed step).
+  void commit_to(size_t mark) { trail_.truncate(mark); }
+  // Record the list of states before replacing it (define-states).
+  void trail_states() {
+    if (trail_on) {
+      trail_.push_back(Value());
+      trail_.push_back(states);
+    }
+  }
 
   // --- program construction ---
   // :begin builds atomic sequences until a :conc or :monitor starts running,
@@ -85,6 +94,7 @@ class ErgoState : public Interp::Extension, public RootScanner {
   void scan_roots(Heap& heap) override;
 
  private:
+  AppendOnlyRoots trail_;
   void apply_effects(Value action);
   // apply a definition's procedure to the action's arguments
   Value call_with_args(Value proc, Value action);

@@ -80,7 +80,7 @@ class Machine {
   // Back to a choice point: undo the fluents and the history.
   void restore_to(Value mark, Value hlen) {
     E.undo_to(size_t(mark.as_fixnum()));
-    hist_.vec().resize(size_t(hlen.as_fixnum()));
+    hist_.truncate(size_t(hlen.as_fixnum()));
   }
 
   Value call0(Value thunk) {
@@ -108,7 +108,7 @@ class Machine {
   size_t trail_base_;  // trail entries below belong to an enclosing search
 
   Value prog_, succ_, fail_, c_;
-  RootedValues hist_;  // actions performed, oldest first
+  AppendOnlyRoots hist_;  // actions performed, oldest first
   Value result_ = kFalse;
   int64_t count_ = 0;
 };
@@ -139,7 +139,7 @@ Machine::Next Machine::step(Value a) {
   if (a.is_false()) {
     if (online_) {
       set_fail(frame(kFailBottom, kFalse, {}));
-      E.trail.resize(trail_base_);
+      E.commit_to(trail_base_);
     }
     c_ = kFalse;
     return Next::Succ;
@@ -150,7 +150,7 @@ Machine::Next Machine::step(Value a) {
     E.change_state(a);
     // A step commits: nothing before it can be undone.
     set_fail(frame(kFailBottom, kFalse, {}));
-    E.trail.resize(trail_base_);
+    E.commit_to(trail_base_);
   } else {
     E.change_state(a);
     hist_.push_back(a);
@@ -162,7 +162,7 @@ Machine::Next Machine::step(Value a) {
 Machine::Next Machine::final() {
   switch (mode_) {
     case DoMode::First:
-      result_ = I.list_from(hist_.vec().data(), hist_.size());
+      result_ = I.list_from(hist_.data(), hist_.size());
       return Next::Done;
     case DoMode::Count:
       ++count_;
@@ -172,7 +172,7 @@ Machine::Next Machine::final() {
       I.error_port().write("Online program complete\n");
       return Next::Done;
     case DoMode::Offline: {
-      Value acts = I.list_from(hist_.vec().data(), hist_.size());
+      Value acts = I.list_from(hist_.data(), hist_.size());
       RootedValue keep(I.heap, acts);
       std::string s = "\n";
       print_value(I, s, acts, PrintStyle::Display);
@@ -548,7 +548,7 @@ Value p_ergo_do(Interp& I, Value* a, int n) {
 Value run_program(Interp& I, Value program, DoMode mode, OnlineHooks* online) {
   ErgoState& E = ergo_state(I);
   RootedValues saved = E.snapshot();
-  size_t trail_base = E.trail.size();
+  size_t trail_base = E.trail_mark();
   bool saved_trail_on = E.trail_on;
   struct Restore {
     ErgoState& E;

@@ -246,7 +246,7 @@ TEST_CASE("ergo-play-game: bad choices are errors and the state comes back", "[g
     CHECK(print_to_string(I, I.eval_string("(list board player)", "t"), PrintStyle::Write) ==
           "(#(#f #f #f #f #f #f #f #f #f #f) x)");
     CHECK(!E.trail_on);
-    CHECK(E.trail.empty());
+    CHECK(E.trail_mark() == 0);
   }
 }
 
@@ -286,7 +286,7 @@ TEST_CASE("best_game_move: an error deep in the search restores the trail and th
                           "t");
   CHECK(print_to_string(I, r, PrintStyle::Write) == "\"w: gave up\"");
   CHECK(!E.trail_on);
-  CHECK(E.trail.empty());
+  CHECK(E.trail_mark() == 0);
   CHECK(print_to_string(I, I.eval_string("(list board player)", "t"), PrintStyle::Write) ==
         "(#(#f #f #f #f #f #f #f #f #f #f) x)");
 }
