@@ -22,6 +22,14 @@ struct Scope;
 enum class PrintStyle;
 using PrintHook = std::function<void(Interp&, std::string&, Value, PrintStyle)>;
 struct ErgoState;
+
+// State of the pseudo-random generator behind `random` (runtime/random.cpp:
+// MRG32k3a, two components of three 32-bit values each).
+struct RandomState {
+  int64_t x1[3] = {0, 0, 0};
+  int64_t x2[3] = {0, 0, 0};
+  bool seeded = false;  // false until the first use or random-seed
+};
 struct OnlineState;
 
 // Signature of a primitive written in C++. The VM checks the arity against
@@ -170,6 +178,7 @@ class Interp : public RootScanner {
   // --- misc state ---
   std::vector<std::string> command_line_args;
   uint64_t gensym_counter = 0;
+  RandomState random_state;       // see runtime/random.cpp
   ErgoState* ergo = nullptr;      // owned, see ergo/
   OnlineState* online = nullptr;  // owned, see online/
   // Values held by the Interp itself (ports, parameters, struct types...).

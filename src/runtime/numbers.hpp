@@ -10,59 +10,141 @@
 
 namespace ergo::num {
 
-// Representation: an exact integer is a fixnum when it fits (Value::fits_fixnum)
-// and a Bignum otherwise, never both (results are normalised). An exact
-// non-integer is a Ratnum in lowest terms with a positive denominator. An
-// inexact real is a Flonum. There are no complex numbers.
+// Representation (every result is normalised, so each number has exactly one
+// representation of its kind):
+//  * an exact integer is a fixnum when it fits (Value::fits_fixnum) and a
+//    Bignum otherwise (layout in runtime/bignum.hpp);
+//  * an exact non-integer is a Ratnum: vals [numerator, denominator], exact
+//    integers in lowest terms, the denominator > 1;
+//  * an inexact real is a Flonum (an IEEE double).
+//
+// There are no complex numbers. Where Racket would produce one (sqrt, log or
+// expt of a negative number, asin/acos outside [-1, 1], integer-sqrt of a
+// negative integer), these functions raise an exn:fail:contract saying that
+// complex results are not supported. The reader does not know complex
+// literals either: "1+2i" reads as a symbol.
+//
+// Exactness follows Racket: an operation on exact arguments is exact; mixing
+// in a flonum makes the result inexact, except for the rules of exact zero
+// ((* 0 x) is 0 for any x, (+ 0 x) is x itself, (/ 0 x) is 0 for x nonzero,
+// (expt x 0) is 1). Comparisons between exact and inexact numbers are exact.
 
-bool is_number(Value v);
-bool is_real(Value v);
+enum class Kind : uint8_t { Fixnum, Bignum, Ratnum, Flonum, NotNumber };
+inline Kind kind_of(Value v) {
+  if (v.is_fixnum()) return Kind::Fixnum;
+  if (!v.is_object()) return Kind::NotNumber;
+  switch (v.as_object()->type()) {
+    case Type::Flonum: return Kind::Flonum;
+    case Type::Bignum: return Kind::Bignum;
+    case Type::Ratnum: return Kind::Ratnum;
+    default: return Kind::NotNumber;
+  }
+}
+
+inline bool is_number(Value v) { return kind_of(v) != Kind::NotNumber; }
+inline bool is_real(Value v) { return is_number(v); }
 bool is_exact(Value v);            // v must be a number
 bool is_exact_integer(Value v);
 bool is_integer(Value v);          // also integral flonums
 bool is_rational(Value v);         // finite reals
-inline bool is_flonum(Value v) { return ergo::is_flonum(v); }
+bool is_exact_zero(Value v);
+bool is_nan(Value v);              // a NaN flonum
 
-Value make_integer(Interp& I, int64_t n);
+Value make_integer_slow(Interp& I, int64_t n);
+inline Value make_integer(Interp& I, int64_t n) {
+  return Value::fits_fixnum(n) ? Value::fixnum(n) : make_integer_slow(I, n);
+}
 Value make_unsigned(Interp& I, uint64_t n);
-Value make_flonum(Interp& I, double x);
-// Exact integer from decimal digits (optional sign).
+inline Value make_flonum(Interp& I, double x) { return I.heap.flonum(x); }
+// Exact integer from digits in this radix (optional sign); raises on bad text.
 Value integer_from_string(Interp& I, std::string_view digits, int radix = 10);
 
-// Arithmetic; `who` names the procedure in error messages.
+// --- arithmetic (errors name the procedure as Racket does) ---
 Value add(Interp& I, Value a, Value b);
 Value sub(Interp& I, Value a, Value b);
 Value mul(Interp& I, Value a, Value b);
 Value div(Interp& I, Value a, Value b);     // "/": exact division gives ratnums
-Value negate(Interp& I, Value a);
+Value add1(Interp& I, Value a);             // errors name add1/sub1
+Value sub1(Interp& I, Value a);
+Value negate(Interp& I, Value a, const char* who = "-");
+Value abs(Interp& I, Value a, const char* who = "abs");
 Value quotient(Interp& I, Value a, Value b, const char* who = "quotient");
 Value remainder(Interp& I, Value a, Value b, const char* who = "remainder");
 Value modulo(Interp& I, Value a, Value b, const char* who = "modulo");
-Value expt(Interp& I, Value base, Value exponent);
-Value sqrt(Interp& I, Value a);
-Value exact_to_inexact(Interp& I, Value a);
+Value gcd(Interp& I, Value a, Value b);     // rationals, as Racket
+Value lcm(Interp& I, Value a, Value b);
+Value floor(Interp& I, Value a, const char* who = "floor");
+Value ceiling(Interp& I, Value a, const char* who = "ceiling");
+Value round(Interp& I, Value a, const char* who = "round");   // ties to even
+Value truncate(Interp& I, Value a, const char* who = "truncate");
+Value numerator(Interp& I, Value a);
+Value denominator(Interp& I, Value a);
+Value exact_to_inexact(Interp& I, Value a, const char* who = "exact->inexact");
 Value inexact_to_exact(Interp& I, Value a, const char* who = "inexact->exact");
 
-// Comparison of reals: negative, zero, positive. NaN compares unordered:
-// compare() then returns kUnordered.
+// --- transcendental functions and powers (number_math.cpp) ---
+Value expt(Interp& I, Value base, Value exponent);
+Value sqrt(Interp& I, Value a);
+Value integer_sqrt(Interp& I, Value a);
+Value exp(Interp& I, Value a);
+Value log(Interp& I, Value a);
+Value log(Interp& I, Value a, Value base);
+Value sin(Interp& I, Value a);
+Value cos(Interp& I, Value a);
+Value tan(Interp& I, Value a);
+Value asin(Interp& I, Value a);
+Value acos(Interp& I, Value a);
+Value atan(Interp& I, Value a);
+Value atan2(Interp& I, Value y, Value x);
+
+// --- bitwise operations on exact integers ---
+Value bitwise_and(Interp& I, Value a, Value b);
+Value bitwise_ior(Interp& I, Value a, Value b);
+Value bitwise_xor(Interp& I, Value a, Value b);
+Value bitwise_not(Interp& I, Value a);
+Value arithmetic_shift(Interp& I, Value a, Value shift);
+int64_t integer_length(Value exact_integer);
+
+// --- comparison of reals: negative, zero, positive; kUnordered with a NaN ---
+// The contract in errors is "real?", except for who == "=" ("number?").
 constexpr int kUnordered = 2;
 int compare(Interp& I, Value a, Value b, const char* who);
 bool num_equal(Interp& I, Value a, Value b, const char* who);
 bool is_zero(Interp& I, Value a, const char* who = "zero?");
+// -1, 0 or 1 (kUnordered for NaN); contract real?.
 int sign(Interp& I, Value a, const char* who);
 
-// eqv? on numbers: same exactness and equal value (NaN eqv NaN).
+// eqv? on numbers: same exactness and equal value (NaN eqv NaN, 0.0 not
+// eqv -0.0). hash() agrees with eqv: eqv numbers hash equal.
 bool eqv(Value a, Value b);
 uint64_t hash(Value a);
 
-double to_double(Value a);               // any real
+double to_double(Value a);               // any real; exact ones correctly rounded
 bool to_int64(Value a, int64_t* out);    // exact integer that fits
+bool to_uint64(Value a, uint64_t* out);  // nonnegative exact integer that fits
 
-// Reading and printing. parse() returns nothing when text is not a number
-// (so the reader makes it a symbol).
+// --- text (number_text.cpp) ---
+// parse() returns nothing when text is not a number (so the reader makes it
+// a symbol). It accepts the prefixes #e #i #x #o #b #d (one exactness and
+// one radix, in either order), integers of any size, ratios, decimals with
+// exponents (markers e d f s l; `#` digit placeholders), +inf.0 -inf.0
+// +nan.0 -nan.0 (also .f, any case). Decimals are correctly rounded.
+// `radix` (2..16) is the default radix when no prefix gives one.
 std::optional<Value> parse(Interp& I, std::string_view text, int radix = 10);
+// Racket's spelling; exact numbers in radix 2..16, flonums always decimal.
 std::string to_string(Interp& I, Value a, int radix = 10);
 std::string flonum_to_string(double x);  // Racket spelling: 7.0, 1e+21, +inf.0
+// (real->decimal-string a digits): a must be rational.
+std::string to_decimal_string(Interp& I, Value a, int64_t digits);
+
+// --- pseudo-random numbers (random.cpp): the generator of `random` ---
+// The state belongs to the Interp; it is seeded from the clock on first use
+// unless random_seed was called. Same algorithm and seeding as Racket, so a
+// seed gives the same sequence as in Racket.
+double random_real(Interp& I);                 // uniform in (0, 1)
+uint64_t random_below(Interp& I, uint64_t n);  // uniform in [0, n), 1 <= n <= kRandomMax
+void random_seed(Interp& I, uint32_t seed);    // seed < 2^31
+constexpr uint64_t kRandomMax = 4294967087;
 
 void register_primitives(Interp& I);
 

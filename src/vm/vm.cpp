@@ -904,7 +904,7 @@ Value Vm::run(Value* entry_slot, int entry_argc) {
         TOP() = fix(a.as_fixnum() + 1);
       } else {
         FAIL_AT(1);
-        TOP() = num::add(I, a, fix(1));
+        TOP() = num::add1(I, a);
       }
       NEXT();
     }
@@ -915,7 +915,7 @@ Value Vm::run(Value* entry_slot, int entry_argc) {
         TOP() = fix(a.as_fixnum() - 1);
       } else {
         FAIL_AT(1);
-        TOP() = num::sub(I, a, fix(1));
+        TOP() = num::sub1(I, a);
       }
       NEXT();
     }
