@@ -230,28 +230,59 @@ Value arith_slow(Interp& I, Op op, Value a, Value b) {
 
 }  // namespace
 
+namespace {
+
+// The operands as doubles when the operation is plain floating point: both
+// flonums, or a flonum and a nonzero fixnum (exact zero has its own rules).
+inline bool float_operands(Value a, Value b, double& x, double& y) {
+  if (is_flonum(a)) {
+    x = flonum_value(a);
+    if (is_flonum(b)) {
+      y = flonum_value(b);
+      return true;
+    }
+    if (b.is_fixnum() && b != Value::fixnum(0)) {
+      y = double(b.as_fixnum());
+      return true;
+    }
+    return false;
+  }
+  if (is_flonum(b) && a.is_fixnum() && a != Value::fixnum(0)) {
+    x = double(a.as_fixnum());
+    y = flonum_value(b);
+    return true;
+  }
+  return false;
+}
+
+}  // namespace
+
 Value add(Interp& I, Value a, Value b) {
   if (a.is_fixnum() && b.is_fixnum()) return make_integer(I, a.as_fixnum() + b.as_fixnum());
-  if (is_flonum(a) && is_flonum(b)) return make_flonum(I, flonum_value(a) + flonum_value(b));
+  double x, y;
+  if (float_operands(a, b, x, y)) return make_flonum(I, x + y);
   return arith_slow(I, Op::Add, a, b);
 }
 Value sub(Interp& I, Value a, Value b) {
   if (a.is_fixnum() && b.is_fixnum()) return make_integer(I, a.as_fixnum() - b.as_fixnum());
-  if (is_flonum(a) && is_flonum(b)) return make_flonum(I, flonum_value(a) - flonum_value(b));
+  double x, y;
+  if (float_operands(a, b, x, y)) return make_flonum(I, x - y);
   return arith_slow(I, Op::Sub, a, b);
 }
 Value mul(Interp& I, Value a, Value b) {
   if (a.is_fixnum() && b.is_fixnum()) {
     int64_t z;
     if (!__builtin_mul_overflow(a.as_fixnum(), b.as_fixnum(), &z)) return make_integer(I, z);
-  } else if (is_flonum(a) && is_flonum(b)) {
-    return make_flonum(I, flonum_value(a) * flonum_value(b));
+    return arith_slow(I, Op::Mul, a, b);
   }
+  double x, y;
+  if (float_operands(a, b, x, y)) return make_flonum(I, x * y);
   return arith_slow(I, Op::Mul, a, b);
 }
 Value div(Interp& I, Value a, Value b) {
-  if (is_flonum(a) && is_flonum(b)) return make_flonum(I, flonum_value(a) / flonum_value(b));
   if (a.is_fixnum() && b.is_fixnum() && b.as_fixnum() != 0) return fixnum_div(I, a.as_fixnum(), b.as_fixnum());
+  double x, y;
+  if (float_operands(a, b, x, y)) return make_flonum(I, x / y);
   return arith_slow(I, Op::Div, a, b);
 }
 
