@@ -395,7 +395,58 @@ std::optional<Value> parse_small_decimal(std::string_view s) {
   return Value::fixnum(s[0] == '-' ? -v : v);
 }
 
+// Does text (after the prefixes) have the syntax of a real: a signed ureal
+// or a signed inf/nan? Division by zero still counts as number syntax.
+bool is_real_syntax(std::string_view s, int radix, bool sign_required) {
+  bool has_sign = !s.empty() && (s[0] == '+' || s[0] == '-');
+  if (sign_required && !has_sign) return false;
+  if (has_sign) {
+    std::string_view rest = s.substr(1);
+    if (ieq(rest, "inf.0") || ieq(rest, "inf.f") || ieq(rest, "nan.0") || ieq(rest, "nan.f")) return true;
+    s = rest;
+  }
+  RealSyntax r;
+  return !s.empty() && parse_ureal(s, radix, r);
+}
+
 }  // namespace
+
+bool is_number_syntax(std::string_view text, int radix) {
+  size_t i = 0;
+  bool exactness = false, radix_given = false;
+  while (i < text.size() && text[i] == '#') {
+    if (i + 1 >= text.size()) return false;
+    char p = char(std::tolower(static_cast<unsigned char>(text[i + 1])));
+    if (p == 'e' || p == 'i') {
+      if (exactness) return false;
+      exactness = true;
+    } else if (p == 'x' || p == 'o' || p == 'b' || p == 'd') {
+      if (radix_given) return false;
+      radix_given = true;
+      radix = p == 'x' ? 16 : p == 'o' ? 8 : p == 'b' ? 2 : 10;
+    } else {
+      return false;
+    }
+    i += 2;
+  }
+  std::string_view s = text.substr(i);
+  if (s.empty()) return false;
+  if (is_real_syntax(s, radix, false)) return true;
+  size_t at = s.find('@');  // polar: real@real
+  if (at != std::string_view::npos)
+    return is_real_syntax(s.substr(0, at), radix, false) && is_real_syntax(s.substr(at + 1), radix, false);
+  char last = char(std::tolower(static_cast<unsigned char>(s.back())));
+  if (last != 'i') return false;
+  std::string_view body = s.substr(0, s.size() - 1);  // rectangular: [real](+|-)[ureal]i
+  for (size_t k = body.size(); k-- > 0;) {
+    if (body[k] != '+' && body[k] != '-') continue;
+    if (k > 0 && is_exponent_marker(body[k - 1], radix) && k >= 2 && is_digit(body[k - 2], radix)) continue;
+    std::string_view re = body.substr(0, k), im = body.substr(k);
+    bool im_ok = im.size() == 1 || is_real_syntax(im, radix, true);
+    return im_ok && (re.empty() || is_real_syntax(re, radix, false));
+  }
+  return false;
+}
 
 std::optional<Value> parse(Interp& I, std::string_view text, int radix) {
   if (text.empty()) return std::nullopt;

@@ -49,6 +49,7 @@ bool is_integer(Value v);          // also integral flonums
 bool is_rational(Value v);         // finite reals
 bool is_exact_zero(Value v);
 bool is_nan(Value v);              // a NaN flonum
+using ergo::is_flonum;             // num::is_flonum names the same predicate
 
 Value make_integer_slow(Interp& I, int64_t n);
 inline Value make_integer(Interp& I, int64_t n) {
@@ -131,6 +132,10 @@ bool to_uint64(Value a, uint64_t* out);  // nonnegative exact integer that fits
 // +nan.0 -nan.0 (also .f, any case). Decimals are correctly rounded.
 // `radix` (2..16) is the default radix when no prefix gives one.
 std::optional<Value> parse(Interp& I, std::string_view text, int radix = 10);
+// Would Racket's reader take this text for a number (also a complex one, or
+// a ratio with a zero denominator, which it rejects)? For the printer: such
+// symbols need bars. Allocates nothing.
+bool is_number_syntax(std::string_view text, int radix = 10);
 // Racket's spelling; exact numbers in radix 2..16, flonums always decimal.
 std::string to_string(Interp& I, Value a, int radix = 10);
 std::string flonum_to_string(double x);  // Racket spelling: 7.0, 1e+21, +inf.0

@@ -199,3 +199,11 @@ TEST_CASE("the random generator is reproducible from a seed", "[numbers][random]
     REQUIRE(r < 1.0);
   }
 }
+
+TEST_CASE("number syntax for symbol printing", "[numbers][text]") {
+  for (const char* yes : {"1", "-1/2", "1/0", "+inf.0", "1e5", "#x10", "+i", "-i", "1+2i", "1.5-2.5e3i", "1@2",
+                          "+inf.0i", "#e1.5", ".5", "1#"})
+    CHECK(num::is_number_syntax(yes));
+  for (const char* no : {"1+", "+", "-", "...", "+a", "a", "1e", "i", "1/2/3", "#x", "1..2", "#%x", "+-1"})
+    CHECK_FALSE(num::is_number_syntax(no));
+}
