@@ -19,12 +19,26 @@ void check_integer_arg(Interp& I, const char* who, Value v) {
   if (!is_integer(v)) throw_wrong_type(I, who, "integer?", v);
 }
 
+// Racket's order of checks: quotient and remainder refuse an exact zero
+// divisor first, then check the divisor and the dividend; modulo checks the
+// dividend, the divisor, then zero. A divisor of exact 1 or -1 gives the
+// dividend (negated) as quotient and exact 0 as remainder, even for flonums.
 Value integer_division(Interp& I, DivOp op, Value a, Value b, const char* who) {
-  check_integer_arg(I, who, a);
-  check_integer_arg(I, who, b);
+  if (op == DivOp::Modulo) {
+    check_integer_arg(I, who, a);
+    check_integer_arg(I, who, b);
+  } else {
+    if (is_exact_zero(b)) throw_divide_by_zero(I, who);
+    check_integer_arg(I, who, b);
+    check_integer_arg(I, who, a);
+  }
   if (is_exact_zero(b)) throw_divide_by_zero(I, who);
   if (is_flonum(b) && flonum_value(b) == 0.0) throw_undefined_for(I, who, b);
   if (is_exact_zero(a)) return a;
+  if (b == Value::fixnum(1) || b == Value::fixnum(-1)) {
+    if (op != DivOp::Quotient) return Value::fixnum(0);
+    return b == Value::fixnum(1) ? a : negate(I, a);
+  }
   if (a.is_fixnum() && b.is_fixnum()) {
     int64_t x = a.as_fixnum(), y = b.as_fixnum();
     switch (op) {
@@ -104,14 +118,23 @@ Value gcd_lcm(Interp& I, GcdOp op, Value a, Value b) {
     mpz_gcd(mpq_denref(r.get()), mpq_denref(x.get()), mpq_denref(y.get()));
   }
   mpq_canonicalize(r);
-  if (inexact) return make_flonum(I, ratio_to_double(mpq_numref(r.get()), mpq_denref(r.get())));
+  // Inexact: numerator and denominator each become a flonum, then divide.
+  if (inexact) return make_flonum(I, mpz_to_double(mpq_numref(r.get())) / mpz_to_double(mpq_denref(r.get())));
   return make_rational_from_mpq(I, r);
 }
 
 }  // namespace
 
 Value gcd(Interp& I, Value a, Value b) { return gcd_lcm(I, GcdOp::Gcd, a, b); }
-Value lcm(Interp& I, Value a, Value b) { return gcd_lcm(I, GcdOp::Lcm, a, b); }
+// For integers lcm is nonnegative; for other rationals Racket computes
+// (* a (/ b (gcd a b))), which keeps the sign of the product.
+Value lcm(Interp& I, Value a, Value b) {
+  if (!is_rational(a)) throw_wrong_type(I, "lcm", "rational?", a);
+  if (!is_rational(b)) throw_wrong_type(I, "lcm", "rational?", b);
+  if (is_integer(a) && is_integer(b)) return gcd_lcm(I, GcdOp::Lcm, a, b);
+  Value g = gcd_lcm(I, GcdOp::Gcd, a, b);
+  return mul(I, a, div(I, b, g));
+}
 
 // ---------------------------------------------------------------------------
 // Rounding

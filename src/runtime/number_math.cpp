@@ -112,6 +112,7 @@ Value sqrt(Interp& I, Value a) {
 Value integer_sqrt(Interp& I, Value a) {
   if (!is_integer(a)) throw_wrong_type(I, "integer-sqrt", "integer?", a);
   if (is_negative_real(a)) throw_complex(I, "integer-sqrt", a);
+  if (is_exact_zero(a) || (is_flonum(a) && flonum_value(a) == 0)) return a;  // keeps -0.0
   if (is_flonum(a)) {
     Mpz r;
     mpz_sqrt(r, ZView(integral_double_to_exact(I, flonum_value(a))));
@@ -240,6 +241,21 @@ Value atan2(Interp& I, Value y, Value x) {
     bool nonnegative = is_flonum(x) ? (!std::signbit(flonum_value(x)) && !std::isnan(flonum_value(x)))
                                     : exact_sign(x) > 0;
     if (nonnegative) return y;
+  }
+  if (is_exact(y) && is_exact(x) && !(y.is_fixnum() && x.is_fixnum()) && !is_exact_zero(y)) {
+    // Exact ratios (Racket takes the angle of x+yi): the arctangent of the
+    // exact quotient, reduced to |q| <= 1, then moved to x's half plane.
+    constexpr double kHalfPi = 1.5707963267948966, kPi = 3.141592653589793;
+    if (is_exact_zero(x)) return make_flonum(I, exact_sign(y) > 0 ? kHalfPi : -kHalfPi);
+    Value q = div(I, y, x);
+    Value magnitude = abs(I, q);
+    double t;
+    if (compare(I, magnitude, Value::fixnum(1), "atan") > 0)
+      t = (exact_sign(q) > 0 ? kHalfPi : -kHalfPi) - std::atan(to_double(div(I, Value::fixnum(1), q)));
+    else
+      t = std::atan(to_double(q));
+    if (exact_sign(x) < 0) t = exact_sign(y) > 0 ? t + kPi : t - kPi;
+    return make_flonum(I, t);
   }
   return make_flonum(I, std::atan2(to_double(y), to_double(x)));
 }

@@ -100,10 +100,12 @@ Value p_quotient_remainder(Interp& I, Value* a, int) {
   if (!is_integer(a[0])) throw_wrong_type(I, who, "integer?", a[0]);
   if (!is_integer(a[1])) throw_wrong_type(I, who, "integer?", a[1]);
   if (is_exact_zero(a[1])) throw_divide_by_zero(I, "$quotient-remainder");  // Racket's wording
+  if (is_flonum(a[1]) && flonum_value(a[1]) == 0.0) throw_undefined_for(I, "remainder", a[1]);
   Value both[2] = {quotient(I, a[0], a[1], who), remainder(I, a[0], a[1], who)};
   return I.make_values(both, 2);
 }
-// (gcd x) and (lcm x) are |x|: the fold starts from the first argument.
+// (gcd x) and (lcm x) are |x|; with more arguments the fold starts from the
+// first one itself (lcm of non-integers keeps a sign).
 Value p_gcd(Interp& I, Value* a, int n) {
   if (n == 0) return Value::fixnum(0);
   Value r = gcd(I, a[0], a[0]);
@@ -112,7 +114,8 @@ Value p_gcd(Interp& I, Value* a, int n) {
 }
 Value p_lcm(Interp& I, Value* a, int n) {
   if (n == 0) return Value::fixnum(1);
-  Value r = lcm(I, a[0], a[0]);
+  if (n == 1) return lcm(I, a[0], a[0]);
+  Value r = a[0];
   for (int i = 1; i < n; ++i) r = lcm(I, r, a[i]);
   return r;
 }
