@@ -28,6 +28,10 @@ namespace ergo::num {
 // in a flonum makes the result inexact, except for the rules of exact zero
 // ((* 0 x) is 0 for any x, (+ 0 x) is x itself, (/ 0 x) is 0 for x nonzero,
 // (expt x 0) is 1). Comparisons between exact and inexact numbers are exact.
+//
+// Exact results that would need more than 2^36 bits (expt, arithmetic-shift
+// with huge arguments) raise exn:fail:out-of-memory "who: out of memory"
+// instead of exhausting the machine.
 
 enum class Kind : uint8_t { Fixnum, Bignum, Ratnum, Flonum, NotNumber };
 inline Kind kind_of(Value v) {
@@ -147,7 +151,7 @@ std::string to_decimal_string(Interp& I, Value a, int64_t digits);
 // unless random_seed was called. Same algorithm and seeding as Racket, so a
 // seed gives the same sequence as in Racket.
 double random_real(Interp& I);                 // uniform in (0, 1)
-uint64_t random_below(Interp& I, uint64_t n);  // uniform in [0, n), 1 <= n <= kRandomMax
+uint64_t random_below(Interp& I, uint64_t n);  // uniform in [0, n); Racket's sequence for n <= kRandomMax
 void random_seed(Interp& I, uint32_t seed);    // seed < 2^31
 constexpr uint64_t kRandomMax = 4294967087;
 

@@ -87,6 +87,17 @@ double random_real(Interp& I) { return (double(next_output(state(I))) + 1.0) * k
 
 uint64_t random_below(Interp& I, uint64_t n) {
   RandomState& s = state(I);
+  if (n <= 1) return 0;
+  if (n > kRandomMax) {
+    // Beyond Racket's range (C++ callers only): two outputs make a number
+    // below m1^2 < 2^64, with the same rejection of the partial top bucket.
+    constexpr uint64_t kSpan = uint64_t(kM1) * uint64_t(kM1);
+    uint64_t limit = kSpan - kSpan % n;
+    for (;;) {
+      uint64_t x = uint64_t(next_output(s)) * uint64_t(kM1) + uint64_t(next_output(s));
+      if (x < limit) return x % n;
+    }
+  }
   int64_t q = kM1 / int64_t(n);
   int64_t limit = q * int64_t(n);  // reject the top partial bucket: every result equally likely
   for (;;) {

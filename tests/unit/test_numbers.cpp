@@ -198,6 +198,15 @@ TEST_CASE("the random generator is reproducible from a seed", "[numbers][random]
     REQUIRE(r > 0.0);
     REQUIRE(r < 1.0);
   }
+  CHECK(num::random_below(I, 1) == 0);
+  uint64_t big = uint64_t(1) << 40;
+  bool high_half = false;
+  for (int i = 0; i < 200; ++i) {
+    uint64_t r = num::random_below(I, big);
+    REQUIRE(r < big);
+    if (r >= big / 2) high_half = true;
+  }
+  CHECK(high_half);
 }
 
 TEST_CASE("number syntax for symbol printing", "[numbers][text]") {
