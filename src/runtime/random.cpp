@@ -87,7 +87,7 @@ double random_real(Interp& I) { return (double(next_output(state(I))) + 1.0) * k
 
 uint64_t random_below(Interp& I, uint64_t n) {
   RandomState& s = state(I);
-  if (n <= 1) return 0;
+  if (n == 0) return 0;  // (n == 1 still draws, as Racket does)
   if (n > kRandomMax) {
     // Beyond Racket's range (C++ callers only): two outputs make a number
     // below m1^2 < 2^64, with the same rejection of the partial top bucket.
