@@ -119,6 +119,8 @@ Value p_random(Interp& I, Value* args, int argc) {
     if (!to_uint64(args[0], &n) || n < 1 || n > kRandomMax) throw_wrong_type(I, "random", kRandomRangeContract, args[0]);
     return make_unsigned(I, random_below(I, n));
   }
+  // There are no generator objects: a third argument (Racket's generator) is refused.
+  if (argc == 3) throw_wrong_type_at(I, "random", "pseudo-random-generator?", 2, args, argc);
   if (!is_exact_integer(args[0])) throw_wrong_type_at(I, "random", "exact-integer?", 0, args, argc);
   if (!is_exact_integer(args[1]))
     throw_wrong_type_at(I, "random", "(or/c exact-integer? pseudo-random-generator?)", 1, args, argc);
@@ -143,7 +145,7 @@ Value p_random_seed(Interp& I, Value* args, int) {
 }
 
 const PrimDef kRandomPrims[] = {
-    {"random", p_random, 0, 2},
+    {"random", p_random, 0, 3},
     {"random-seed", p_random_seed, 1, 1},
 };
 

@@ -120,6 +120,11 @@
 (test "random-seed range" '(exception "random-seed: contract violation\n  expected: (integer-in 0 (sub1 (expt 2 31)))\n  given: 2147483648")
       (random-seed 2147483648))
 
+(test "random with a third argument" '(exception "random: contract violation\n  expected: pseudo-random-generator?\n  given: 3\n  argument position: 3rd\n  other arguments...:\n   1\n   2")
+      (random 1 2 3))
+(test "arity of abs" '(exception "abs: arity mismatch;\n the expected number of arguments does not match the given number\n  expected: 1\n  given: 2")
+      (abs 1 2))
+
 ;; --- pi ---------------------------------------------------------------------------
 (test "pi" 3.141592653589793 pi)
 (test "pi squared is below 10" #f (> (* pi pi) (max 3 10 7)))
