@@ -52,6 +52,8 @@ Heap::Heap() {
     std::fprintf(stderr, "ergo: cannot reserve memory for the heap\n");
     std::abort();
   }
+  // Huge pages make first touches of new heap memory far cheaper.
+  madvise(p, want + kBlockBytes, MADV_HUGEPAGE);
   uintptr_t a = (reinterpret_cast<uintptr_t>(p) + kBlockBytes - 1) & ~(kBlockBytes - 1);
   reserve_base_ = reinterpret_cast<char*>(a);
   reserve_bytes_ = want;

@@ -124,6 +124,13 @@ Value integer_sqrt(Interp& I, Value a) {
 }
 
 Value expt(Interp& I, Value base, Value e) {
+  // fast path: a fixnum to a small non-negative fixnum power that fits
+  if (base.is_fixnum() && e.is_fixnum() && e.as_fixnum() >= 0 && e.as_fixnum() < 64) {
+    int64_t b = base.as_fixnum(), r = 1;
+    bool fits = true;
+    for (int64_t k = e.as_fixnum(); k > 0 && fits; --k) fits = !__builtin_mul_overflow(r, b, &r);
+    if (fits && Value::fits_fixnum(r)) return Value::fixnum(r);
+  }
   check_number(I, "expt", base);
   check_number(I, "expt", e);
   if (is_exact_zero(e)) return Value::fixnum(1);
