@@ -505,6 +505,7 @@ Value Interp::make_exn(ExnKind k, std::string_view message) {
 }
 
 void Interp::annotate_exn(Value exn) {
+  if (ergo) ergo->add_context(exn);
   if (!is_type(exn, Type::Struct) || !struct_is_a(exn, exn_type(ExnKind::Fail))) {
     if (!is_type(exn, Type::Struct) || struct_nfields(exn) < 2) return;
   }

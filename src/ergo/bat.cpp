@@ -19,6 +19,7 @@ void ErgoState::scan_roots(Heap& heap) {
   for (Value c : fluents) heap.mark_value(c);
   for (auto& [k, v] : actions) heap.mark_value(v);
   heap.mark_value(states);
+  for (auto& c : action_context) heap.mark_value(c.first);
 }
 
 // ---------------------------------------------------------------------------
@@ -107,30 +108,35 @@ Value ErgoState::call_with_args(Value proc, Value action) {
   return I.apply(proc, many.vec().data(), int(many.size()));
 }
 
+// An error raised while a prerequisite or an effect of an action runs names
+// the action: Interp::annotate_exn calls add_context below for the
+// innermost action being evaluated.
 namespace {
-// An uncaught error inside an action's procedure names the action: a line is
-// added to the exn's message ("  while computing the prerequisite of ...").
-void add_action_context(Interp& I, Value payload, const char* what, Value action) {
+struct ActionScope {
+  ErgoState& E;
+  ActionScope(ErgoState& e, Value action, const char* what) : E(e) { E.action_context.push_back({action, what}); }
+  ~ActionScope() { E.action_context.pop_back(); }
+};
+}  // namespace
+
+void ErgoState::add_context(Value payload) {
+  if (action_context.empty()) return;
   if (!is_type(payload, Type::Struct) || struct_nfields(payload) < 1 || !is_string(struct_fields(payload)[0])) return;
+  auto& [action, what] = action_context.back();
   Value m = struct_fields(payload)[0];
   std::string msg = utf8_encode(std::u32string_view(string_data(m), string_length(m)));
-  if (msg.find("\n  in action: ") != std::string::npos) return;  // innermost action only
+  if (msg.find("\n  in action: ") != std::string::npos) return;
   msg += "\n  in action: " + print_to_string(I, action, PrintStyle::Write) + " (" + what + ")";
   I.heap.store(payload.as_object(), &struct_fields(payload)[0], I.make_string(msg));
 }
-}  // namespace
 
 Value ErgoState::legal(Value action) {
   Value def = action_definition(action);
   if (def.is_false()) return kTrue;
   Value pre = as_generic(def)->vals[kActPrereq];
   if (pre.is_false()) return kTrue;
-  try {
-    return call_with_args(pre, action);
-  } catch (UncaughtException& e) {
-    add_action_context(I, e.payload, "its prerequisite", action);
-    throw;
-  }
+  ActionScope scope(*this, action, "its prerequisite");
+  return call_with_args(pre, action);
 }
 
 Value ErgoState::sensing_value(Value action) {
@@ -142,12 +148,8 @@ Value ErgoState::sensing_value(Value action) {
 }
 
 void ErgoState::change_state(Value action) {
-  try {
-    apply_effects(action);
-  } catch (UncaughtException& e) {
-    add_action_context(I, e.payload, "its effects", action);
-    throw;
-  }
+  ActionScope scope(*this, action, "its effects");
+  apply_effects(action);
 }
 
 void ErgoState::apply_effects(Value action) {

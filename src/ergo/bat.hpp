@@ -93,6 +93,11 @@ class ErgoState : public Interp::Extension, public RootScanner {
 
   void scan_roots(Heap& heap) override;
 
+  // The actions whose prerequisite or effects are being evaluated
+  // (innermost last), and what part: errors raised there name the action.
+  std::vector<std::pair<Value, const char*>> action_context;
+  void add_context(Value exn_payload);
+
  private:
   AppendOnlyRoots trail_;
   void apply_effects(Value action);

@@ -1,0 +1,82 @@
+;;; test-ergo.scm — the ERGO engine: actions, sequencing, choice, loops, concurrency, errors.
+
+(define-fluents n 0 log '() flag #f)
+(define-action inc! n (+ n 1))
+(define-action dec! #:prereq (> n 0) n (- n 1))
+(define-action (note! x) log (cons x log))
+(define-action set-flag! flag #t)
+(define-action (swap! a b) #:sequential? #t n a log (list n))
+(define-action (both! a) n a log (list n))   ; simultaneous: log sees the old n
+(define-action a) (define-action b) (define-action c) (define-action d)
+
+;; basic action theories
+(test "legal without prereq" #t (legal-action? 'inc!))
+(test "legal is the prereq's value" #f (legal-action? 'dec!))
+(test "unknown action is legal" #t (legal-action? 'no-such-action))
+(test "action procedure builds a list" '(note! 5) (note! 5))
+(test "change-state persists" 1 (begin (change-state 'inc!) n))
+(test "save-state-excursion restores" 1 (begin (save-state-excursion (change-state 'inc!) (change-state 'inc!)) n))
+(test "simultaneous effects" '(1) (save-state-excursion (change-state (both! 9)) log))
+(test "sequential effects" '(9) (save-state-excursion (change-state (swap! 9 0)) log))
+(test-error "effect on an undefined fluent" (eval '(define-action bad! nope 1)))
+(test-error "fluent defined twice" (eval '(define-fluents n 5)))
+
+;; ergo-do modes
+(test "first" '(inc! inc!) (ergo-do (:begin (:act inc!) (:act inc!))))
+(test "ergo-do restores fluents" 1 (begin (ergo-do (:act inc!)) n))
+(test "failure is #f" #f (ergo-do (:begin (:act dec!) (:act dec!))))
+(test "count" 3 (ergo-do #:mode 'count (:choose (:act a) (:act b) (:act c))))
+(test-error "unknown mode" (ergo-do #:mode 'sideways (:act a)))
+(test-error "not a program" (ergo-do 'inc!))
+(test-error "a non-program inside :begin" (ergo-do (:begin (note! 1) (:act a))))
+
+;; choice and backtracking
+(test "choose in source order" '(a) (ergo-do (:choose (:act a) (:act b))))
+(test "backtracking restores fluents"
+      '(inc! dec! note!-seen)
+      (let ((r (ergo-do (:begin (:choose (:begin (:act inc!) (:act inc!) (:test (= n 9)))
+                                          (:begin (:act inc!) (:act dec!)))
+                                (:test (= n 1))))))
+        (append r '(note!-seen))))
+(test "for-some tries elements in order" '((note! 2)) (ergo-do (:for-some x '(1 2 3) (:test (even? x)) (:act (note! x)))))
+(test "for-some over a count" '((note! 3)) (ergo-do (:for-some x 5 (:test (= x 3)) (:act (note! x)))))
+(test "for-all" '((note! 0) (note! 1) (note! 2)) (ergo-do (:for-all x 3 (:act (note! x)))))
+(test "star deepens" '(inc! inc! inc!) (ergo-do (:begin (:star (:act inc!)) (:test (= n 4)))))
+(test "while" 6 (length (ergo-do (:while (< n 7) (:act inc!)))))
+(test "until" 2 (length (ergo-do (:until (>= n 3) (:act inc!)))))
+(test "if is lazy" '(b) (ergo-do (:if (> n 5) (:act a) (:act b))))
+(test "let" '((note! 2)) (ergo-do (:let ((k (+ n 1))) (:act (note! k)))))
+(test "named let" '((note! 3) (note! 2) (note! 1))
+      (ergo-do (:let loop ((k 3)) (:when (> k 0) (:act (note! k)) (loop (- k 1))))))
+(test ">> runs forward; << only when backtracking through it" '(f f)
+      (let ((trace '()))
+        (ergo-do (:begin (:<< (set! trace (cons 'b trace)))
+                         (:>> (set! trace (cons 'f trace)))
+                         (:choose :fail :nil)
+                         (:>> (set! trace (cons 'f trace)))))
+        (reverse trace)))
+
+;; concurrency
+(test "conc interleavings" 6 (ergo-do #:mode 'count (:conc (:begin (:act a) (:act b)) (:begin (:act c) (:act d)))))
+(test "conc order" '(a b c d) (ergo-do (:conc (:begin (:act a) (:act b)) (:begin (:act c) (:act d)))))
+(test "atomic is not interleaved" 3
+      (ergo-do #:mode 'count (:conc (:begin (:act a) (:act b)) (:atomic (:act c) (:act d)))))
+(test "monitor runs before each step and after the last" '(inc! (note! 2) inc! (note! 3) inc! (note! 4))
+      (ergo-do (:monitor (:when (> n 1) (:act (note! n))) (:begin (:act inc!) (:act inc!) (:act inc!)))))
+
+;; search programs built at run time: many steps, deep choice
+(define (count-up k) (:when (> k 0) (:act inc!) (count-up (- k 1))))
+(test "100000 steps" 100000 (length (ergo-do (count-up 100000))))
+(define (tree k) (:when (> k 0) (:choose (:act a) (:act b)) (tree (- k 1))))
+(test "2^14 leaves, last one passes" 14
+      (length (ergo-do (:begin (tree 14) (:test (equal? (ergo-do :nil) '()))
+                               (:test (= (length (filter (lambda (x) x) (list #t))) 1))))))
+
+;; errors inside actions name the action
+(define-action (crash! x) #:prereq (car x) n x)
+(test "prerequisite error names the action" #t
+      (with-handlers ((exn:fail? (lambda (e) (and (regexp-match? #rx"in action: \\(crash! 5\\)" (exn-message e)) #t))))
+        (ergo-do (:act (crash! 5)))))
+
+;; the planner
+(test "simplan" '(inc! inc!) (ergo-simplan (lambda () (= n 3)) '(dec! inc!)))
