@@ -5,6 +5,7 @@
 #include "read/pretty.hpp"
 #include "read/reader.hpp"
 #include "runtime/port.hpp"
+#include "runtime/print_prims.hpp"
 #include "runtime/structs.hpp"
 #include "vm/vm.hpp"
 
@@ -42,24 +43,25 @@ bool Engine::guarded(const std::function<void()>& f) {
   return false;
 }
 
+// A result of -e or -m, as Racket's REPL printer shows it: pretty-print in
+// print style at pretty-print-columns (79), each value of (values ...) on its own line.
+// Racket's standard output does not count columns outside the REPL, so the
+// layout starts at column 0 even after other output on the line.
 static void print_result(Interp& I, Value v) {
-  if (v.is_void()) return;
   Port& out = I.output_port();
+  auto one = [&](Value x) {
+    if (x.is_void()) return;
+    std::string s;
+    pretty_print(I, s, x, PrintStyle::Print, pretty_print_width(I), 0);
+    s += '\n';
+    out.write(s);
+  };
   if (is_type(v, Type::Values)) {
     auto g = as_generic(v);
-    for (uint32_t i = 0; i < g->nvals; ++i) {
-      Value x = g->vals[i];
-      std::string s;
-      pretty_print(I, s, x, PrintStyle::Print, 79, 0);
-      s += '\n';
-      out.write(s);
-    }
-    return;
+    for (uint32_t i = 0; i < g->nvals; ++i) one(g->vals[i]);
+  } else {
+    one(v);
   }
-  std::string s;
-  pretty_print(I, s, v, PrintStyle::Print, 79, out.column());
-  s += '\n';
-  out.write(s);
 }
 
 bool Engine::load_file(const std::string& path) {

@@ -7,6 +7,7 @@
 #include "read/pretty.hpp"
 #include "read/reader.hpp"
 #include "runtime/port.hpp"
+#include "runtime/print_prims.hpp"
 #include "runtime/structs.hpp"
 #include "vm/vm.hpp"
 
@@ -33,12 +34,15 @@ void fresh_line(Port& p) {
   if (p.column() != 0) p.write("\n");
 }
 
+// Racket's REPL prints each result with pretty-print in print style. Its
+// output port counts columns from the end of the input just read, so a
+// result printed after other output on the same line is laid out from there.
 void show(Interp& I, Value v) {
   Port& out = I.output_port();
   auto one = [&](Value x) {
     if (x.is_void()) return;
     std::string s;
-    pretty_print(I, s, x, PrintStyle::Print, 79, 0);
+    pretty_print(I, s, x, PrintStyle::Print, pretty_print_width(I), out.column());
     s += '\n';
     out.write(s);
   };
@@ -93,6 +97,7 @@ int repl_pipe(Interp& I) {
       continue;
     }
     if (d.is_eof()) break;
+    out.reset_column();
     RootedValue keep(I.heap, d);
     protect(I, [&] { show(I, I.eval(keep.get())); });
     port_of(I.stdout_port)->flush();
@@ -133,6 +138,7 @@ int repl_terminal(Interp& I) {
     }
     if (incomplete) continue;
     buffer.clear();
+    out.reset_column();
     for (Value d : data.vec()) {
       protect(I, [&] { show(I, I.eval(d)); });
       out.flush();

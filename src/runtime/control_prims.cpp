@@ -18,6 +18,7 @@ void register_string_primitives(Interp& I);
 void register_vector_primitives(Interp& I);
 void register_io_primitives(Interp& I);
 void register_misc_primitives(Interp& I);
+void register_print_primitives(Interp& I);
 
 namespace {
 
@@ -360,6 +361,7 @@ void register_core_primitives(Interp& I) {
   register_struct_primitives(I);
   register_io_primitives(I);
   register_misc_primitives(I);
+  register_print_primitives(I);
 }
 
 }  // namespace ergo

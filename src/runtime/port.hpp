@@ -31,6 +31,8 @@ class Port {
   virtual void flush() {}
   // Column of the next character written (for pretty-printing, fresh-line).
   size_t column() const { return column_; }
+  // Forget the column (the REPL does after reading input that the terminal echoed).
+  void reset_column() { column_ = 0; }
 
   // --- input ---
   // Next byte, or -1 at end of file. May block.

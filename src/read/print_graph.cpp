@@ -1,0 +1,196 @@
+// print_graph.cpp — the printer's first pass over a value: cycles, sharing, constructor notation.
+#include "read/print_graph.hpp"
+
+#include "runtime/hash.hpp"
+#include "runtime/structs.hpp"
+
+namespace ergo {
+
+bool print_is_compound(Value v) {
+  if (!v.is_object()) return false;
+  switch (v.as_object()->type()) {
+    case Type::Pair:
+    case Type::Vector:
+    case Type::Box:
+    case Type::HashTable:
+      return true;
+    case Type::Struct: {
+      const StructTypeInfo* info = struct_type_info(struct_type_of(v));
+      return info->transparent || info->prefab;
+    }
+    default:
+      return false;
+  }
+}
+
+namespace {
+
+// The i-th value the first pass visits inside compound v, in Racket's order.
+// Returns false after the last one; an empty Value stands for a removed hash
+// entry (nothing to visit).
+bool child_of(Value v, uint32_t i, Value* out) {
+  switch (v.as_object()->type()) {
+    case Type::Pair:
+      if (i > 1) return false;
+      *out = i == 0 ? car(v) : cdr(v);
+      return true;
+    case Type::Vector:
+      if (i >= vector_length(v)) return false;
+      *out = vector_data(v)[i];
+      return true;
+    case Type::Box:
+      if (i > 0) return false;
+      *out = box_value(v);
+      return true;
+    case Type::Struct:
+      if (i >= struct_nfields(v)) return false;
+      *out = struct_fields(v)[i];
+      return true;
+    case Type::HashTable: {
+      uint32_t entry = i / 2;
+      if (entry >= hash_info(v)->used) return false;
+      const Value* e = vector_data(as_generic(v)->vals[0]) + 3 * entry;
+      // value first, then key
+      *out = e[1].is_empty_slot() ? Value() : (i % 2 == 0 ? e[2] : e[1]);
+      return true;
+    }
+    default:
+      return false;
+  }
+}
+
+size_t address_hash(const Object* o) {
+  uint64_t x = reinterpret_cast<uintptr_t>(o) >> 3;
+  x ^= x >> 29;
+  x *= 0xbf58476d1ce4e5b9ull;
+  return size_t(x ^ (x >> 32));
+}
+
+}  // namespace
+
+PrintGraph::PrintGraph(Interp& I, Value root, bool quoting, bool show_sharing)
+    : quoting_(quoting), show_sharing_(show_sharing) {
+  if (print_is_compound(root)) analyse(I, root);
+}
+
+const PrintGraph::Slot* PrintGraph::lookup(const Object* o) const {
+  if (slots_.empty()) return nullptr;
+  size_t mask = slots_.size() - 1;
+  for (size_t i = address_hash(o) & mask;; i = (i + 1) & mask) {
+    const Slot& s = slots_[i];
+    if (s.key == o) return &s;
+    if (!s.key) return nullptr;
+  }
+}
+
+PrintGraph::Slot& PrintGraph::slot(const Object* o, bool* fresh) {
+  if ((used_ + 1) * 2 > slots_.size()) {
+    std::vector<Slot> old = std::move(slots_);
+    slots_.assign(old.empty() ? 64 : old.size() * 2, Slot{});
+    size_t mask = slots_.size() - 1;
+    for (const Slot& s : old) {
+      if (!s.key) continue;
+      size_t i = address_hash(s.key) & mask;
+      while (slots_[i].key) i = (i + 1) & mask;
+      slots_[i] = s;
+    }
+  }
+  size_t mask = slots_.size() - 1;
+  size_t i = address_hash(o) & mask;
+  for (;; i = (i + 1) & mask) {
+    if (slots_[i].key == o) {
+      *fresh = false;
+      return slots_[i];
+    }
+    if (!slots_[i].key) break;
+  }
+  *fresh = true;
+  ++used_;
+  slots_[i].key = o;
+  return slots_[i];
+}
+
+bool PrintGraph::meet(Value v, RootedValues& stack, std::vector<uint32_t>& cursors, std::vector<uint8_t>& esc) {
+  if (!print_is_compound(v)) return false;
+  if (is_hash(v) && hash_count(v) == 0 && !hash_info(v)->is_mutable) return false;
+  bool fresh;
+  Slot& s = slot(v.as_object(), &fresh);
+  if (fresh) {
+    s.state = kInProgress;
+    stack.push_back(v);
+    cursors.push_back(0);
+    esc.push_back(0);
+    return false;
+  }
+  // Met again: through a cycle (still in progress) or shared.
+  State g = s.state;
+  bool was_mark_escaping = g == kMarked && s.mark_escapes;
+  if (g == kInProgress) found_cycle_ = true;
+  if (g != kMarked) {
+    s.state = kMarked;
+    s.mark_escapes = g == kDoneEscapes;
+    s.label = int32_t(labels_.size());
+    labels_.push_back(Label{});
+  }
+  return g == kDoneEscapes || was_mark_escaping;
+}
+
+void PrintGraph::analyse(Interp& I, Value root) {
+  RootedValues stack(I.heap);
+  std::vector<uint32_t> cursors;
+  std::vector<uint8_t> esc;
+  meet(root, stack, cursors, esc);
+  while (!stack.empty()) {
+    Value v = stack.back();
+    Value c;
+    if (child_of(v, cursors.back()++, &c)) {
+      if (c.is_empty_slot()) continue;
+      size_t depth = stack.size();
+      if (meet(c, stack, cursors, esc)) esc[depth - 1] = 1;
+      continue;
+    }
+    // All parts visited: does v need constructor notation?
+    bool parts_escape = esc.back() != 0;
+    bool result;
+    if (is_type(v, Type::Struct) && !struct_type_info(struct_type_of(v))->prefab) result = quoting_;
+    else result = parts_escape && quoting_;
+    stack.pop_back();
+    cursors.pop_back();
+    esc.pop_back();
+    bool fresh;
+    Slot& s = slot(v.as_object(), &fresh);
+    if (s.state == kInProgress) s.state = result ? kDoneEscapes : kDone;
+    if (result) s.escapes = true;
+    if (result && !esc.empty()) esc.back() = 1;
+  }
+  labels_active_ = (found_cycle_ || show_sharing_) && !labels_.empty();
+}
+
+bool PrintGraph::needs_constructor(Value v) const {
+  if (!v.is_object()) return false;
+  const Slot* s = lookup(v.as_object());
+  return s && s->escapes;
+}
+
+int PrintGraph::label_of(Value v) const {
+  if (!labels_active_ || !v.is_object()) return -1;
+  const Slot* s = lookup(v.as_object());
+  return s ? s->label : -1;
+}
+
+int PrintGraph::define_label(int label, bool by_discovery) {
+  Label& l = labels_[size_t(label)];
+  l.number = by_discovery ? label : next_number_++;
+  definition_log_.push_back(label);
+  return l.number;
+}
+
+void PrintGraph::rollback(Checkpoint c) {
+  while (definition_log_.size() > c.log_size) {
+    labels_[size_t(definition_log_.back())].number = -1;
+    definition_log_.pop_back();
+  }
+  next_number_ = c.next_number;
+}
+
+}  // namespace ergo
