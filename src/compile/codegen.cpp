@@ -5,6 +5,7 @@
 #include <unordered_map>
 
 #include "compile/code.hpp"
+#include "read/printer.hpp"
 #include "vm/opcodes.hpp"
 
 namespace ergo {
@@ -399,8 +400,15 @@ Value Emitter::finish() {
     kws->vals[i] = lam->keywords[i];
     req->vals[i] = Value::boolean(lam->key_required[i]);
   }
+  // An anonymous lambda read from a file is named by its location, as
+  // Racket names it: #<procedure:.../file.scm:12:2>.
+  Value name = lam->name.is_object() ? lam->name : kFalse;
+  if (name.is_false()) {
+    std::string where = source_location_name(I, lam->loc);
+    if (!where.empty()) name = I.intern(where);
+  }
   Generic* c = h.make_generic(Type::Code, kCodeValCount, sizeof(CodeInfo));
-  c->vals[kCodeName] = lam->name.is_object() ? lam->name : kFalse;
+  c->vals[kCodeName] = name;
   c->vals[kCodeConsts] = Value::object(cv);
   c->vals[kCodeInsns] = Value::object(insns);
   c->vals[kCodeSrcmap] = Value::object(sm);

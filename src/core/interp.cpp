@@ -4,6 +4,7 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include <cstring>
 #include <fstream>
 #include <sstream>
 
@@ -480,6 +481,23 @@ Value Interp::make_exn(ExnKind k, std::string_view message) {
   return make_struct(*this, exn_type(k), fields, 2);
 }
 
+// An exn's continuation-marks field holds an opaque object that prints as
+// #<continuation-mark-set>, like Racket's; its one Value is the list of the
+// source locations (strings, innermost first) where the exn was raised.
+static constexpr const char* kMarkSetKind = "continuation-mark-set";
+
+static Value make_mark_set(Interp& I, Value locations) {
+  Value m = I.make_native(nullptr, nullptr, kMarkSetKind, 1);
+  I.heap.store(m.as_object(), &as_generic(m)->vals[0], locations);
+  return m;
+}
+
+static bool is_mark_set(Value v) {
+  if (!is_type(v, Type::Native) || as_generic(v)->nvals != 1) return false;
+  const char* kind = reinterpret_cast<const NativeSlot*>(as_generic(v)->raw())->kind;
+  return kind && std::strcmp(kind, kMarkSetKind) == 0;
+}
+
 void Interp::annotate_exn(Value exn) {
   if (!is_type(exn, Type::Struct) || !struct_is_a(exn, exn_type(ExnKind::Fail))) {
     if (!is_type(exn, Type::Struct) || struct_nfields(exn) < 2) return;
@@ -496,7 +514,8 @@ void Interp::annotate_exn(Value exn) {
     if (s.empty() || s.rfind("ergo/", 0) == 0) continue;
     locs.push_back(make_string(s));
   }
-  heap.store(exn.as_object(), &struct_fields(exn)[1], list_from(locs.vec().data(), locs.size()));
+  Value marks = make_mark_set(*this, list_from(locs.vec().data(), locs.size()));
+  heap.store(exn.as_object(), &struct_fields(exn)[1], marks);
 }
 
 Value Interp::struct_procedure(Value s) {
@@ -533,6 +552,7 @@ std::string Interp::describe_uncaught(Value payload) {
     Value m = struct_fields(payload)[0];
     msg = utf8_encode(std::u32string_view(string_data(m), string_length(m)));
     Value marks = struct_fields(payload)[1];
+    if (is_mark_set(marks)) marks = as_generic(marks)->vals[0];
     if (is_pair(marks) && is_string(car(marks))) {
       Value w = car(marks);
       where = utf8_encode(std::u32string_view(string_data(w), string_length(w)));

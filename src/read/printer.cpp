@@ -60,7 +60,8 @@ char lower(char c) { return c >= 'A' && c <= 'Z' ? char(c - 'A' + 'a') : c; }
 
 // A recogniser for Racket's decimal number syntax (without # prefixes,
 // which make a symbol need bars anyway). Each function returns the index
-// after the longest match at i, or npos.
+// after the longest match at i, or npos. Extflonums (exponent marker t,
+// +inf.t) are numbers on their own but never parts of complex numbers.
 class NumberSyntax {
  public:
   explicit NumberSyntax(std::string_view s) : s_(s) {}
@@ -68,11 +69,14 @@ class NumberSyntax {
 
   bool whole() const {
     size_t n = s_.size();
-    size_t r = real(0);
+    bool ext = false;
+    size_t r = real(0, &ext);
     if (r == n) return true;
-    if (r != npos && r < n && s_[r] == '@' && real(r + 1) == n) return true;  // polar
-    if (imaginary(0) == n) return true;                                      // +2i
-    if (r != npos && imaginary(r) == n) return true;                         // 1+2i
+    if (ext) return false;
+    bool ext2 = false;
+    if (r != npos && r < n && s_[r] == '@' && real(r + 1, &ext2) == n && !ext2) return true;  // polar
+    if (imaginary(0) == n) return true;                                                      // +2i
+    if (r != npos && imaginary(r) == n) return true;                                         // 1+2i
     return false;
   }
 
@@ -95,12 +99,15 @@ class NumberSyntax {
     return j == npos ? npos : hashes(j);
   }
   // inf.0 nan.0 inf.f nan.f inf.t nan.t
-  size_t special(size_t i) const {
+  size_t special(size_t i, bool* ext) const {
     static const char* const names[] = {"inf.0", "nan.0", "inf.f", "nan.f", "inf.t", "nan.t"};
     for (const char* name : names) {
       size_t k = 0;
       while (name[k] && at(i + k, name[k])) ++k;
-      if (!name[k]) return i + k;
+      if (!name[k]) {
+        if (name[4] == 't') *ext = true;
+        return i + k;
+      }
     }
     return npos;
   }
@@ -121,7 +128,7 @@ class NumberSyntax {
     if (at(dot, '.')) take(digits_hash(dot + 1));
     return best;
   }
-  size_t unsigned_real(size_t i) const {
+  size_t unsigned_real(size_t i, bool* ext) const {
     size_t j = simple(i);
     if (j == npos) return npos;
     // exponent: e d f s l t, optional sign, digits
@@ -131,26 +138,31 @@ class NumberSyntax {
         size_t k = j + 1;
         if (sign_at(k)) ++k;
         size_t e = digits(k);
-        if (e != npos) return e;
+        if (e != npos) {
+          if (m == 't') *ext = true;
+          return e;
+        }
       }
     }
     return j;
   }
-  size_t real(size_t i) const {
+  size_t real(size_t i, bool* ext) const {
     if (sign_at(i)) {
-      size_t sp = special(i + 1);
+      size_t sp = special(i + 1, ext);
       if (sp != npos) return sp;
-      return unsigned_real(i + 1);
+      return unsigned_real(i + 1, ext);
     }
-    return unsigned_real(i);
+    return unsigned_real(i, ext);
   }
   // sign [ureal | special] i
   size_t imaginary(size_t i) const {
     if (!sign_at(i)) return npos;
     size_t k = i + 1;
-    size_t sp = special(k);
+    bool ext = false;
+    size_t sp = special(k, &ext);
     if (sp != npos) k = sp;
-    else if (size_t u = unsigned_real(k); u != npos) k = u;
+    else if (size_t u = unsigned_real(k, &ext); u != npos) k = u;
+    if (ext) return npos;
     return at(k, 'i') ? k + 1 : npos;
   }
 
