@@ -892,8 +892,9 @@ void LinePrinter::step(PrintOut& out) {
       }
     }
   }
-  if (seq.kind == PrintSeq::Star) {
-    // (list* a b . ,c) when the element before the last is `unquote`
+  if (seq.kind == PrintSeq::Star && flavor_ == PrintFlavor::Pretty) {
+    // pretty-print: (list* a b . ,c) when the element before the last is
+    // `unquote` (the built-in print leaves constructor lists alone)
     Value l = seq.src;
     if (!seq.index && is_pair(l) && graph_.label_of(l) < 0) {
       Value rest = cdr(l);
