@@ -176,8 +176,15 @@ class PrettyPrinter {
     for (int i = 0; i < 3; ++i) frame_values_.pop_back();
   }
   void store_top(const Frame& f) {
-    pop();
-    push(f);
+    Frame& meta = frames_.back();
+    meta = f;
+    meta.seq.src = Value();
+    meta.seq.aux = Value();
+    meta.seq.marker_name = Value();
+    size_t base = frame_values_.size() - 3;
+    frame_values_[base] = f.seq.src;
+    frame_values_[base + 1] = f.seq.aux;
+    frame_values_[base + 2] = f.seq.marker_name;
   }
 
   // --- output helpers ---------------------------------------------------------

@@ -70,7 +70,11 @@ size_t address_hash(const Object* o) {
 
 PrintGraph::PrintGraph(Interp& I, Value root, bool quoting, bool show_sharing)
     : quoting_(quoting), show_sharing_(show_sharing) {
-  if (print_is_compound(root)) analyse(I, root);
+  if (!print_is_compound(root)) return;
+  if (!show_sharing && analyse_acyclic(I, root)) return;
+  slots_.clear();
+  used_ = 0;
+  analyse(I, root);
 }
 
 const PrintGraph::Slot* PrintGraph::lookup(const Object* o) const {
@@ -135,6 +139,91 @@ bool PrintGraph::meet(Value v, RootedValues& stack, std::vector<uint32_t>& curso
   return g == kDoneEscapes || was_mark_escaping;
 }
 
+// The quick pass, for values without cycles (the usual case). It walks the
+// same order as Racket's but keeps in the table only the compounds that
+// contain compounds or need constructor notation: a compound whose parts are
+// all atoms cannot lie on a cycle other than one through its own cdrs, which
+// the walk of a list's cdr chain detects (tortoise and hare). It returns
+// false, leaving the table incomplete, as soon as it finds any cycle.
+bool PrintGraph::analyse_acyclic(Interp& I, Value root) {
+  struct Node {
+    uint32_t index = 0;     // next part (non-pairs)
+    uint32_t steps = 0;     // pairs: cdrs followed
+    bool escapes = false;   // some part needs constructor notation
+    bool tabled = false;
+    bool tail_done = false;  // pairs: the non-null final cdr was visited
+  };
+  RootedValues values(I.heap);  // per node: the compound, the list cursor, the tortoise
+  std::vector<Node> nodes;
+  constexpr int kCycle = -1;
+  // A part met on the walk: 1 when it is known to need constructor
+  // notation, kCycle at a cycle, 0 otherwise (new compounds are pushed).
+  auto meet_part = [&](Value c) -> int {
+    if (is_hash(c) && hash_count(c) == 0 && !hash_info(c)->is_mutable) return 0;
+    if (const Slot* s = lookup(c.as_object())) {
+      if (s->state == kInProgress) return kCycle;
+      return s->state == kDoneEscapes ? 1 : 0;
+    }
+    values.push_back(c);
+    values.push_back(c);
+    values.push_back(c);
+    nodes.push_back(Node{});
+    return 0;
+  };
+  meet_part(root);
+  while (!nodes.empty()) {
+    size_t at = nodes.size() - 1;
+    size_t base = 3 * at;
+    Value v = values[base];
+    Value part;
+    bool have = false;
+    if (is_pair(v)) {
+      Value cursor = values[base + 1];
+      if (is_pair(cursor)) {
+        part = car(cursor);
+        have = true;
+        Value next = cdr(cursor);
+        values[base + 1] = next;
+        if (++nodes[at].steps % 2 == 0) values[base + 2] = cdr(values[base + 2]);
+        if (is_pair(next) && next == values[base + 2]) return false;  // the cdrs loop
+      } else if (!cursor.is_null() && !nodes[at].tail_done) {
+        nodes[at].tail_done = true;
+        part = cursor;
+        have = true;
+      }
+    } else {
+      have = child_of(v, nodes[at].index++, &part);
+    }
+    if (have) {
+      if (!print_is_compound(part)) continue;
+      if (!nodes[at].tabled) {
+        bool fresh;
+        slot(v.as_object(), &fresh).state = kInProgress;
+        nodes[at].tabled = true;
+      }
+      int r = meet_part(part);
+      if (r == kCycle) return false;
+      if (r == 1) nodes[at].escapes = true;
+      continue;
+    }
+    bool result;
+    if (is_type(v, Type::Struct) && !struct_type_info(struct_type_of(v))->prefab) result = quoting_;
+    else result = nodes[at].escapes && quoting_;
+    if (nodes[at].tabled || result) {
+      bool fresh;
+      Slot& s = slot(v.as_object(), &fresh);
+      s.state = result ? kDoneEscapes : kDone;
+      s.escapes = result;
+    }
+    nodes.pop_back();
+    for (int i = 0; i < 3; ++i) values.pop_back();
+    if (result && !nodes.empty()) nodes.back().escapes = true;
+  }
+  return true;
+}
+
+// The full pass, as Racket makes it: every compound is in the table, and
+// every one met twice gets a label.
 void PrintGraph::analyse(Interp& I, Value root) {
   RootedValues stack(I.heap);
   std::vector<uint32_t> cursors;

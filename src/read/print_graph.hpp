@@ -68,6 +68,7 @@ class PrintGraph {
     int32_t number = -1;
   };
 
+  bool analyse_acyclic(Interp& I, Value root);
   void analyse(Interp& I, Value root);
   // The slot of o (inserted when absent: *fresh is set).
   Slot& slot(const Object* o, bool* fresh);

@@ -171,7 +171,20 @@ class NumberSyntax {
 
 // Write a symbol-like name; `keyword` drops the rules that only matter for
 // symbols (a keyword never reads as a number).
+bool plain_ascii_name(std::string_view name) {
+  for (unsigned char c : name) {
+    if (c >= 0x80 || c <= ' ' || c == 0x7f || symbol_delimiter(c)) return false;
+  }
+  return true;
+}
+
 void write_name(std::string& out, std::string_view name, bool keyword) {
+  // The usual case: printable ASCII, no delimiter, no leading #.
+  if (!name.empty() && name[0] != '#' && name != "." && plain_ascii_name(name) &&
+      (keyword || !text_reads_as_number(name))) {
+    out += name;
+    return;
+  }
   std::u32string cps = utf8_decode(name);
   bool special = false;
   bool has_bar = false;
@@ -377,8 +390,15 @@ LinePrinter::Frame LinePrinter::load_top() {
 }
 
 void LinePrinter::store_top(const Frame& f) {
-  pop();
-  push(f);
+  Frame& meta = frames_.back();
+  meta = f;
+  meta.seq.src = Value();
+  meta.seq.aux = Value();
+  meta.seq.marker_name = Value();
+  size_t base = frame_values_.size() - 3;
+  frame_values_[base] = f.seq.src;
+  frame_values_[base + 1] = f.seq.aux;
+  frame_values_[base + 2] = f.seq.marker_name;
 }
 
 void LinePrinter::pop() {
