@@ -269,7 +269,10 @@ Value Interp::include_forms(Value form) {
     Value f = car(l);
     if (!is_string(f)) compiler_->syntax_error(form, "bad syntax (not a path string)");
     std::string rel = utf8_encode(std::u32string_view(string_data(f), string_length(f)));
-    std::string path = !rel.empty() && rel[0] == '/' ? rel : base + "/" + rel;
+    // A file named without a directory includes its neighbours by their
+    // bare names (as Racket's complete paths have no "./" there).
+    bool bare = loc.known() && file_name(loc.file).find('/') == std::string::npos;
+    std::string path = !rel.empty() && rel[0] == '/' ? rel : bare ? rel : base + "/" + rel;
     std::ifstream in(path, std::ios::binary);
     if (!in) {
       std::string where = format_srcloc(loc);

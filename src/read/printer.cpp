@@ -276,7 +276,6 @@ std::string source_location_name(Interp& I, SrcLoc loc) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) return {};
   if (path[0] != '/') {
-    while (path.rfind("./", 0) == 0) path.erase(0, 2);
     std::string cwd = std::filesystem::current_path(ec).string();
     if (ec) return {};
     if (cwd.empty() || cwd.back() != '/') cwd += '/';

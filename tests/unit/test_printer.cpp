@@ -300,10 +300,10 @@ TEST_CASE("anonymous lambdas from files are named by their location", "[printer]
   // A relative path is completed with the current directory first.
   fs::path cwd = fs::current_path();
   fs::current_path(dir);
-  uint32_t id = I.file_id("./sub/lambdas.scm");
+  uint32_t id = I.file_id("sub/../sub/lambdas.scm");
   std::string rel = source_location_name(I, SrcLoc{id, 3, 4});
   fs::current_path(cwd);
-  std::string completed = (dir / "sub" / "lambdas.scm").string();
+  std::string completed = (dir / "sub" / ".." / "sub" / "lambdas.scm").string();
   CHECK(rel == "..." + completed.substr(completed.size() - 19) + ":3:4");
   // Strings evaluated by name and the embedded libraries are not files.
   CHECK(source_location_name(I, SrcLoc{I.file_id("test"), 1, 0}).empty());
