@@ -42,7 +42,10 @@ Value strip_aliases(Interp& I, Value d) {
       if (is_type(vector_data(d)[i], Type::Alias) || is_pair(vector_data(d)[i])) changed = true;
     if (!changed) return d;
     Value v = I.make_vector(n, kFalse);
-    for (size_t i = 0; i < n; ++i) vector_data(v)[i] = strip_aliases(I, vector_data(d)[i]);
+    for (size_t i = 0; i < n; ++i) {
+      Value x = strip_aliases(I, vector_data(d)[i]);  // may collect: v can be old by now
+      I.heap.store(v.as_object(), &vector_data(v)[i], x);
+    }
     return v;
   }
   return d;

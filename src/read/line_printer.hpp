@@ -107,7 +107,7 @@ struct PrintSeq {
   Kind kind = List;
   Value src;
   Value aux;
-  uint32_t index = 0;        // next element (vectors, fields, hash entries); Star: 1 once the tail is out
+  uint32_t index = 0;        // next element (vectors, fields, hash entries); Star, Entry: progress
   const char* marker = nullptr;  // constructor name
   Value marker_name;         // struct name symbol (written with write), or empty
   bool marker_struct_prefix = false;  // "struct:" before marker_name
@@ -143,16 +143,18 @@ class LinePrinter {
   // Would next_item return End / an element (not a dotted tail)?
   bool seq_at_end(const PrintSeq& seq);
   bool seq_has_element(const PrintSeq& seq);
-  // Set up the sequence that lists compound v's parts when printed with
-  // quoting q (after the opening text; see open_compound).
-  // Writes the text that opens compound v ("'", "#", "(list", "#hasheq",
-  // "#&" ...) except the parenthesis itself, and returns the sequence of its
-  // parts and the quoting inside it. For a box in datum form (#&x) it
-  // returns false and sets *inner to the content to print next.
+  // Write the text that opens compound v before its parenthesis (the quote
+  // of print style, "#", "#s", "#hasheq", "#&") and return the sequence of
+  // its parts with the quoting inside it; constructor notation shows up as
+  // the sequence's marker ("list", "vector", the struct's name). A pair must
+  // come with the quoting to_quoted already gave it; with convert_pairs an
+  // unquoted pair becomes (list ...), (list* ...) or (cons ...). A box in
+  // datum form (#&x) has no parenthesis: is_box_prefix is then set and the
+  // content, box_value(v), is printed in its place.
   struct Opened {
     PrintSeq seq;
     Quoting quoting;
-    bool is_box_prefix;  // #&: print seq.src as the next value instead
+    bool is_box_prefix;
   };
   Opened open_compound(PrintOut& out, Value v, Quoting q, bool convert_pairs);
   // The hash table's entries (indices into its entry vector) in printing
@@ -164,7 +166,8 @@ class LinePrinter {
   bool write_label(PrintOut& out, Value v);
   // The read-macro prefix of (quote x)-like lists, or nullptr.
   const char* read_macro_prefix(Value list);
-  // Does `(a . ,b)`-style tail abbreviation apply to a tail starting with sym?
+  // The prefix when a list tail starting with sym prints abbreviated, as
+  // in (a . ,b), or nullptr.
   const char* tail_macro_prefix(Value sym, Quoting q);
   // Write an atom (anything print_is_compound rejects, symbols included).
   void write_atom(PrintOut& out, Value v, Quoting q);
@@ -191,7 +194,7 @@ class LinePrinter {
   PrintGraph& graph_;
   PrintStyle style_;
   PrintFlavor flavor_;
-  std::vector<Frame> frames_;   // Values of frame i live in frame_values_[2i], [2i+1]
+  std::vector<Frame> frames_;   // Values of frame i live in frame_values_[3i .. 3i+2]
   RootedValues frame_values_;
   std::unordered_map<const Object*, std::vector<uint32_t>> hash_orders_;
 };
