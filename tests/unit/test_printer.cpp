@@ -277,8 +277,12 @@ TEST_CASE("printing is safe under collection stress", "[printer][gc]") {
   std::string before = pp(I, data) + pr(I, data, PrintStyle::Print);
   I.heap.set_stress(1);
   std::string during = pp(I, keep.get()) + pr(I, keep.get(), PrintStyle::Print);
+  // literals with vectors inside lists, compiled while collecting constantly
+  Value lit = I.eval_string("'#(((#((a)))) #((b c) (d)))", "test");
+  std::string lit_text = pr(I, lit, PrintStyle::Write);
   I.heap.set_stress(0);
   CHECK(before == during);
+  CHECK(lit_text == "#(((#((a)))) #((b c) (d)))");
 }
 
 TEST_CASE("anonymous lambdas from files are named by their location", "[printer][names]") {
