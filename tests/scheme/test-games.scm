@@ -139,10 +139,10 @@
 (test "an error in static" "boom: failed in the game"
       (message (lambda () ((ergo-generate-move never-over (map pick '(a b)) #t #:depth 3 #:static boom)))))
 (define-action (risky x) #:prereq (if (eq? x 'bad) (boom) #t) last x)
-(test "an error in a prerequisite" "boom: failed in the game"
+(test "an error in a prerequisite (naming the action)" "boom: failed in the game\n  in action: (risky bad) (its prerequisite)"
       (message (lambda () ((ergo-generate-move never-over (list (risky 'ok) (risky 'bad)) #t #:depth 2)))))
 (define-action (faulty x) last (if (eq? x 'bad) (boom) x))
-(test "an error in an effect" "boom: failed in the game"
+(test "an error in an effect (naming the action)" "boom: failed in the game\n  in action: (faulty bad) (its effects)"
       (message (lambda () ((ergo-generate-move never-over (list (faulty 'ok) (faulty 'bad)) #t #:depth 2)))))
 (test "the state after these errors" '(#f 0) (list last scratch))
 (test "a static value that is not a number (maximising)" ">=: contract violation\n  expected: real?\n  given: 'high"
