@@ -4,19 +4,30 @@
 namespace ergo {
 
 namespace {
-uint64_t hash_bytes(std::string_view s) {
-  uint64_t h = 1469598103934665603ull;  // FNV-1a
-  for (unsigned char c : s) {
-    h ^= c;
-    h *= 1099511628211ull;
+// The hash of a symbol's name, over its code points: the function Racket CS
+// uses for symbols, so that hash tables keyed by symbols iterate in Racket's
+// order (see runtime/hash.hpp). Masked to 60 bits.
+uint64_t symbol_name_hash(std::string_view s) {
+  size_t n = 0;
+  for (unsigned char c : s) n += (c & 0xc0) != 0x80;  // code points
+  uint64_t h = uint64_t(n) + 401887359;
+  for (size_t i = 0; i < s.size();) {
+    unsigned char c = static_cast<unsigned char>(s[i]);
+    int len = c < 0x80 ? 1 : c < 0xe0 ? 2 : c < 0xf0 ? 3 : 4;
+    uint32_t cp = len == 1 ? c : len == 2 ? (c & 0x1f) : len == 3 ? (c & 0x0f) : (c & 0x07);
+    for (int k = 1; k < len && i + k < s.size(); ++k) cp = (cp << 6) | (static_cast<unsigned char>(s[i + k]) & 0x3f);
+    i += size_t(len);
+    h += cp;
+    h += h << 10;
+    h ^= h >> 6;
   }
-  return h;
+  return h & ((uint64_t(1) << 60) - 1);
 }
 }  // namespace
 
 Value SymbolTable::make_symbol(std::string_view name) {
   Generic* g = heap_.make_generic(Type::Symbol, 1, uint32_t(8 + name.size()));
-  uint64_t h = hash_bytes(name);
+  uint64_t h = symbol_name_hash(name);
   std::memcpy(g->raw(), &h, 8);
   std::memcpy(g->raw() + 8, name.data(), name.size());
   return Value::object(g);

@@ -10,11 +10,15 @@
 namespace ergo {
 
 namespace {
+
 inline bool is_num_obj(Value v) {
   return v.is_object() && (v.as_object()->type() == Type::Flonum || v.as_object()->type() == Type::Bignum ||
                            v.as_object()->type() == Type::Ratnum);
 }
-inline uint64_t mix(uint64_t h) {
+
+// A full-avalanche 64-bit mixer, for the hashes this implementation chooses
+// itself (addresses, contents).
+inline uint64_t mix64(uint64_t h) {
   h ^= h >> 33;
   h *= 0xff51afd7ed558ccdull;
   h ^= h >> 33;
@@ -22,6 +26,71 @@ inline uint64_t mix(uint64_t h) {
   h ^= h >> 33;
   return h;
 }
+
+// Racket's combination step for structural hashes (fixnum arithmetic that
+// wraps around).
+inline uint64_t mix_code(uint64_t hc) {
+  uint64_t h2 = hc + ((hc + 1) << 10);
+  return h2 ^ (h2 >> 6);
+}
+
+inline uint64_t fixnum_code(int64_t n) { return uint64_t(n) & kHashMask; }
+
+uint64_t bytes_code(const unsigned char* p, size_t n, uint64_t seed) {
+  uint64_t h = 0xcbf29ce484222325ull ^ seed;
+  for (size_t i = 0; i < n; ++i) h = (h ^ p[i]) * 0x100000001b3ull;
+  return mix64(h);
+}
+
+// Hash of a number for eqv? and equal? (exactness matters, as in eqv?).
+uint64_t number_code(Value v) {
+  if (v.is_fixnum()) return fixnum_code(v.as_fixnum());
+  switch (v.as_object()->type()) {
+    case Type::Flonum: {
+      double d = flonum_value(v);
+      if (d != d) return 0x7ff8;  // every NaN is eqv? to every other
+      uint64_t bits;
+      std::memcpy(&bits, &d, 8);
+      return mix64(bits) & kHashMask;
+    }
+    case Type::Bignum: {
+      // raw: int32 signed limb count (GMP convention), then the limbs
+      auto g = as_generic(v);
+      int32_t size;
+      std::memcpy(&size, g->raw(), 4);
+      size_t limbs = size_t(size < 0 ? -int64_t(size) : size);
+      size_t bytes = std::min<size_t>(limbs * sizeof(uint64_t), g->nraw > 8 ? g->nraw - 8 : 0);
+      return bytes_code(g->raw() + 8, bytes, size < 0 ? 1 : 0) & kHashMask;
+    }
+    case Type::Ratnum: {
+      auto g = as_generic(v);
+      return (number_code(g->vals[0]) * 5 + number_code(g->vals[1])) & kHashMask;
+    }
+    default: return mix64(v.bits()) & kHashMask;
+  }
+}
+
+uint64_t string_code(Value s) {
+  const char32_t* d = string_data(s);
+  size_t n = string_length(s);
+  uint64_t h = 0x9e3779b97f4a7c15ull + n;
+  for (size_t i = 0; i < n; ++i) h = (h ^ d[i]) * 0x100000001b3ull;
+  return mix64(h) & kHashMask;
+}
+
+// Hash shared by eq?, eqv? and equal? for the values they all compare by
+// identity or by an immediate code.
+uint64_t atom_code(Value v) {
+  if (v.is_fixnum()) return fixnum_code(v.as_fixnum());
+  if (v.is_char()) return v.as_char();
+  if (is_symbol(v)) return symbol_hash(v) & kHashMask;
+  if (is_keyword(v)) {
+    std::string_view n = keyword_name(v);
+    return bytes_code(reinterpret_cast<const unsigned char*>(n.data()), n.size(), 0x4b) & kHashMask;
+  }
+  return mix64(v.bits()) & kHashMask;
+}
+
 }  // namespace
 
 bool eqv(Value a, Value b) {
@@ -31,7 +100,9 @@ bool eqv(Value a, Value b) {
 }
 
 bool equal(Interp& I, Value a, Value b) {
-  std::vector<std::pair<Value, Value>> todo;  // values also reachable from a and b: no rooting needed
+  // Pairs still to compare. The Values are reachable from a and b, and
+  // nothing here allocates, so the vector needs no rooting.
+  std::vector<std::pair<Value, Value>> todo;
   todo.emplace_back(a, b);
   while (!todo.empty()) {
     auto [x, y] = todo.back();
@@ -42,6 +113,7 @@ bool equal(Interp& I, Value a, Value b) {
       Type tx = x.as_object()->type(), ty = y.as_object()->type();
       if (tx != ty) return false;
       if (tx == Type::Pair) {
+        // walk the spine here, the cars later
         todo.emplace_back(car(x), car(y));
         x = cdr(x);
         y = cdr(y);
@@ -76,11 +148,16 @@ bool equal(Interp& I, Value a, Value b) {
         case Type::HashTable: {
           HashInfo* hx = hash_info(x);
           HashInfo* hy = hash_info(y);
-          if (hx->kind != hy->kind || hx->count != hy->count || hx->is_mutable != hy->is_mutable) return false;
+          if (hx->kind != hy->kind || hx->count != hy->count || hx->is_mutable != hy->is_mutable ||
+              hx->weak != hy->weak)
+            return false;
           bool ok = true;
-          hash_each(x, [&](Value k, Value v) {
+          hash_each_unordered(x, [&](Value k, Value v) {
             Value w = hash_lookup(I, y, k);
-            if (w.is_undefined()) { ok = false; return false; }
+            if (w.is_undefined()) {
+              ok = false;
+              return false;
+            }
             todo.emplace_back(v, w);
             return true;
           });
@@ -96,76 +173,83 @@ bool equal(Interp& I, Value a, Value b) {
   return true;
 }
 
-uint64_t eq_hash(Value v) { return mix(v.bits()); }
+uint64_t eq_hash(Value v) { return atom_code(v); }
 
 uint64_t eqv_hash(Value v) {
-  if (is_num_obj(v)) return mix(num::hash(v));
-  return mix(v.bits());
+  if (is_num_obj(v)) return number_code(v);
+  return atom_code(v);
 }
 
 uint64_t equal_hash(Value v) {
-  // Bounded walk: hashes a prefix of the structure, which is all a hash needs.
-  uint64_t h = 0x9e3779b97f4a7c15ull;
-  int budget = 64;
+  // A bounded walk: it hashes a prefix of the structure, which is all a
+  // hash code needs, and never recurses on the C++ stack.
+  uint64_t h = 0;
+  int budget = 128;
   std::vector<Value> todo{v};
-  while (!todo.empty() && budget-- > 0) {
+  bool top = true;
+  while (!todo.empty() && budget > 0) {
     Value x = todo.back();
     todo.pop_back();
+    --budget;
+    uint64_t code;
     if (!x.is_object()) {
-      h = mix(h ^ x.bits());
-      continue;
-    }
-    switch (x.as_object()->type()) {
-      case Type::Pair:
-        h = mix(h ^ 0x1234);
-        todo.push_back(cdr(x));
-        todo.push_back(car(x));
-        break;
-      case Type::String: {
-        size_t n = string_length(x);
-        const char32_t* d = string_data(x);
-        uint64_t s = 0xcbf29ce484222325ull;
-        for (size_t i = 0; i < n; ++i) s = (s ^ d[i]) * 0x100000001b3ull;
-        h = mix(h ^ s);
-        break;
-      }
-      case Type::Bytes: {
-        auto g = as_generic(x);
-        uint64_t s = 0xcbf29ce484222325ull;
-        for (uint32_t i = 0; i < g->nraw; ++i) s = (s ^ g->raw()[i]) * 0x100000001b3ull;
-        h = mix(h ^ s);
-        break;
-      }
-      case Type::Vector:
-      case Type::Box: {
-        auto g = as_generic(x);
-        h = mix(h ^ (0x5678 + g->nvals));
-        for (uint32_t i = 0; i < g->nvals && i < 16; ++i) todo.push_back(g->vals[i]);
-        break;
-      }
-      case Type::Struct: {
-        Value st = struct_type_of(x);
-        h = mix(h ^ st.bits());
-        if (struct_type_info(st)->transparent) {
-          for (size_t i = 0; i < struct_nfields(x) && i < 16; ++i) todo.push_back(struct_fields(x)[i]);
-        } else {
-          h = mix(h ^ x.bits());
+      code = atom_code(x);
+    } else {
+      switch (x.as_object()->type()) {
+        case Type::Pair:
+          todo.push_back(cdr(x));
+          todo.push_back(car(x));
+          code = 0x0cabd122;
+          break;
+        case Type::String: code = string_code(x); break;
+        case Type::Bytes: {
+          auto g = as_generic(x);
+          code = bytes_code(g->raw(), g->nraw, 0x62) & kHashMask;
+          break;
         }
-        break;
+        case Type::Vector:
+        case Type::Box: {
+          auto g = as_generic(x);
+          code = 0x5678 + g->nvals + (x.as_object()->type() == Type::Box ? 0x100000 : 0);
+          for (uint32_t i = g->nvals; i-- > 0;)
+            if (g->nvals - i <= 16) todo.push_back(g->vals[i]);
+          break;
+        }
+        case Type::Struct: {
+          Value st = struct_type_of(x);
+          code = atom_code(st);
+          if (struct_type_info(st)->transparent) {
+            size_t n = struct_nfields(x);
+            for (size_t i = n; i-- > 0;)
+              if (n - i <= 16) todo.push_back(struct_fields(x)[i]);
+          } else {
+            code ^= atom_code(x);
+          }
+          break;
+        }
+        case Type::HashTable: {
+          // order-independent: a sum over the first entries' key codes
+          uint64_t sum = 0x9abc + hash_count(x);
+          int n = 0;
+          hash_each_unordered(x, [&](Value k, Value) {
+            sum += equal_hash(k);
+            return ++n < 8;
+          });
+          code = sum;
+          break;
+        }
+        case Type::Flonum:
+        case Type::Bignum:
+        case Type::Ratnum: code = number_code(x); break;
+        default: code = atom_code(x);
       }
-      case Type::HashTable:
-        h = mix(h ^ (0x9abc + hash_count(x)));
-        break;
-      case Type::Flonum:
-      case Type::Bignum:
-      case Type::Ratnum:
-        h = mix(h ^ num::hash(x));
-        break;
-      default:
-        h = mix(h ^ x.bits());
     }
+    // A lone atom keeps its own code (Racket's codes for fixnums, characters
+    // and symbols); structure mixes its parts in.
+    h = top ? code : mix_code(h) + code;
+    top = false;
   }
-  return h;
+  return h & kHashMask;
 }
 
 }  // namespace ergo

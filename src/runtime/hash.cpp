@@ -1,7 +1,13 @@
-// hash.cpp — the insertion-ordered hash table behind every Racket hash kind.
+// hash.cpp — hash tables: the persistent trie of immutable tables, the open-addressing mutable table.
 #include "runtime/hash.hpp"
 
+#include <algorithm>
+#include <bit>
+
+#include "compile/code.hpp"
+#include "read/printer.hpp"
 #include "runtime/equal.hpp"
+#include "runtime/numbers.hpp"
 
 namespace ergo {
 
@@ -23,12 +29,321 @@ bool key_equal(Interp& I, HashKind k, Value a, Value b) {
   }
 }
 
+// ===========================================================================
+// Immutable tables: a CHAMP trie
+// ===========================================================================
+//
+// A bitmap node (Type::Other) covers one 4-bit digit of the key hash at its
+// depth (the root the lowest digit). raw: u32 datamap, u32 nodemap, then one
+// u64 hash per entry; vals: key0 val0 key1 val1 ... then the subnodes. Bit d
+// of datamap says digit d holds an entry in this node, bit d of nodemap that
+// it continues in a subnode; entries and subnodes are stored in digit order,
+// and no digit is in both maps.
+//
+// Below the last digit (shift kMaxShift) keys with the same hash share a
+// collision node (flag kCollisionNode): raw: u64 hash; vals: key val ...
+//
+// Canonical form, kept by every update: a subnode always holds at least two
+// keys (a subnode that would hold one is replaced by an entry in its
+// parent). The shape therefore depends only on the set of hashes, so the
+// iteration order (entries of a node, then its subnodes, depth first) does
+// too. Nodes are never changed once they are reachable from a table.
+
+constexpr int kBits = 4;
+constexpr uint32_t kDigitMask = (1u << kBits) - 1;
+constexpr int kMaxShift = kHashBits;  // shifts 0, 4, ..., 56 use digits
+constexpr uint64_t kCollisionNode = kFlagA;
+
+inline bool is_collision(const Generic* n) { return n->has(kCollisionNode); }
+inline uint32_t& datamap(Generic* n) { return reinterpret_cast<uint32_t*>(n->raw())[0]; }
+inline uint32_t& nodemap(Generic* n) { return reinterpret_cast<uint32_t*>(n->raw())[1]; }
+inline uint64_t* entry_hashes(Generic* n) { return reinterpret_cast<uint64_t*>(n->raw() + 8); }
+inline uint64_t& collision_hash(Generic* n) { return *reinterpret_cast<uint64_t*>(n->raw()); }
+inline uint32_t ndata(Generic* n) { return is_collision(n) ? n->nvals / 2 : uint32_t(std::popcount(datamap(n))); }
+inline uint32_t nchildren(Generic* n) { return is_collision(n) ? 0 : uint32_t(std::popcount(nodemap(n))); }
+inline Generic* node_of(Value v) { return as_generic(v); }
+inline uint32_t digit(uint64_t hash, int shift) { return uint32_t(hash >> shift) & kDigitMask; }
+inline uint32_t rank(uint32_t map, uint32_t bit) { return uint32_t(std::popcount(map & (bit - 1))); }
+
+// A fresh bitmap node; the caller fills every slot before allocating again.
+Generic* new_bitmap(Interp& I, uint32_t nd, uint32_t nc, uint32_t dmap, uint32_t nmap) {
+  Generic* n = I.heap.make_generic(Type::Other, 2 * nd + nc, 8 + 8 * nd);
+  datamap(n) = dmap;
+  nodemap(n) = nmap;
+  return n;
+}
+
+Generic* new_collision(Interp& I, uint32_t nentries, uint64_t hash) {
+  Generic* n = I.heap.make_generic(Type::Other, 2 * nentries, 8);
+  n->set(kCollisionNode);
+  collision_hash(n) = hash;
+  return n;
+}
+
+// A node holding exactly the two entries (distinct keys), from `shift` on.
+Value merge_entries(Interp& I, int shift, Value k1, Value v1, uint64_t h1, Value k2, Value v2, uint64_t h2) {
+  if (shift >= kMaxShift) {
+    Generic* n = new_collision(I, 2, h1);
+    n->vals[0] = k1;
+    n->vals[1] = v1;
+    n->vals[2] = k2;
+    n->vals[3] = v2;
+    return Value::object(n);
+  }
+  uint32_t d1 = digit(h1, shift), d2 = digit(h2, shift);
+  if (d1 == d2) {
+    Value child = merge_entries(I, shift + kBits, k1, v1, h1, k2, v2, h2);
+    Generic* n = new_bitmap(I, 0, 1, 0, 1u << d1);
+    n->vals[0] = child;
+    return Value::object(n);
+  }
+  Generic* n = new_bitmap(I, 2, 0, (1u << d1) | (1u << d2), 0);
+  if (d1 > d2) {
+    std::swap(k1, k2);
+    std::swap(v1, v2);
+    std::swap(h1, h2);
+  }
+  n->vals[0] = k1;
+  n->vals[1] = v1;
+  n->vals[2] = k2;
+  n->vals[3] = v2;
+  entry_hashes(n)[0] = h1;
+  entry_hashes(n)[1] = h2;
+  return Value::object(n);
+}
+
+// The value slot of key, or null.
+Value* trie_find(Interp& I, HashKind kind, Value root, Value key, uint64_t hash) {
+  if (!root.is_object()) return nullptr;
+  Generic* n = node_of(root);
+  for (int shift = 0;; shift += kBits) {
+    if (is_collision(n)) {
+      if (collision_hash(n) != hash) return nullptr;
+      for (uint32_t i = 0; i < n->nvals; i += 2)
+        if (key_equal(I, kind, n->vals[i], key)) return &n->vals[i + 1];
+      return nullptr;
+    }
+    uint32_t bit = 1u << digit(hash, shift);
+    if (datamap(n) & bit) {
+      uint32_t i = rank(datamap(n), bit);
+      if (entry_hashes(n)[i] == hash && key_equal(I, kind, n->vals[2 * i], key)) return &n->vals[2 * i + 1];
+      return nullptr;
+    }
+    if (!(nodemap(n) & bit)) return nullptr;
+    n = node_of(n->vals[2 * ndata(n) + rank(nodemap(n), bit)]);
+  }
+}
+
+// The node with key set to val (the same node when nothing changes).
+// Recursion depth is bounded by the number of digits.
+Value trie_insert(Interp& I, HashKind kind, Value node, int shift, Value key, Value val, uint64_t hash,
+                  bool* added) {
+  if (!node.is_object()) {
+    *added = true;
+    Generic* n = new_bitmap(I, 1, 0, 1u << digit(hash, shift), 0);
+    n->vals[0] = key;
+    n->vals[1] = val;
+    entry_hashes(n)[0] = hash;
+    return Value::object(n);
+  }
+  Generic* n = node_of(node);
+  if (is_collision(n)) {
+    uint32_t count = n->nvals / 2;
+    for (uint32_t i = 0; i < count; ++i) {
+      if (key_equal(I, kind, n->vals[2 * i], key)) {
+        if (n->vals[2 * i + 1] == val) return node;
+        Generic* c = new_collision(I, count, hash);
+        std::copy(n->vals, n->vals + n->nvals, c->vals);
+        c->vals[2 * i + 1] = val;
+        return Value::object(c);
+      }
+    }
+    *added = true;
+    Generic* c = new_collision(I, count + 1, hash);
+    std::copy(n->vals, n->vals + n->nvals, c->vals);
+    c->vals[2 * count] = key;
+    c->vals[2 * count + 1] = val;
+    return Value::object(c);
+  }
+  uint32_t bit = 1u << digit(hash, shift);
+  uint32_t nd = ndata(n), nc = nchildren(n);
+  if (datamap(n) & bit) {
+    uint32_t i = rank(datamap(n), bit);
+    Value k0 = n->vals[2 * i];
+    uint64_t h0 = entry_hashes(n)[i];
+    if (h0 == hash && key_equal(I, kind, k0, key)) {
+      if (n->vals[2 * i + 1] == val) return node;
+      Generic* c = new_bitmap(I, nd, nc, datamap(n), nodemap(n));
+      std::copy(n->vals, n->vals + n->nvals, c->vals);
+      std::copy(entry_hashes(n), entry_hashes(n) + nd, entry_hashes(c));
+      c->vals[2 * i + 1] = val;
+      return Value::object(c);
+    }
+    // Two keys on one digit: the entry moves down into a new subnode.
+    *added = true;
+    Value sub = merge_entries(I, shift + kBits, k0, n->vals[2 * i + 1], h0, key, val, hash);
+    Generic* c = new_bitmap(I, nd - 1, nc + 1, datamap(n) & ~bit, nodemap(n) | bit);
+    uint32_t j = rank(nodemap(n), bit);  // position among the subnodes
+    Value* src = n->vals;
+    Value* dst = c->vals;
+    for (uint32_t e = 0; e < nd; ++e) {
+      if (e == i) continue;
+      *dst++ = src[2 * e];
+      *dst++ = src[2 * e + 1];
+    }
+    for (uint32_t s = 0; s < nc; ++s) {
+      if (s == j) *dst++ = sub;
+      *dst++ = src[2 * nd + s];
+    }
+    if (j == nc) *dst++ = sub;
+    for (uint32_t e = 0, o = 0; e < nd; ++e)
+      if (e != i) entry_hashes(c)[o++] = entry_hashes(n)[e];
+    return Value::object(c);
+  }
+  if (nodemap(n) & bit) {
+    uint32_t j = rank(nodemap(n), bit);
+    Value child = n->vals[2 * nd + j];
+    Value nchild = trie_insert(I, kind, child, shift + kBits, key, val, hash, added);
+    if (nchild == child) return node;
+    Generic* c = new_bitmap(I, nd, nc, datamap(n), nodemap(n));
+    std::copy(n->vals, n->vals + n->nvals, c->vals);
+    std::copy(entry_hashes(n), entry_hashes(n) + nd, entry_hashes(c));
+    c->vals[2 * nd + j] = nchild;
+    return Value::object(c);
+  }
+  *added = true;
+  uint32_t i = rank(datamap(n), bit);
+  Generic* c = new_bitmap(I, nd + 1, nc, datamap(n) | bit, nodemap(n));
+  Value* src = n->vals;
+  Value* dst = c->vals;
+  std::copy(src, src + 2 * i, dst);
+  dst[2 * i] = key;
+  dst[2 * i + 1] = val;
+  std::copy(src + 2 * i, src + n->nvals, dst + 2 * i + 2);
+  uint64_t* hs = entry_hashes(n);
+  uint64_t* hd = entry_hashes(c);
+  std::copy(hs, hs + i, hd);
+  hd[i] = hash;
+  std::copy(hs + i, hs + nd, hd + i + 1);
+  return Value::object(c);
+}
+
+// A node that holds a single entry (to be inlined into its parent).
+bool is_singleton(Generic* n) {
+  if (is_collision(n)) return n->nvals == 2;
+  return nodemap(n) == 0 && std::popcount(datamap(n)) == 1;
+}
+uint64_t singleton_hash(Generic* n) { return is_collision(n) ? collision_hash(n) : entry_hashes(n)[0]; }
+
+// The node without key: the same node when key is absent, kFalse when the
+// node becomes empty. A subnode left with one entry is returned as is; the
+// parent inlines it.
+Value trie_remove(Interp& I, HashKind kind, Value node, int shift, Value key, uint64_t hash, bool* removed) {
+  Generic* n = node_of(node);
+  if (is_collision(n)) {
+    if (collision_hash(n) != hash) return node;
+    uint32_t count = n->nvals / 2;
+    for (uint32_t i = 0; i < count; ++i) {
+      if (!key_equal(I, kind, n->vals[2 * i], key)) continue;
+      *removed = true;
+      Generic* c = new_collision(I, count - 1, hash);
+      for (uint32_t e = 0, o = 0; e < count; ++e) {
+        if (e == i) continue;
+        c->vals[2 * o] = n->vals[2 * e];
+        c->vals[2 * o + 1] = n->vals[2 * e + 1];
+        ++o;
+      }
+      return Value::object(c);
+    }
+    return node;
+  }
+  uint32_t bit = 1u << digit(hash, shift);
+  uint32_t nd = ndata(n), nc = nchildren(n);
+  if (datamap(n) & bit) {
+    uint32_t i = rank(datamap(n), bit);
+    if (entry_hashes(n)[i] != hash || !key_equal(I, kind, n->vals[2 * i], key)) return node;
+    *removed = true;
+    if (nd == 1 && nc == 0) return kFalse;
+    Generic* c = new_bitmap(I, nd - 1, nc, datamap(n) & ~bit, nodemap(n));
+    Value* src = n->vals;
+    std::copy(src, src + 2 * i, c->vals);
+    std::copy(src + 2 * i + 2, src + n->nvals, c->vals + 2 * i);
+    uint64_t* hs = entry_hashes(n);
+    std::copy(hs, hs + i, entry_hashes(c));
+    std::copy(hs + i + 1, hs + nd, entry_hashes(c) + i);
+    return Value::object(c);
+  }
+  if (!(nodemap(n) & bit)) return node;
+  uint32_t j = rank(nodemap(n), bit);
+  Value child = n->vals[2 * nd + j];
+  Value nchild = trie_remove(I, kind, child, shift + kBits, key, hash, removed);
+  if (nchild == child) return node;
+  Generic* ch = node_of(nchild);
+  if (is_singleton(ch)) {
+    // The subnode shrank to one entry: it becomes an entry of this node,
+    // unless this node then holds only that entry (its parent inlines it).
+    Value k = ch->vals[0], v = ch->vals[1];
+    uint64_t h = singleton_hash(ch);
+    if (nd == 0 && nc == 1 && shift > 0) return nchild;
+    uint32_t i = rank(datamap(n), bit);
+    Generic* c = new_bitmap(I, nd + 1, nc - 1, datamap(n) | bit, nodemap(n) & ~bit);
+    Value* src = n->vals;
+    Value* dst = c->vals;
+    std::copy(src, src + 2 * i, dst);
+    dst[2 * i] = k;
+    dst[2 * i + 1] = v;
+    std::copy(src + 2 * i, src + 2 * nd, dst + 2 * i + 2);
+    for (uint32_t s = 0, o = 2 * nd + 2; s < nc; ++s)
+      if (s != j) dst[o++] = src[2 * nd + s];
+    uint64_t* hs = entry_hashes(n);
+    uint64_t* hd = entry_hashes(c);
+    std::copy(hs, hs + i, hd);
+    hd[i] = h;
+    std::copy(hs + i, hs + nd, hd + i + 1);
+    return Value::object(c);
+  }
+  Generic* c = new_bitmap(I, nd, nc, datamap(n), nodemap(n));
+  std::copy(n->vals, n->vals + n->nvals, c->vals);
+  std::copy(entry_hashes(n), entry_hashes(n) + nd, entry_hashes(c));
+  c->vals[2 * nd + j] = nchild;
+  return Value::object(c);
+}
+
+// Depth-first, entries before subnodes. Depth is bounded by the digits.
+void trie_collect(Value node, std::vector<std::pair<Value, Value>>& out) {
+  if (!node.is_object()) return;
+  Generic* n = node_of(node);
+  uint32_t nd = ndata(n), nc = nchildren(n);
+  for (uint32_t i = 0; i < nd; ++i) out.emplace_back(n->vals[2 * i], n->vals[2 * i + 1]);
+  for (uint32_t s = 0; s < nc; ++s) trie_collect(n->vals[2 * nd + s], out);
+}
+
+Value& trie_root(Value h) { return as_generic(h)->vals[0]; }
+
+Value new_immutable(Interp& I, HashKind kind, Value root, uint32_t count) {
+  Generic* g = I.heap.make_generic(Type::HashTable, 2, sizeof(HashInfo));
+  g->vals[0] = root;
+  g->vals[1] = kFalse;
+  auto* info = reinterpret_cast<HashInfo*>(g->raw());
+  info->count = count;
+  info->kind = kind;
+  info->is_mutable = false;
+  return Value::object(g);
+}
+
+// ===========================================================================
+// Mutable tables: insertion-ordered open addressing
+// ===========================================================================
+
 inline int32_t* index_slots(Value h) {
   return reinterpret_cast<int32_t*>(as_generic(as_generic(h)->vals[1])->raw());
 }
 inline uint32_t index_size(Value h) { return as_generic(as_generic(h)->vals[1])->nraw / 4; }
+// Key hashes keep their low bits (small integers hash to themselves), so
+// probing starts from a scrambled position.
+inline uint32_t probe_start(uint64_t hv) { return uint32_t((hv * 0x9e3779b97f4a7c15ull) >> 32); }
 
-// Allocate entries for `capacity` and an index of twice that (power of two).
+// Allocate entries for `capacity` and an index of at least twice that.
 void allocate_storage(Interp& I, Generic* g, uint32_t capacity) {
   uint32_t isize = 8;
   while (isize < capacity * 2) isize <<= 1;
@@ -40,13 +355,14 @@ void allocate_storage(Interp& I, Generic* g, uint32_t capacity) {
   reinterpret_cast<HashInfo*>(g->raw())->capacity = capacity;
 }
 
-// Position in the index of key, or of the free slot where it would go.
+// Position in the index of key, or of the free slot where it would go (-1
+// when the index is full).
 int64_t find_slot(Interp& I, Value h, Value key, uint64_t hv, bool* found) {
   HashInfo* info = hash_info(h);
   int32_t* idx = index_slots(h);
   uint32_t mask = index_size(h) - 1;
   Value* entries = vector_data(as_generic(h)->vals[0]);
-  uint32_t i = uint32_t(hv) & mask;
+  uint32_t i = probe_start(hv) & mask;
   int64_t first_removed = -1;
   for (uint32_t probes = 0; probes <= mask; ++probes) {
     int32_t e = idx[i];
@@ -58,7 +374,7 @@ int64_t find_slot(Interp& I, Value h, Value key, uint64_t hv, bool* found) {
       if (first_removed < 0) first_removed = i;
     } else {
       Value* ent = entries + 3 * e;
-      if (uint64_t(ent[0].as_fixnum()) == (hv >> 3) && key_equal(I, info->kind, ent[1], key)) {
+      if (uint64_t(ent[0].as_fixnum()) == hv && key_equal(I, info->kind, ent[1], key)) {
         *found = true;
         return i;
       }
@@ -87,48 +403,32 @@ void rehash(Interp& I, Value h, uint32_t new_capacity) {
     dst[3 * n] = src[3 * e];
     dst[3 * n + 1] = src[3 * e + 1];
     dst[3 * n + 2] = src[3 * e + 2];
-    uint64_t hv = uint64_t(src[3 * e].as_fixnum()) << 3;
-    uint32_t i = uint32_t(hv) & mask;
+    uint64_t hv = uint64_t(src[3 * e].as_fixnum());
+    uint32_t i = probe_start(hv) & mask;
     while (idx[i] != -1) i = (i + 1) & mask;
     idx[i] = int32_t(n);
     ++info->count;
   }
+  I.heap.write_barrier(g->vals[0].as_object());
 }
 
-}  // namespace
-
-Value make_hash_table(Interp& I, HashKind kind, bool is_mutable, size_t capacity) {
-  if (capacity < 4) capacity = 4;
-  Generic* g = I.heap.make_generic(Type::HashTable, 2, sizeof(HashInfo));
-  auto* info = reinterpret_cast<HashInfo*>(g->raw());
-  info->kind = kind;
-  info->is_mutable = is_mutable;
-  allocate_storage(I, g, uint32_t(capacity));
-  return Value::object(g);
-}
-
-size_t hash_count(Value h) { return hash_info(h)->count; }
-
-Value hash_lookup(Interp& I, Value h, Value key) {
+Value* mutable_find(Interp& I, Value h, Value key) {
   HashInfo* info = hash_info(h);
-  if (info->count == 0) return kUndefined;
-  uint64_t hv = key_hash(info->kind, key);
+  if (info->count == 0) return nullptr;
   bool found;
-  int64_t s = find_slot(I, h, key, hv, &found);
-  if (!found) return kUndefined;
-  int32_t e = index_slots(h)[s];
-  return vector_data(as_generic(h)->vals[0])[3 * e + 2];
+  int64_t s = find_slot(I, h, key, key_hash(info->kind, key), &found);
+  if (!found) return nullptr;
+  return vector_data(as_generic(h)->vals[0]) + 3 * index_slots(h)[s] + 2;
 }
 
-void hash_put(Interp& I, Value h, Value key, Value val) {
+void mutable_put(Interp& I, Value h, Value key, Value val) {
   HashInfo* info = hash_info(h);
   uint64_t hv = key_hash(info->kind, key);
   bool found;
   int64_t s = find_slot(I, h, key, hv, &found);
   if (found) {
-    int32_t e = index_slots(h)[s];
     Value entries = as_generic(h)->vals[0];
-    I.heap.store(entries.as_object(), &vector_data(entries)[3 * e + 2], val);
+    I.heap.store(entries.as_object(), &vector_data(entries)[3 * index_slots(h)[s] + 2], val);
     return;
   }
   if (info->used >= info->capacity || s < 0) {
@@ -139,7 +439,7 @@ void hash_put(Interp& I, Value h, Value key, Value val) {
   uint32_t n = info->used++;
   Value entries = as_generic(h)->vals[0];
   Value* ent = vector_data(entries) + 3 * n;
-  ent[0] = Value::fixnum(int64_t(hv >> 3));
+  ent[0] = Value::fixnum(int64_t(hv));
   ent[1] = key;
   ent[2] = val;
   I.heap.write_barrier(entries.as_object());
@@ -147,15 +447,13 @@ void hash_put(Interp& I, Value h, Value key, Value val) {
   ++info->count;
 }
 
-bool hash_delete(Interp& I, Value h, Value key) {
+bool mutable_delete(Interp& I, Value h, Value key) {
   HashInfo* info = hash_info(h);
   if (info->count == 0) return false;
-  uint64_t hv = key_hash(info->kind, key);
   bool found;
-  int64_t s = find_slot(I, h, key, hv, &found);
+  int64_t s = find_slot(I, h, key, key_hash(info->kind, key), &found);
   if (!found) return false;
-  int32_t e = index_slots(h)[s];
-  Value* ent = vector_data(as_generic(h)->vals[0]) + 3 * e;
+  Value* ent = vector_data(as_generic(h)->vals[0]) + 3 * index_slots(h)[s];
   ent[1] = Value();
   ent[2] = Value();
   index_slots(h)[s] = -2;
@@ -163,22 +461,448 @@ bool hash_delete(Interp& I, Value h, Value key) {
   return true;
 }
 
+void mutable_clear(Interp& I, Value h) {
+  HashInfo* info = hash_info(h);
+  allocate_storage(I, as_generic(h), 4);
+  info->count = 0;
+  info->used = 0;
+}
+
+// ===========================================================================
+// Printing order
+// ===========================================================================
+
+// Racket's kinds of orderable keys, in printing order; -1: not orderable.
+int orderable_kind(Value v) {
+  if (v.is_bool()) return 0;
+  if (v.is_char()) return 1;
+  if (v.is_fixnum() || is_type(v, Type::Flonum) || is_type(v, Type::Bignum) || is_type(v, Type::Ratnum)) return 2;
+  if (is_symbol(v)) return 3;
+  if (is_keyword(v)) return 4;
+  if (is_string(v)) return 5;
+  if (is_type(v, Type::Bytes)) return 6;
+  if (v.is_null()) return 7;
+  if (v.is_void()) return 8;
+  if (v.is_eof()) return 9;
+  return -1;
+}
+
+bool real_less(Value a, Value b) {
+  if (a.is_fixnum() && b.is_fixnum()) return a.as_fixnum() < b.as_fixnum();
+  return num::to_double(a) < num::to_double(b);
+}
+
+bool orderable_less(Value a, Value b) {
+  int ka = orderable_kind(a), kb = orderable_kind(b);
+  if (ka != kb) return ka < kb;
+  switch (ka) {
+    case 0: return a.is_false() && b.is_true();
+    case 1: return a.as_char() < b.as_char();
+    case 2: return real_less(a, b);
+    case 3: return symbol_name(a) < symbol_name(b);  // utf-8 order is code-point order
+    case 4: return keyword_name(a) < keyword_name(b);
+    case 5: {
+      std::u32string_view x(string_data(a), string_length(a)), y(string_data(b), string_length(b));
+      return x < y;
+    }
+    case 6: {
+      auto ga = as_generic(a), gb = as_generic(b);
+      std::string_view x(reinterpret_cast<const char*>(ga->raw()), ga->nraw);
+      std::string_view y(reinterpret_cast<const char*>(gb->raw()), gb->nraw);
+      return std::lexicographical_compare(x.begin(), x.end(), y.begin(), y.end(), [](char p, char q) {
+        return static_cast<unsigned char>(p) < static_cast<unsigned char>(q);
+      });
+    }
+    default: return false;
+  }
+}
+
+}  // namespace
+
+// ===========================================================================
+// The table API
+// ===========================================================================
+
+Value make_hash_table(Interp& I, HashKind kind, bool is_mutable, size_t capacity) {
+  if (!is_mutable) return new_immutable(I, kind, kFalse, 0);
+  if (capacity < 4) capacity = 4;
+  Generic* g = I.heap.make_generic(Type::HashTable, 2, sizeof(HashInfo));
+  auto* info = reinterpret_cast<HashInfo*>(g->raw());
+  info->kind = kind;
+  info->is_mutable = true;
+  allocate_storage(I, g, uint32_t(capacity));
+  return Value::object(g);
+}
+
+size_t hash_count(Value h) { return hash_info(h)->count; }
+
+Value hash_lookup(Interp& I, Value h, Value key) {
+  HashInfo* info = hash_info(h);
+  if (info->count == 0) return kUndefined;
+  Value* slot = info->is_mutable ? mutable_find(I, h, key)
+                                 : trie_find(I, info->kind, trie_root(h), key, key_hash(info->kind, key));
+  return slot ? *slot : kUndefined;
+}
+
+void hash_put(Interp& I, Value h, Value key, Value val) {
+  HashInfo* info = hash_info(h);
+  if (info->is_mutable) return mutable_put(I, h, key, val);
+  bool added = false;
+  Value root = trie_insert(I, info->kind, trie_root(h), 0, key, val, key_hash(info->kind, key), &added);
+  I.heap.store(h.as_object(), &trie_root(h), root);
+  if (added) ++hash_info(h)->count;
+}
+
+bool hash_delete(Interp& I, Value h, Value key) {
+  HashInfo* info = hash_info(h);
+  if (info->is_mutable) return mutable_delete(I, h, key);
+  if (info->count == 0) return false;
+  bool removed = false;
+  Value root = trie_remove(I, info->kind, trie_root(h), 0, key, key_hash(info->kind, key), &removed);
+  I.heap.store(h.as_object(), &trie_root(h), root);
+  if (removed) --hash_info(h)->count;
+  return removed;
+}
+
+Value hash_with(Interp& I, Value h, Value key, Value val) {
+  HashInfo* info = hash_info(h);
+  bool added = false;
+  Value old_root = trie_root(h);
+  Value root = trie_insert(I, info->kind, old_root, 0, key, val, key_hash(info->kind, key), &added);
+  if (root == old_root) return h;
+  return new_immutable(I, info->kind, root, info->count + (added ? 1 : 0));
+}
+
+Value hash_without(Interp& I, Value h, Value key) {
+  HashInfo* info = hash_info(h);
+  if (info->count == 0) return h;
+  bool removed = false;
+  Value old_root = trie_root(h);
+  Value root = trie_remove(I, info->kind, old_root, 0, key, key_hash(info->kind, key), &removed);
+  if (!removed) return h;
+  return new_immutable(I, info->kind, root, info->count - 1);
+}
+
+void hash_entries(Value h, std::vector<std::pair<Value, Value>>& out, bool ordered) {
+  HashInfo* info = hash_info(h);
+  out.reserve(out.size() + info->count);
+  size_t start = out.size();
+  if (info->is_mutable) {
+    Value entries = as_generic(h)->vals[0];
+    uint32_t used = info->used;
+    for (uint32_t i = 0; i < used; ++i) {
+      Value* e = vector_data(entries) + 3 * i;
+      if (!e[1].is_empty_slot()) out.emplace_back(e[1], e[2]);
+    }
+  } else {
+    trie_collect(trie_root(h), out);
+  }
+  if (!ordered) return;
+  for (size_t i = start; i < out.size(); ++i)
+    if (orderable_kind(out[i].first) < 0) return;
+  std::stable_sort(out.begin() + ptrdiff_t(start), out.end(),
+                   [](const auto& a, const auto& b) { return orderable_less(a.first, b.first); });
+}
+
 Value hash_copy(Interp& I, Value h, bool is_mutable) {
   HashInfo* info = hash_info(h);
-  Value c = make_hash_table(I, info->kind, is_mutable, info->count + 1);
-  // Re-insert in order (hashes are recomputed; the kinds match).
-  Value entries = as_generic(h)->vals[0];
-  uint32_t used = info->used;
-  for (uint32_t i = 0; i < used; ++i) {
-    Value* e = vector_data(entries) + 3 * i;
-    if (e[1].is_empty_slot()) continue;
-    hash_put(I, c, e[1], e[2]);
-  }
+  std::vector<std::pair<Value, Value>> entries;  // reachable through h, which stays unchanged
+  hash_entries(h, entries, false);
+  Value c = make_hash_table(I, info->kind, is_mutable, entries.size() + 1);
+  for (auto& [k, v] : entries) hash_put(I, c, k, v);
   return c;
 }
 
-}  // namespace ergo
+// ===========================================================================
+// Primitives
+// ===========================================================================
 
-namespace ergo {
-void register_hash_primitives(Interp& I) { (void)I; }
+namespace {
+
+std::string printed(Interp& I, Value v) { return print_to_string(I, v, PrintStyle::Print); }
+
+const char* kind_maker(HashKind k, bool is_mutable) {
+  if (is_mutable) return k == HashKind::Eq ? "make-hasheq" : k == HashKind::Eqv ? "make-hasheqv" : "make-hash";
+  return k == HashKind::Eq ? "hasheq" : k == HashKind::Eqv ? "hasheqv" : "hash";
+}
+
+constexpr const char* kImmutableHash = "(and/c hash? immutable?)";
+constexpr const char* kMutableHash = "(and/c hash? (not/c immutable?))";
+
+void check_hash(Interp& I, const char* who, Value* a, int n) {
+  if (!is_hash(a[0])) throw_wrong_type_at(I, who, "hash?", 0, a, n);
+}
+void check_immutable(Interp& I, const char* who, Value* a, int n) {
+  if (!is_hash(a[0]) || hash_info(a[0])->is_mutable) throw_wrong_type_at(I, who, kImmutableHash, 0, a, n);
+}
+void check_mutable(Interp& I, const char* who, Value* a, int n) {
+  if (!is_hash(a[0]) || !hash_info(a[0])->is_mutable) throw_wrong_type_at(I, who, kMutableHash, 0, a, n);
+}
+
+// (hash k v ...), (hasheq k v ...), (hasheqv k v ...)
+Value build_from_args(Interp& I, HashKind kind, Value* a, int n) {
+  if (n % 2) {
+    throw_contract(I, kind_maker(kind, false),
+                   "key does not have a value (i.e., an odd number of arguments were provided)\n  key: " +
+                       printed(I, a[n - 1]));
+  }
+  Value h = make_hash_table(I, kind, false);
+  for (int i = 0; i < n; i += 2) hash_put(I, h, a[i], a[i + 1]);
+  return h;
+}
+Value p_hash(Interp& I, Value* a, int n) { return build_from_args(I, HashKind::Equal, a, n); }
+Value p_hasheq(Interp& I, Value* a, int n) { return build_from_args(I, HashKind::Eq, a, n); }
+Value p_hasheqv(Interp& I, Value* a, int n) { return build_from_args(I, HashKind::Eqv, a, n); }
+
+// (make-hash [assocs]) and friends
+Value build_from_assocs(Interp& I, const char* who, HashKind kind, bool is_mutable, bool weak, Value* a, int n) {
+  Value assocs = n > 0 ? a[0] : kNull;
+  size_t len = 0;
+  Value l = assocs;
+  for (; is_pair(l) && is_pair(car(l)); l = cdr(l)) ++len;
+  if (!l.is_null()) throw_wrong_type(I, who, "(listof pair?)", assocs);
+  Value h = make_hash_table(I, kind, is_mutable, len + 1);
+  hash_info(h)->weak = weak;
+  for (l = assocs; is_pair(l); l = cdr(l)) hash_put(I, h, car(car(l)), cdr(car(l)));
+  return h;
+}
+#define ASSOC_MAKER(fname, who, kind, is_mutable, weak) \
+  Value fname(Interp& I, Value* a, int n) { return build_from_assocs(I, who, kind, is_mutable, weak, a, n); }
+ASSOC_MAKER(p_make_hash, "make-hash", HashKind::Equal, true, false)
+ASSOC_MAKER(p_make_hasheq, "make-hasheq", HashKind::Eq, true, false)
+ASSOC_MAKER(p_make_hasheqv, "make-hasheqv", HashKind::Eqv, true, false)
+ASSOC_MAKER(p_make_weak_hash, "make-weak-hash", HashKind::Equal, true, true)
+ASSOC_MAKER(p_make_weak_hasheq, "make-weak-hasheq", HashKind::Eq, true, true)
+ASSOC_MAKER(p_make_weak_hasheqv, "make-weak-hasheqv", HashKind::Eqv, true, true)
+ASSOC_MAKER(p_make_immutable_hash, "make-immutable-hash", HashKind::Equal, false, false)
+ASSOC_MAKER(p_make_immutable_hasheq, "make-immutable-hasheq", HashKind::Eq, false, false)
+ASSOC_MAKER(p_make_immutable_hasheqv, "make-immutable-hasheqv", HashKind::Eqv, false, false)
+#undef ASSOC_MAKER
+
+bool accepts_zero_args(Value f) {
+  if (is_closure(f)) {
+    const CodeInfo* ci = code_info(closure_code(f));
+    return ci->nreq == 0;
+  }
+  if (is_primitive(f)) return reinterpret_cast<const PrimitiveInfo*>(as_generic(f)->raw())->min_args == 0;
+  if (is_type(f, Type::CaseLambda)) {
+    auto g = as_generic(f);
+    for (uint32_t i = 1; i < g->nvals; ++i)
+      if (code_info(closure_code(g->vals[i]))->nreq == 0) return true;
+    return false;
+  }
+  return true;
+}
+
+bool is_applicable(Interp& I, Value f) {
+  if (!f.is_object()) return false;
+  switch (f.as_object()->type()) {
+    case Type::Closure:
+    case Type::Primitive:
+    case Type::CaseLambda:
+    case Type::Continuation:
+    case Type::EscapeCont:
+    case Type::Parameter: return true;
+    case Type::Struct: return !I.struct_procedure(f).is_false();
+    default: return false;
+  }
+}
+
+// The failure result of hash-ref and friends: the result of calling a
+// procedure of no arguments, or the value itself.
+Value failure_result(Interp& I, const char* who, Value fail) {
+  if (!is_applicable(I, fail)) return fail;
+  if (!accepts_zero_args(fail)) {
+    throw_contract(I, who,
+                   "arity mismatch for failure procedure;\n given procedure does not accept zero arguments\n"
+                   "  procedure: " + printed(I, fail));
+  }
+  return I.call0(fail);
+}
+
+// The value slot of key in any table, or null. The key is slot[-1].
+Value* value_slot(Interp& I, Value h, Value key) {
+  HashInfo* info = hash_info(h);
+  if (info->count == 0) return nullptr;
+  if (info->is_mutable) return mutable_find(I, h, key);
+  return trie_find(I, info->kind, trie_root(h), key, key_hash(info->kind, key));
+}
+
+// (hash-ref h k [failure])
+Value p_hash_ref(Interp& I, Value* a, int n) {
+  check_hash(I, "hash-ref", a, n);
+  Value v = hash_lookup(I, a[0], a[1]);
+  if (!v.is_undefined()) return v;
+  if (n < 3) throw_contract(I, "hash-ref", "no value found for key\n  key: " + printed(I, a[1]));
+  return failure_result(I, "hash-ref", a[2]);
+}
+
+// (hash-ref-key h k [failure]): the key as stored in the table
+Value p_hash_ref_key(Interp& I, Value* a, int n) {
+  check_hash(I, "hash-ref-key", a, n);
+  if (Value* slot = value_slot(I, a[0], a[1])) return slot[-1];
+  if (n < 3) throw_contract(I, "hash-ref-key", "no value found for key\n  key: " + printed(I, a[1]));
+  return failure_result(I, "hash-ref-key", a[2]);
+}
+
+Value p_hash_has_key(Interp& I, Value* a, int n) {
+  check_hash(I, "hash-has-key?", a, n);
+  return Value::boolean(!hash_lookup(I, a[0], a[1]).is_undefined());
+}
+
+// (hash-set h k v)
+Value p_hash_set(Interp& I, Value* a, int n) {
+  check_immutable(I, "hash-set", a, n);
+  return hash_with(I, a[0], a[1], a[2]);
+}
+
+[[noreturn]] void throw_odd_pairs(Interp& I, const char* who, Value* pairs, int n) {
+  throw_contract(I, who,
+                 "expected an even number of association elements, but received an odd number of association "
+                 "elements\n  association elements: " +
+                     printed(I, I.list_from(pairs, size_t(n))));
+}
+
+// (hash-set* h k v ...)
+Value p_hash_set_star(Interp& I, Value* a, int n) {
+  check_immutable(I, "hash-set*", a, n);
+  if ((n - 1) % 2) throw_odd_pairs(I, "hash-set*", a + 1, n - 1);
+  Value h = a[0];
+  for (int i = 1; i < n; i += 2) h = hash_with(I, h, a[i], a[i + 1]);
+  return h;
+}
+
+Value p_hash_remove(Interp& I, Value* a, int n) {
+  check_immutable(I, "hash-remove", a, n);
+  return hash_without(I, a[0], a[1]);
+}
+
+Value p_hash_set_bang(Interp& I, Value* a, int n) {
+  check_mutable(I, "hash-set!", a, n);
+  mutable_put(I, a[0], a[1], a[2]);
+  return kVoid;
+}
+
+Value p_hash_set_star_bang(Interp& I, Value* a, int n) {
+  check_mutable(I, "hash-set*!", a, n);
+  if ((n - 1) % 2) throw_odd_pairs(I, "hash-set*!", a + 1, n - 1);
+  for (int i = 1; i < n; i += 2) mutable_put(I, a[0], a[i], a[i + 1]);
+  return kVoid;
+}
+
+Value p_hash_remove_bang(Interp& I, Value* a, int n) {
+  check_mutable(I, "hash-remove!", a, n);
+  mutable_delete(I, a[0], a[1]);
+  return kVoid;
+}
+
+Value p_hash_clear_bang(Interp& I, Value* a, int n) {
+  check_mutable(I, "hash-clear!", a, n);
+  mutable_clear(I, a[0]);
+  return kVoid;
+}
+
+Value p_hash_clear(Interp& I, Value* a, int n) {
+  check_immutable(I, "hash-clear", a, n);
+  return make_hash_table(I, hash_info(a[0])->kind, false);
+}
+
+Value p_hash_count(Interp& I, Value* a, int n) {
+  check_hash(I, "hash-count", a, n);
+  return Value::fixnum(int64_t(hash_count(a[0])));
+}
+
+Value p_hash_empty(Interp& I, Value* a, int n) {
+  check_hash(I, "hash-empty?", a, n);
+  return Value::boolean(hash_count(a[0]) == 0);
+}
+
+// (hash-keys h [try-order?]), (hash-values h [try-order?]), (hash->list h [try-order?])
+enum class Part { Keys, Values, Pairs };
+Value entries_list(Interp& I, const char* who, Value* a, int n, Part part) {
+  if (!is_hash(a[0])) throw_wrong_type(I, who, "hash?", a[0]);
+  std::vector<std::pair<Value, Value>> entries;
+  hash_entries(a[0], entries, n > 1 && a[1].is_true());
+  Value l = kNull;
+  for (size_t i = entries.size(); i-- > 0;) {
+    auto [k, v] = entries[i];
+    Value x = part == Part::Keys ? k : part == Part::Values ? v : I.heap.cons(k, v);
+    l = I.heap.cons(x, l);
+  }
+  return l;
+}
+Value p_hash_keys(Interp& I, Value* a, int n) { return entries_list(I, "hash-keys", a, n, Part::Keys); }
+Value p_hash_values(Interp& I, Value* a, int n) { return entries_list(I, "hash-values", a, n, Part::Values); }
+Value p_hash_to_list(Interp& I, Value* a, int n) { return entries_list(I, "hash->list", a, n, Part::Pairs); }
+
+Value p_hash_copy(Interp& I, Value* a, int) {
+  if (!is_hash(a[0])) throw_wrong_type(I, "hash-copy", "hash?", a[0]);
+  Value c = hash_copy(I, a[0], true);
+  hash_info(c)->weak = hash_info(a[0])->weak;
+  return c;
+}
+
+Value p_hash_p(Interp&, Value* a, int) { return Value::boolean(is_hash(a[0])); }
+Value kind_test(Interp& I, const char* who, Value h, HashKind k) {
+  if (!is_hash(h)) throw_wrong_type(I, who, "hash?", h);
+  return Value::boolean(hash_info(h)->kind == k);
+}
+Value p_hash_eq(Interp& I, Value* a, int) { return kind_test(I, "hash-eq?", a[0], HashKind::Eq); }
+Value p_hash_eqv(Interp& I, Value* a, int) { return kind_test(I, "hash-eqv?", a[0], HashKind::Eqv); }
+Value p_hash_equal(Interp& I, Value* a, int) { return kind_test(I, "hash-equal?", a[0], HashKind::Equal); }
+Value p_hash_weak(Interp& I, Value* a, int) {
+  if (!is_hash(a[0])) throw_wrong_type(I, "hash-weak?", "hash?", a[0]);
+  return Value::boolean(hash_info(a[0])->weak);
+}
+
+// (%hash-absent): the value hash-ref returns for a missing key when asked
+// for a sentinel by the Scheme-level procedures (hash-update! ...).
+Value p_hash_ref_or_undefined(Interp& I, Value* a, int n) {
+  check_hash(I, "hash-ref", a, n);
+  Value v = hash_lookup(I, a[0], a[1]);
+  return v.is_undefined() ? a[2] : v;
+}
+
+const PrimDef kHashPrims[] = {
+    {"hash", p_hash, 0, -1},
+    {"hasheq", p_hasheq, 0, -1},
+    {"hasheqv", p_hasheqv, 0, -1},
+    {"make-hash", p_make_hash, 0, 1},
+    {"make-hasheq", p_make_hasheq, 0, 1},
+    {"make-hasheqv", p_make_hasheqv, 0, 1},
+    {"make-weak-hash", p_make_weak_hash, 0, 1},
+    {"make-weak-hasheq", p_make_weak_hasheq, 0, 1},
+    {"make-weak-hasheqv", p_make_weak_hasheqv, 0, 1},
+    {"make-immutable-hash", p_make_immutable_hash, 0, 1},
+    {"make-immutable-hasheq", p_make_immutable_hasheq, 0, 1},
+    {"make-immutable-hasheqv", p_make_immutable_hasheqv, 0, 1},
+    {"hash-ref", p_hash_ref, 2, 3},
+    {"hash-ref-key", p_hash_ref_key, 2, 3},
+    {"hash-has-key?", p_hash_has_key, 2, 2},
+    {"hash-set", p_hash_set, 3, 3},
+    {"hash-set*", p_hash_set_star, 1, -1},
+    {"hash-remove", p_hash_remove, 2, 2},
+    {"hash-set!", p_hash_set_bang, 3, 3},
+    {"hash-set*!", p_hash_set_star_bang, 1, -1},
+    {"hash-remove!", p_hash_remove_bang, 2, 2},
+    {"hash-clear!", p_hash_clear_bang, 1, 1},
+    {"hash-clear", p_hash_clear, 1, 1},
+    {"hash-count", p_hash_count, 1, 1},
+    {"hash-empty?", p_hash_empty, 1, 1},
+    {"hash-keys", p_hash_keys, 1, 2},
+    {"hash-values", p_hash_values, 1, 2},
+    {"hash->list", p_hash_to_list, 1, 2},
+    {"hash-copy", p_hash_copy, 1, 1},
+    {"hash?", p_hash_p, 1, 1},
+    {"hash-eq?", p_hash_eq, 1, 1},
+    {"hash-eqv?", p_hash_eqv, 1, 1},
+    {"hash-equal?", p_hash_equal, 1, 1},
+    {"hash-weak?", p_hash_weak, 1, 1},
+    {"%hash-ref/default", p_hash_ref_or_undefined, 3, 3},
+};
+
+}  // namespace
+
+void register_hash_primitives(Interp& I) { I.define_primitives(kHashPrims); }
+
 }  // namespace ergo

@@ -2,6 +2,8 @@
 #pragma once
 
 #include <cstdint>
+#include <utility>
+#include <vector>
 
 #include "core/interp.hpp"
 
@@ -9,22 +11,33 @@ namespace ergo {
 
 enum class HashKind : uint8_t { Eq, Eqv, Equal };
 
-// HashTable object (generic layout), an insertion-ordered open-addressing
-// table:
-//   vals [entries, index]
-//     entries: Vector of 3*capacity slots (hash as fixnum, key, value);
-//              a removed entry has an empty key slot (the zero word)
+// A HashTable object (generic layout) has two Value fields and a HashInfo in
+// its raw bytes. The two kinds of table store their entries differently:
+//
+// * Immutable tables (hash, hasheq, hash-set ...) are persistent hash array
+//   mapped tries (CHAMP layout, 16-way): vals [root node or #f, #f]. An
+//   update copies only the path from the root to the changed entry, so
+//   hash-set is O(log16 n) time and space and the old table is untouched.
+//   Trie nodes are Type::Other objects (see hash.cpp) that never escape to
+//   Scheme code. The trie is canonical (its shape depends only on the set of
+//   keys), and its iteration order is Racket CS's for fixnum, character and
+//   symbol keys, because the key hashes (equal.hpp) and the node layout
+//   (entries of a node before its subnodes, both by hash digit) agree.
+//
+// * Mutable tables (make-hash, ...) are insertion-ordered open-addressing
+//   tables: vals [entries, index].
+//     entries: Vector of 3*capacity slots (hash as fixnum, key, value); a
+//              removed entry has an empty key slot (the zero word)
 //     index:   Bytes of int32 slots (power-of-two count): -1 free,
 //              -2 removed, otherwise an entry number
-//   raw  HashInfo
-// Immutable tables (hasheq, hash-set) are updated by copying; iteration
-// order is insertion order.
+//   Their iteration order is insertion order.
 struct HashInfo {
   uint32_t count;     // live entries
-  uint32_t used;      // entries ever filled (live + removed)
-  uint32_t capacity;  // entry capacity
+  uint32_t used;      // mutable: entries ever filled (live + removed)
+  uint32_t capacity;  // mutable: entry capacity
   HashKind kind;
   bool is_mutable;
+  bool weak;          // made by make-weak-hash* (held strongly all the same)
 };
 
 inline HashInfo* hash_info(Value h) { return reinterpret_cast<HashInfo*>(as_generic(h)->raw()); }
@@ -33,21 +46,40 @@ inline bool is_hash(Value v) { return is_type(v, Type::HashTable); }
 Value make_hash_table(Interp& I, HashKind kind, bool is_mutable, size_t capacity = 8);
 // kUndefined when the key is absent.
 Value hash_lookup(Interp& I, Value h, Value key);
-void hash_put(Interp& I, Value h, Value key, Value val);     // in place (any table)
-bool hash_delete(Interp& I, Value h, Value key);             // in place
+// Store in place. On an immutable table this replaces its trie root, which
+// is only proper while the table is being built (literals, constructors).
+void hash_put(Interp& I, Value h, Value key, Value val);
+bool hash_delete(Interp& I, Value h, Value key);  // in place, as hash_put
+// Functional update of an immutable table: a new table.
+Value hash_with(Interp& I, Value h, Value key, Value val);
+Value hash_without(Interp& I, Value h, Value key);
 Value hash_copy(Interp& I, Value h, bool is_mutable);
 size_t hash_count(Value h);
 
-// Visit live entries in insertion order. f(key, value) -> bool (false stops).
+// The entries in the table's own order (see above) or, when `ordered`, in
+// the order Racket's printer uses: sorted when every key is orderable
+// (booleans, characters, reals, symbols, keywords, strings, byte strings,
+// null, void, eof, in that order of kinds), the table's order otherwise.
+// The Values stay reachable through the table as long as it is not changed.
+void hash_entries(Value h, std::vector<std::pair<Value, Value>>& out, bool ordered);
+
+// Visit the entries in printing order (see hash_entries). f(key, value) ->
+// bool (false stops). f must not change the table.
 template <class F>
 void hash_each(Value h, F&& f) {
-  Value entries = as_generic(h)->vals[0];
-  uint32_t used = hash_info(h)->used;
-  for (uint32_t i = 0; i < used; ++i) {
-    Value* e = vector_data(entries) + 3 * i;
-    if (e[1].is_empty_slot()) continue;
-    if (!f(e[1], e[2])) return;
-  }
+  std::vector<std::pair<Value, Value>> entries;
+  hash_entries(h, entries, true);
+  for (auto& [k, v] : entries)
+    if (!f(k, v)) return;
+}
+
+// Visit the entries in the table's own order; f must not change the table.
+template <class F>
+void hash_each_unordered(Value h, F&& f) {
+  std::vector<std::pair<Value, Value>> entries;
+  hash_entries(h, entries, false);
+  for (auto& [k, v] : entries)
+    if (!f(k, v)) return;
 }
 
 void register_hash_primitives(Interp& I);
