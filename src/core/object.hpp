@@ -140,6 +140,10 @@ struct SrcLoc {
 
 // Pair flag: kFlagA set means the header payload holds a SrcLoc.
 constexpr uint64_t kPairHasLoc = kFlagA;
+// Pair flag: the pair is known to start a proper list (set by list?, see
+// runtime/list_prims.cpp). Sound because Scheme code cannot change a cdr;
+// C++ code may only change the cdr of a pair still being built.
+constexpr uint64_t kPairIsList = kFlagB;
 
 // ---------------------------------------------------------------------------
 // Typed views and predicates

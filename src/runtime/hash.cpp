@@ -4,10 +4,10 @@
 #include <algorithm>
 #include <bit>
 
-#include "compile/code.hpp"
 #include "read/printer.hpp"
 #include "runtime/equal.hpp"
 #include "runtime/numbers.hpp"
+#include "runtime/procs.hpp"
 
 namespace ergo {
 
@@ -679,40 +679,11 @@ ASSOC_MAKER(p_make_immutable_hasheq, "make-immutable-hasheq", HashKind::Eq, fals
 ASSOC_MAKER(p_make_immutable_hasheqv, "make-immutable-hasheqv", HashKind::Eqv, false, false)
 #undef ASSOC_MAKER
 
-bool accepts_zero_args(Value f) {
-  if (is_closure(f)) {
-    const CodeInfo* ci = code_info(closure_code(f));
-    return ci->nreq == 0;
-  }
-  if (is_primitive(f)) return reinterpret_cast<const PrimitiveInfo*>(as_generic(f)->raw())->min_args == 0;
-  if (is_type(f, Type::CaseLambda)) {
-    auto g = as_generic(f);
-    for (uint32_t i = 1; i < g->nvals; ++i)
-      if (code_info(closure_code(g->vals[i]))->nreq == 0) return true;
-    return false;
-  }
-  return true;
-}
-
-bool is_applicable(Interp& I, Value f) {
-  if (!f.is_object()) return false;
-  switch (f.as_object()->type()) {
-    case Type::Closure:
-    case Type::Primitive:
-    case Type::CaseLambda:
-    case Type::Continuation:
-    case Type::EscapeCont:
-    case Type::Parameter: return true;
-    case Type::Struct: return !I.struct_procedure(f).is_false();
-    default: return false;
-  }
-}
-
 // The failure result of hash-ref and friends: the result of calling a
 // procedure of no arguments, or the value itself.
 Value failure_result(Interp& I, const char* who, Value fail) {
-  if (!is_applicable(I, fail)) return fail;
-  if (!accepts_zero_args(fail)) {
+  if (!is_procedure_value(I, fail)) return fail;
+  if (!accepts_args(I, fail, 0)) {
     throw_contract(I, who,
                    "arity mismatch for failure procedure;\n given procedure does not accept zero arguments\n"
                    "  procedure: " + printed(I, fail));

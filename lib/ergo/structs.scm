@@ -1,0 +1,7 @@
+;;; structs.scm — run-time helpers of the struct forms (see runtime/structs.cpp).
+
+;; The procedure of a struct type whose prop:procedure is a field index k
+;; (among the type's own fields): it applies what that field holds.
+(define (%struct-field-caller super k)
+  (let ((i (+ k (if super (%struct-type-field-count super) 0))))
+    (lambda (self . args) (apply (%struct-ref self i) args))))
