@@ -150,7 +150,7 @@
           (else (loop (cdr l) (cons (car l) acc))))))
 
 (define (partition f l)
-  (%check-procedure 'partition f 1 "(any/c . -> . any/c)")
+  (%check-procedure 'partition f 1 "(any/c . -> . any/c)" 0 f l)
   (%check-list 'partition l 1 f l)
   (let loop ((l l) (yes '()) (no '()))
     (cond ((null? l) (values (reverse yes) (reverse no)))
@@ -158,7 +158,7 @@
           (else (loop (cdr l) yes (cons (car l) no))))))
 
 (define (filter-map f l . ls)
-  (%check-procedure 'filter-map f 1 "procedure?" 0 f l)
+  (apply %check-procedure 'filter-map f #f "procedure?" 0 f l ls)
   (apply %check-lists 'filter-map f l ls)
   (let loop ((ls (cons l ls)) (acc '()))
     (if (pair? (car ls))
@@ -167,8 +167,8 @@
         (reverse acc))))
 
 (define (count f l . ls)
-  (%check-procedure 'count f 0 "procedure?")
-  (%check-list 'count l 1 f l)
+  (apply %check-procedure 'count f #f "procedure?" 0 f l ls)
+  (apply %check-list 'count l 1 f l ls)
   (apply %check-lists 'count f l ls)
   (let loop ((ls (cons l ls)) (n 0))
     (if (pair? (car ls))
@@ -267,51 +267,13 @@
 
 ;; --- sorting ------------------------------------------------------------------------
 
-;; A stable bottom-up merge sort of the n elements of vector v, by less?
-;; on the keys in vector ks (v itself when there are no keys). Returns the
-;; vector holding the result.
-(define (%merge-sort! v ks n less?)
-  (let pass ((width 1) (src v) (srck ks) (dst (make-vector n #f)) (dstk (if (eq? ks v) #f (make-vector n #f))))
-    (if (>= width n)
-        src
-        (let ((dk (or dstk dst)))
-          (let runs ((lo 0))
-            (when (< lo n)
-              (let* ((mid (if (< (+ lo width) n) (+ lo width) n))
-                     (hi (if (< (+ mid width) n) (+ mid width) n)))
-                (let merge ((i lo) (j mid) (k lo))
-                  (when (< k hi)
-                    (if (and (< i mid) (or (>= j hi) (not (less? (vector-ref srck j) (vector-ref srck i)))))
-                        (begin
-                          (vector-set! dst k (vector-ref src i))
-                          (when dstk (vector-set! dstk k (vector-ref srck i)))
-                          (merge (+ i 1) j (+ k 1)))
-                        (begin
-                          (vector-set! dst k (vector-ref src j))
-                          (when dstk (vector-set! dstk k (vector-ref srck j)))
-                          (merge i (+ j 1) (+ k 1))))))
-                (runs hi))))
-          (pass (* width 2) dst dk src (and dstk srck))))))
-
-;; (sort l less? #:key key #:cache-keys? cache?), stable
+;; (sort l less? #:key key #:cache-keys? cache?): stable; the sorting itself
+;; is %sort (list_prims.cpp).
 (define (sort l less? #:key [key #f] #:cache-keys? [cache? #f])
   (%check-list 'sort l)
   (%check-procedure 'sort less? 2 "(any/c any/c . -> . any/c)")
   (when key (%check-procedure 'sort key 1 "(any/c . -> . any/c)"))
-  (let ((less? (if (and key (not cache?)) (lambda (a b) (less? (key a) (key b))) less?)))
-    (if (or (null? l)
-            (let sorted? ((prev (car l)) (rest (cdr l)))
-              (or (null? rest)
-                  (and (not (if (and key cache?) (less? (key (car rest)) (key prev)) (less? (car rest) prev)))
-                       (sorted? (car rest) (cdr rest))))))
-        l
-        (let* ((v (list->vector l))
-               (n (vector-length v)))
-          (if (and key cache?)
-              (let ((ks (make-vector n #f)))
-                (let fill ((i 0)) (when (< i n) (vector-set! ks i (key (vector-ref v i))) (fill (+ i 1))))
-                (vector->list (%merge-sort! v ks n less?)))
-              (vector->list (%merge-sort! v v n less?)))))))
+  (%sort l less? key cache?))
 
 ;; --- duplicates and extremes ---------------------------------------------------------
 

@@ -1,4 +1,6 @@
 // list_prims.cpp — pairs and lists: car/cdr family, construction, search, slicing, and their checks.
+#include <algorithm>
+
 #include "read/printer.hpp"
 #include "runtime/equal.hpp"
 #include "runtime/format.hpp"
@@ -488,6 +490,14 @@ Value p_add_between(Interp& I, Value* a, int n) {
   Value l = pos[0], sep = pos[1];
   if (!is_list(l)) throw_wrong_type_at(I, "add-between", "list?", 0, pos, 2);
   if (before_last.is_undefined()) before_last = sep;
+  if (!splice) {
+    for (auto [kw, v] : {std::pair{"before-first", before_first}, std::pair{"after-last", after_last}}) {
+      if (!v.is_null()) {
+        throw_contract(I, "add-between", std::string("#:") + kw + " can only be used in splicing mode\n  given: " +
+                                             printed(I, v) + "\n  given list...: " + printed(I, l));
+      }
+    }
+  }
   RootedValues out(I.heap);
   auto put = [&](Value v, bool spliced) {
     if (spliced) {
@@ -496,14 +506,12 @@ Value p_add_between(Interp& I, Value* a, int n) {
       out.push_back(v);
     }
   };
-  if (is_pair(l)) {
-    put(before_first, true);
-    for (Value x = l; is_pair(x); x = cdr(x)) {
-      if (x != l) put(is_pair(cdr(x)) ? sep : before_last, splice);
-      out.push_back(car(x));
-    }
-    put(after_last, true);
+  put(before_first, true);
+  for (Value x = l; is_pair(x); x = cdr(x)) {
+    if (x != l) put(is_pair(cdr(x)) ? sep : before_last, splice);
+    out.push_back(car(x));
   }
+  put(after_last, true);
   return I.list_from(out.vec().data(), out.size());
 }
 
@@ -570,15 +578,71 @@ Value p_check_list(Interp& I, Value* a, int n) {
   throw_wrong_type_at(I, who, "list?", int(a[2].as_fixnum()), a + 3, n - 3);
 }
 
-// (%check-procedure who f arity expected [position args...]): f must
-// accept `arity` arguments
+// (%check-procedure who f arity expected [position args...]): f must be a
+// procedure accepting `arity` arguments (any number when arity is #f)
 Value p_check_procedure(Interp& I, Value* a, int n) {
   Value f = a[1];
-  if (is_procedure_value(I, f) && accepts_args(I, f, int(a[2].as_fixnum()))) return kVoid;
+  if (is_procedure_value(I, f) && (a[2].is_false() || accepts_args(I, f, int(a[2].as_fixnum())))) return kVoid;
   std::string who(symbol_name(a[0]));
   std::string expected = string_utf8(a[3]);
   if (n == 4) throw_wrong_type(I, who, expected, f);
   throw_wrong_type_at(I, who, expected, int(a[4].as_fixnum()), a + 5, n - 5);
+}
+
+// ---------------------------------------------------------------------------
+// Sorting
+// ---------------------------------------------------------------------------
+
+// Calls a two-argument procedure: a primitive's C++ function directly, any
+// other procedure through a nested run of the VM.
+struct Caller2 {
+  Interp& I;
+  Value proc;
+  const PrimitiveInfo* prim = nullptr;
+  Caller2(Interp& interp, Value p) : I(interp), proc(p) {
+    if (is_primitive(p)) {
+      auto* info = reinterpret_cast<const PrimitiveInfo*>(as_generic(p)->raw());
+      if (info->vm_op == 0) prim = info;
+    }
+  }
+  Value operator()(Value a, Value b) const {
+    if (prim) {
+      Value frame[3] = {proc, a, b};  // a primitive finds itself at args[-1]
+      return prim->fn(I, frame + 1, 2);
+    }
+    return I.call2(proc, a, b);
+  }
+};
+
+// (%sort l less? key cache?): the checked list l sorted stably. With a key
+// procedure (else #f), elements compare by their keys, computed once each
+// when cache? is true and at every comparison otherwise (as Racket does).
+// A list that is already sorted is returned as it is.
+Value p_sort(Interp& I, Value* a, int) {
+  Value l = a[0], key = a[2];
+  bool cache = a[3].is_true();
+  Caller2 less(I, a[1]);
+  RootedValues elems(I.heap);
+  elements(l, elems);
+  size_t n = elems.size();
+  RootedValues keys(I.heap);
+  if (!key.is_false() && cache)
+    for (size_t i = 0; i < n; ++i) keys.push_back(I.call1(key, elems[i]));
+  auto key_of = [&](size_t i) { return key.is_false() ? elems[i] : cache ? keys[i] : I.call1(key, elems[i]); };
+  auto before = [&](size_t i, size_t j) {
+    Value ki = key_of(i);
+    Value kj = key_of(j);
+    return less(ki, kj).is_true();
+  };
+  bool sorted = true;
+  for (size_t i = 1; i < n && sorted; ++i) sorted = !before(i, i - 1);
+  if (sorted) return l;
+  std::vector<uint32_t> order(n);
+  for (size_t i = 0; i < n; ++i) order[i] = uint32_t(i);
+  std::stable_sort(order.begin(), order.end(), [&](uint32_t i, uint32_t j) { return before(i, j); });
+  Value out = kNull;
+  for (size_t i = n; i-- > 0;) out = I.heap.cons(elems[order[i]], out);
+  return out;
 }
 
 // (%index? v): a nonnegative fixnum (a count or an index)
@@ -651,6 +715,7 @@ const PrimDef kListPrims[] = {
     {"%check-list", p_check_list, 2, -1},
     {"%check-procedure", p_check_procedure, 4, -1},
     {"%index?", p_index_p, 1, 1},
+    {"%sort", p_sort, 4, 4},
 };
 
 }  // namespace
