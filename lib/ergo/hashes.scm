@@ -4,9 +4,11 @@
 ;; a missing key.
 (define %absent (box 'absent))
 
-(define (%check-mutable-hash who h)
+(define (%check-mutable-hash who h . args)
   (unless (and (hash? h) (not (immutable? h)))
-    (raise-argument-error who "(and/c hash? (not/c immutable?))" h)))
+    (if (null? args)
+        (raise-argument-error who "(and/c hash? (not/c immutable?))" h)
+        (apply raise-argument-error who "(and/c hash? (not/c immutable?))" 0 h args))))
 (define (%check-immutable-hash who h)
   (unless (and (hash? h) (immutable? h))
     (raise-argument-error who "(and/c hash? immutable?)" h)))
@@ -19,7 +21,7 @@
 ;; (hash-ref! h k v): the value of k, storing v (or the result of calling
 ;; it) first when k is absent
 (define (hash-ref! h k v)
-  (%check-mutable-hash 'hash-ref! h)
+  (%check-mutable-hash 'hash-ref! h k v)
   (let ((x (%hash-ref/default h k %absent)))
     (if (eq? x %absent)
         (let ((x (if (procedure? v) (v) v)))

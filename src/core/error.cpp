@@ -62,6 +62,9 @@ void throw_index_range(Interp& I, std::string_view who, std::string_view kind, V
     msg += ": index is out of range for empty ";
     msg += kind;
     msg += "\n  index: " + print_to_string(I, index, PrintStyle::Print);
+    msg += "\n  ";
+    msg += kind;
+    msg += ": " + print_to_string(I, object, PrintStyle::Print);
   } else {
     msg += ": index is out of range\n  index: " + print_to_string(I, index, PrintStyle::Print);
     msg += "\n  valid range: [0, " + std::to_string(length - 1) + "]";

@@ -152,7 +152,7 @@ bool equal(Interp& I, Value a, Value b) {
               hx->weak != hy->weak)
             return false;
           bool ok = true;
-          hash_each_unordered(x, [&](Value k, Value v) {
+          hash_each_in(x, HashOrder::Table, [&](Value k, Value v) {
             Value w = hash_lookup(I, y, k);
             if (w.is_undefined()) {
               ok = false;
@@ -231,7 +231,7 @@ uint64_t equal_hash(Value v) {
           // order-independent: a sum over the first entries' key codes
           uint64_t sum = 0x9abc + hash_count(x);
           int n = 0;
-          hash_each_unordered(x, [&](Value k, Value) {
+          hash_each_in(x, HashOrder::Table, [&](Value k, Value) {
             sum += equal_hash(k);
             return ++n < 8;
           });

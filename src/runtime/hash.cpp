@@ -487,6 +487,9 @@ int orderable_kind(Value v) {
   return -1;
 }
 
+// The kinds of keys that write sorts (when all keys are of that kind).
+bool write_sorts_kind(int kind) { return kind >= 2 && kind <= 6; }
+
 bool real_less(Value a, Value b) {
   if (a.is_fixnum() && b.is_fixnum()) return a.as_fixnum() < b.as_fixnum();
   return num::to_double(a) < num::to_double(b);
@@ -583,10 +586,10 @@ Value hash_without(Interp& I, Value h, Value key) {
   return new_immutable(I, info->kind, root, info->count - 1);
 }
 
-void hash_entries(Value h, std::vector<std::pair<Value, Value>>& out, bool ordered) {
+void hash_entries(Value h, std::vector<std::pair<Value, Value>>& out, HashOrder order) {
   HashInfo* info = hash_info(h);
   out.reserve(out.size() + info->count);
-  size_t start = out.size();
+  auto start = out.end() - out.begin();
   if (info->is_mutable) {
     Value entries = as_generic(h)->vals[0];
     uint32_t used = info->used;
@@ -597,17 +600,21 @@ void hash_entries(Value h, std::vector<std::pair<Value, Value>>& out, bool order
   } else {
     trie_collect(trie_root(h), out);
   }
-  if (!ordered) return;
-  for (size_t i = start; i < out.size(); ++i)
-    if (orderable_kind(out[i].first) < 0) return;
-  std::stable_sort(out.begin() + ptrdiff_t(start), out.end(),
-                   [](const auto& a, const auto& b) { return orderable_less(a.first, b.first); });
+  auto first = out.begin() + start;
+  if (order == HashOrder::Table || first == out.end()) return;
+  int kind = orderable_kind(first->first);
+  for (auto it = first; it != out.end(); ++it) {
+    int k = orderable_kind(it->first);
+    if (k < 0) return;
+    if (order == HashOrder::Write && (k != kind || !write_sorts_kind(k))) return;
+  }
+  std::stable_sort(first, out.end(), [](const auto& a, const auto& b) { return orderable_less(a.first, b.first); });
 }
 
 Value hash_copy(Interp& I, Value h, bool is_mutable) {
   HashInfo* info = hash_info(h);
   std::vector<std::pair<Value, Value>> entries;  // reachable through h, which stays unchanged
-  hash_entries(h, entries, false);
+  hash_entries(h, entries, HashOrder::Table);
   Value c = make_hash_table(I, info->kind, is_mutable, entries.size() + 1);
   for (auto& [k, v] : entries) hash_put(I, c, k, v);
   return c;
@@ -712,7 +719,7 @@ Value p_hash_ref(Interp& I, Value* a, int n) {
 Value p_hash_ref_key(Interp& I, Value* a, int n) {
   check_hash(I, "hash-ref-key", a, n);
   if (Value* slot = value_slot(I, a[0], a[1])) return slot[-1];
-  if (n < 3) throw_contract(I, "hash-ref-key", "no value found for key\n  key: " + printed(I, a[1]));
+  if (n < 3) throw_contract(I, "hash-ref-key", "hash does not contain key\n  key: " + printed(I, a[1]));
   return failure_result(I, "hash-ref-key", a[2]);
 }
 
@@ -793,7 +800,7 @@ enum class Part { Keys, Values, Pairs };
 Value entries_list(Interp& I, const char* who, Value* a, int n, Part part) {
   if (!is_hash(a[0])) throw_wrong_type(I, who, "hash?", a[0]);
   std::vector<std::pair<Value, Value>> entries;
-  hash_entries(a[0], entries, n > 1 && a[1].is_true());
+  hash_entries(a[0], entries, n > 1 && a[1].is_true() ? HashOrder::Pretty : HashOrder::Table);
   Value l = kNull;
   for (size_t i = entries.size(); i-- > 0;) {
     auto [k, v] = entries[i];

@@ -56,31 +56,36 @@ Value hash_without(Interp& I, Value h, Value key);
 Value hash_copy(Interp& I, Value h, bool is_mutable);
 size_t hash_count(Value h);
 
-// The entries in the table's own order (see above) or, when `ordered`, in
-// the order Racket's printer uses: sorted when every key is orderable
-// (booleans, characters, reals, symbols, keywords, strings, byte strings,
-// null, void, eof, in that order of kinds), the table's order otherwise.
-// The Values stay reachable through the table as long as it is not changed.
-void hash_entries(Value h, std::vector<std::pair<Value, Value>>& out, bool ordered);
+// The orders in which Racket lists the entries of a table.
+enum class HashOrder {
+  Table,   // the table's own order (see above): hash-keys, hash-map, ...
+  Write,   // write, display and print: sorted when the keys are all reals,
+           // all symbols, all keywords, all strings or all byte strings;
+           // the table's order otherwise
+  Pretty,  // the pretty-printer (the REPL's results) and hash-keys with
+           // try-order?: sorted when every key is orderable (booleans,
+           // characters, reals, symbols, keywords, strings, byte strings,
+           // null, void, eof, in that order of kinds); the table's order
+           // otherwise
+};
 
-// Visit the entries in printing order (see hash_entries). f(key, value) ->
-// bool (false stops). f must not change the table.
+// Append the entries of h in the given order. The Values stay reachable
+// through the table as long as it is not changed.
+void hash_entries(Value h, std::vector<std::pair<Value, Value>>& out, HashOrder order);
+
+// Visit the entries: f(key, value) -> bool (false stops). f must not
+// change the table. hash_each uses the order of write/display/print.
 template <class F>
-void hash_each(Value h, F&& f) {
+void hash_each_in(Value h, HashOrder order, F&& f) {
   std::vector<std::pair<Value, Value>> entries;
-  hash_entries(h, entries, true);
+  hash_entries(h, entries, order);
   for (auto& [k, v] : entries)
     if (!f(k, v)) return;
 }
-
-// Visit the entries in the table's own order; f must not change the table.
 template <class F>
-void hash_each_unordered(Value h, F&& f) {
-  std::vector<std::pair<Value, Value>> entries;
-  hash_entries(h, entries, false);
-  for (auto& [k, v] : entries)
-    if (!f(k, v)) return;
-}
+void hash_each(Value h, F&& f) { hash_each_in(h, HashOrder::Write, f); }
+template <class F>
+void hash_each_pretty(Value h, F&& f) { hash_each_in(h, HashOrder::Pretty, f); }
 
 void register_hash_primitives(Interp& I);
 

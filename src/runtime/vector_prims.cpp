@@ -97,12 +97,12 @@ Value p_vector_length(Interp& I, Value* a, int) {
 }
 
 Value p_vector_ref(Interp& I, Value* a, int n) {
-  if (!is_vector(a[0])) throw_wrong_type_at(I, "vector-ref", "vector?", 0, a, n);
+  if (!is_vector(a[0])) throw_wrong_type(I, "vector-ref", "vector?", a[0]);
   return vector_data(a[0])[index_arg(I, "vector-ref", a[0], a[1])];
 }
 
 Value p_vector_set_bang(Interp& I, Value* a, int n) {
-  if (!is_mutable_vector(a[0])) throw_wrong_type_at(I, "vector-set!", kMutableVector, 0, a, n);
+  if (!is_mutable_vector(a[0])) throw_wrong_type(I, "vector-set!", kMutableVector, a[0]);
   size_t i = index_arg(I, "vector-set!", a[0], a[1]);
   I.heap.store(a[0].as_object(), &vector_data(a[0])[i], a[2]);
   return kVoid;
@@ -153,8 +153,8 @@ Value p_list_to_vector(Interp& I, Value* a, int) {
 }
 
 Value p_vector_fill(Interp& I, Value* a, int n) {
-  if (!is_vector(a[0])) throw_wrong_type_at(I, "vector-fill!", "vector?", 0, a, n);
-  if (!is_mutable_vector(a[0])) throw_wrong_type_at(I, "vector-fill!", kMutableVector, 0, a, n);
+  if (!is_vector(a[0])) throw_wrong_type(I, "vector-fill!", "vector?", a[0]);
+  if (!is_mutable_vector(a[0])) throw_wrong_type(I, "vector-fill!", kMutableVector, a[0]);
   std::fill(vector_data(a[0]), vector_data(a[0]) + vector_length(a[0]), a[1]);
   I.heap.write_barrier(a[0].as_object());
   return kVoid;
@@ -172,7 +172,7 @@ Value p_vector_copy(Interp& I, Value* a, int n) {
 
 // (vector-copy! dest dest-start src [src-start src-end])
 Value p_vector_copy_bang(Interp& I, Value* a, int n) {
-  if (!is_mutable_vector(a[0])) throw_wrong_type_at(I, "vector-copy!", kMutableVector, 0, a, n);
+  if (!is_mutable_vector(a[0])) throw_wrong_type(I, "vector-copy!", kMutableVector, a[0]);
   if (!a[1].is_fixnum() || a[1].as_fixnum() < 0) throw_wrong_type_at(I, "vector-copy!", "exact-nonnegative-integer?", 1, a, n);
   if (!is_vector(a[2])) throw_wrong_type_at(I, "vector-copy!", "vector?", 2, a, n);
   size_t at = size_t(a[1].as_fixnum());
@@ -280,7 +280,7 @@ Value p_unbox(Interp& I, Value* a, int) {
 }
 Value p_set_box(Interp& I, Value* a, int n) {
   if (!is_type(a[0], Type::Box) || a[0].as_object()->has(kBoxImmutable))
-    throw_wrong_type_at(I, "set-box!", "(and/c box? (not/c immutable?))", 0, a, n);
+    throw_wrong_type(I, "set-box!", "(and/c box? (not/c immutable?))", a[0]);
   I.heap.store(a[0].as_object(), &box_value(a[0]), a[1]);
   return kVoid;
 }
