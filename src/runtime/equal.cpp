@@ -228,12 +228,12 @@ uint64_t equal_hash(Value v) {
           break;
         }
         case Type::HashTable: {
-          // order-independent: a sum over the first entries' key codes
+          // order-independent (equal tables may list their entries in
+          // different orders): a sum over every key's code
           uint64_t sum = 0x9abc + hash_count(x);
-          int n = 0;
           hash_each_in(x, HashOrder::Table, [&](Value k, Value) {
             sum += equal_hash(k);
-            return ++n < 8;
+            return true;
           });
           code = sum;
           break;

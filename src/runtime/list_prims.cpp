@@ -152,20 +152,6 @@ Value p_reverse(Interp& I, Value* a, int) {
   return r;
 }
 
-// (%reverse! l): reverse a list that nobody else holds yet, in place (the
-// accumulators of map, filter...). The result is not marked as a list.
-Value p_reverse_bang(Interp& I, Value* a, int) {
-  Value prev = kNull, l = a[0];
-  while (is_pair(l)) {
-    Value next = cdr(l);
-    l.as_object()->clear(kPairIsList);
-    I.heap.set_cdr(l, prev);
-    prev = l;
-    l = next;
-  }
-  return prev;
-}
-
 Value p_list_copy(Interp& I, Value* a, int) {
   RootedValues items(I.heap);
   Value l = a[0];
@@ -673,7 +659,6 @@ const PrimDef kListPrims[] = {
     {"append", p_append, 0, -1},
     {"append*", p_append_star, 1, -1},
     {"reverse", p_reverse, 1, 1},
-    {"%reverse!", p_reverse_bang, 1, 1},
     {"list-copy", p_list_copy, 1, 1},
     {"length", p_length, 1, 1},
     {"list-ref", p_list_ref, 2, 2},
