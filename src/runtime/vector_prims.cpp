@@ -112,7 +112,8 @@ Value p_vector_set_bang(Interp& I, Value* a, int n) {
 Value p_vector_set_star_bang(Interp& I, Value* a, int n) {
   if (!is_mutable_vector(a[0])) throw_wrong_type_at(I, "vector-set*!", kMutableVector, 0, a, n);
   if ((n - 1) % 2) {
-    throw_contract(I, "vector-set*!", "contract violation\n  expected: an even number of arguments after the vector");
+    throw_contract(I, "vector-set*!", "expected an even number of association elements, but received an odd number: " +
+                                          printed(I, I.list_from(a + 1, size_t(n - 1))));
   }
   for (int k = 1; k < n; k += 2) {
     size_t i = index_arg(I, "vector-set*!", a[0], a[k]);

@@ -131,3 +131,4 @@
 (test "vector-for-each two" (quote (33 22 11)) (let ((acc (quote ()))) (vector-for-each (lambda (x y) (set! acc (cons (+ x y) acc))) #(1 2 3) #(10 20 30)) acc))
 (test-error "vector-map sizes" (vector-map add #(1 2) #(1 2 3)))
 (test-error "vector-map not procedure" (vector-map 5 #(1)))
+(test "(vector-set*! (vector 1 2) 0)" (quote (exception "vector-set*!: expected an even number of association elements, but received an odd number: '(0)")) (vector-set*! (vector 1 2) 0))
