@@ -833,9 +833,9 @@ Value p_hash_weak(Interp& I, Value* a, int) {
   return Value::boolean(hash_info(a[0])->weak);
 }
 
-// (%hash-absent): the value hash-ref returns for a missing key when asked
-// for a sentinel by the Scheme-level procedures (hash-update! ...).
-Value p_hash_ref_or_undefined(Interp& I, Value* a, int n) {
+// (%hash-ref/default h k absent): the value of k, or `absent` (the
+// Scheme-level procedures of hashes.scm pass a value no table holds).
+Value p_hash_ref_or_default(Interp& I, Value* a, int n) {
   check_hash(I, "hash-ref", a, n);
   Value v = hash_lookup(I, a[0], a[1]);
   return v.is_undefined() ? a[2] : v;
@@ -876,7 +876,7 @@ const PrimDef kHashPrims[] = {
     {"hash-eqv?", p_hash_eqv, 1, 1},
     {"hash-equal?", p_hash_equal, 1, 1},
     {"hash-weak?", p_hash_weak, 1, 1},
-    {"%hash-ref/default", p_hash_ref_or_undefined, 3, 3},
+    {"%hash-ref/default", p_hash_ref_or_default, 3, 3},
 };
 
 }  // namespace
