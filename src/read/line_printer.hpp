@@ -111,7 +111,7 @@ struct PrintSeq {
   const char* marker = nullptr;  // constructor name
   Value marker_name;         // struct name symbol (written with write), or empty
   bool marker_struct_prefix = false;  // "struct:" before marker_name
-  const std::vector<uint32_t>* order = nullptr;  // hash entries in printing order
+  const std::vector<std::pair<Value, Value>>* order = nullptr;  // hash entries in printing order (reachable through src)
 
   bool has_marker() const { return marker || !marker_name.is_empty_slot(); }
 };
@@ -160,7 +160,7 @@ class LinePrinter {
   // The hash table's entries (indices into its entry vector) in printing
   // order: sorted when every key is a boolean, character, real number,
   // symbol, keyword, string, null, void or eof; insertion order otherwise.
-  const std::vector<uint32_t>& hash_order(Value h);
+  const std::vector<std::pair<Value, Value>>& hash_order(Value h);
   // The label prefix of a compound: writes "#n#" and returns true when v was
   // printed before, or writes "#n=" when v is labelled and seen first.
   bool write_label(PrintOut& out, Value v);
@@ -196,7 +196,7 @@ class LinePrinter {
   PrintFlavor flavor_;
   std::vector<Frame> frames_;   // Values of frame i live in frame_values_[3i .. 3i+2]
   RootedValues frame_values_;
-  std::unordered_map<const Object*, std::vector<uint32_t>> hash_orders_;
+  std::unordered_map<const Object*, std::vector<std::pair<Value, Value>>> hash_orders_;
 };
 
 }  // namespace ergo

@@ -25,10 +25,16 @@ bool print_is_compound(Value v) {
 
 namespace {
 
+// The entries of the hash table last asked about (child_of visits one table's
+// entries in turn; the Values stay reachable through the table).
+struct HashChildren {
+  const Object* table = nullptr;
+  std::vector<std::pair<Value, Value>> entries;
+};
+
 // The i-th value the first pass visits inside compound v, in Racket's order.
-// Returns false after the last one; an empty Value stands for a removed hash
-// entry (nothing to visit).
-bool child_of(Value v, uint32_t i, Value* out) {
+// Returns false after the last one.
+bool child_of(Value v, uint32_t i, Value* out, HashChildren& hc) {
   switch (v.as_object()->type()) {
     case Type::Pair:
       if (i > 1) return false;
@@ -47,11 +53,15 @@ bool child_of(Value v, uint32_t i, Value* out) {
       *out = struct_fields(v)[i];
       return true;
     case Type::HashTable: {
+      if (hc.table != v.as_object()) {
+        hc.table = v.as_object();
+        hc.entries.clear();
+        hash_entries(v, hc.entries, HashOrder::Table);
+      }
       uint32_t entry = i / 2;
-      if (entry >= hash_info(v)->used) return false;
-      const Value* e = vector_data(as_generic(v)->vals[0]) + 3 * entry;
+      if (entry >= hc.entries.size()) return false;
       // value first, then key
-      *out = e[1].is_empty_slot() ? Value() : (i % 2 == 0 ? e[2] : e[1]);
+      *out = i % 2 == 0 ? hc.entries[entry].second : hc.entries[entry].first;
       return true;
     }
     default:
@@ -146,6 +156,7 @@ bool PrintGraph::meet(Value v, RootedValues& stack, std::vector<uint32_t>& curso
 // the walk of a list's cdr chain detects (tortoise and hare). It returns
 // false, leaving the table incomplete, as soon as it finds any cycle.
 bool PrintGraph::analyse_acyclic(Interp& I, Value root) {
+  HashChildren hash_children;
   struct Node {
     uint32_t index = 0;     // next part (non-pairs)
     uint32_t steps = 0;     // pairs: cdrs followed
@@ -192,7 +203,7 @@ bool PrintGraph::analyse_acyclic(Interp& I, Value root) {
         have = true;
       }
     } else {
-      have = child_of(v, nodes[at].index++, &part);
+      have = child_of(v, nodes[at].index++, &part, hash_children);
     }
     if (have) {
       if (!print_is_compound(part)) continue;
@@ -225,6 +236,7 @@ bool PrintGraph::analyse_acyclic(Interp& I, Value root) {
 // The full pass, as Racket makes it: every compound is in the table, and
 // every one met twice gets a label.
 void PrintGraph::analyse(Interp& I, Value root) {
+  HashChildren hash_children;
   RootedValues stack(I.heap);
   std::vector<uint32_t> cursors;
   std::vector<uint8_t> esc;
@@ -232,7 +244,7 @@ void PrintGraph::analyse(Interp& I, Value root) {
   while (!stack.empty()) {
     Value v = stack.back();
     Value c;
-    if (child_of(v, cursors.back()++, &c)) {
+    if (child_of(v, cursors.back()++, &c, hash_children)) {
       if (c.is_empty_slot()) continue;
       size_t depth = stack.size();
       if (meet(c, stack, cursors, esc)) esc[depth - 1] = 1;

@@ -463,25 +463,12 @@ const char* LinePrinter::tail_macro_prefix(Value sym, Quoting q) {
   return nullptr;
 }
 
-const std::vector<uint32_t>& LinePrinter::hash_order(Value h) {
+// The entries of a table in Racket's printing order (see hash.hpp: the
+// built-in printers and the pretty-printer order keys differently).
+const std::vector<std::pair<Value, Value>>& LinePrinter::hash_order(Value h) {
   auto [it, fresh] = hash_orders_.try_emplace(h.as_object());
-  std::vector<uint32_t>& order = it->second;
-  if (!fresh) return order;
-  Value entries = as_generic(h)->vals[0];
-  uint32_t used = hash_info(h)->used;
-  bool orderable = true;
-  for (uint32_t i = 0; i < used; ++i) {
-    Value k = vector_data(entries)[3 * i + 1];
-    if (k.is_empty_slot()) continue;
-    order.push_back(i);
-    if (orderable_rank(k) < 0) orderable = false;
-  }
-  if (orderable && order.size() > 1) {
-    std::stable_sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) {
-      return orderable_less(I, vector_data(entries)[3 * a + 1], vector_data(entries)[3 * b + 1]);
-    });
-  }
-  return order;
+  if (fresh) hash_entries(h, it->second, flavor_ == PrintFlavor::Pretty ? HashOrder::Pretty : HashOrder::Write);
+  return it->second;
 }
 
 void LinePrinter::write_marker(PrintOut& out, const PrintSeq& seq) {
@@ -531,18 +518,18 @@ PrintSeq::Item LinePrinter::next_item(PrintSeq& seq) {
       }
       return {PrintSeq::End, Value(), Value()};
     case PrintSeq::HashFlat: {
-      const std::vector<uint32_t>& order = *seq.order;
+      const auto& order = *seq.order;
       if (seq.index / 2 >= order.size()) return {PrintSeq::End, Value(), Value()};
-      const Value* e = vector_data(as_generic(seq.src)->vals[0]) + 3 * order[seq.index / 2];
-      Value v = seq.index % 2 == 0 ? e[1] : e[2];
+      const auto& e = order[seq.index / 2];
+      Value v = seq.index % 2 == 0 ? e.first : e.second;
       ++seq.index;
       return {PrintSeq::Element, v, Value()};
     }
     case PrintSeq::HashEntries: {
-      const std::vector<uint32_t>& order = *seq.order;
+      const auto& order = *seq.order;
       if (seq.index >= order.size()) return {PrintSeq::End, Value(), Value()};
-      const Value* e = vector_data(as_generic(seq.src)->vals[0]) + 3 * order[seq.index++];
-      return {PrintSeq::EntryItem, e[1], e[2]};
+      const auto& e = order[seq.index++];
+      return {PrintSeq::EntryItem, e.first, e.second};
     }
     case PrintSeq::Entry:
       if (seq.index == 0) {

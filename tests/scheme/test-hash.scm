@@ -17,7 +17,7 @@
 (test "(hash-ref age \"x\")" (quote (exception "hash-ref: no value found for key\n  key: \"x\"")) (hash-ref age "x"))
 (test "(hash-ref (hash) (quote x) #f)" #f (hash-ref (hash) (quote x) #f))
 (test "(hash-ref 5 (quote x))" (quote (exception "hash-ref: contract violation\n  expected: hash?\n  given: 5\n  argument position: 1st\n  other arguments...:\n   'x")) (hash-ref 5 (quote x)))
-(test "(hash-ref (hash) (quote x) (lambda (a) 1))" (quote (exception "hash-ref: arity mismatch for failure procedure;\n given procedure does not accept zero arguments\n  procedure: #<procedure>")) (hash-ref (hash) (quote x) (lambda (a) 1)))
+(test "(hash-ref (hash) (quote x) one-arg)" (quote (exception "hash-ref: arity mismatch for failure procedure;\n given procedure does not accept zero arguments\n  procedure: #<procedure:one-arg>")) (hash-ref (hash) (quote x) (let () (define (one-arg a) 1) one-arg)))
 (test "(hash-ref (hash-set age (quote jess) 5) (quote jess))" 5 (hash-ref (hash-set age (quote jess) 5) (quote jess)))
 (test "(hash-ref age (quote jess) #f)" #f (hash-ref age (quote jess) #f))
 (test "(let ((h (hash-set* age (quote a) 1 (quote b) 2 (quote a) 3))) (list (hash-ref h (quote a)) (hash-ref h (quote b)) (hash-ref h (quote joe))))" (quote (3 2 9)) (let ((h (hash-set* age (quote a) 1 (quote b) 2 (quote a) 3))) (list (hash-ref h (quote a)) (hash-ref h (quote b)) (hash-ref h (quote joe)))))
