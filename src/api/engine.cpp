@@ -50,22 +50,7 @@ bool Engine::guarded(const std::function<void()>& f) {
 // print style at pretty-print-columns (79), each value of (values ...) on its own line.
 // Racket's standard output does not count columns outside the REPL, so the
 // layout starts at column 0 even after other output on the line.
-static void print_result(Interp& I, Value v) {
-  Port& out = I.output_port();
-  auto one = [&](Value x) {
-    if (x.is_void()) return;
-    std::string s;
-    pretty_print(I, s, x, PrintStyle::Print, pretty_print_width(I), 0);
-    s += '\n';
-    out.write(s);
-  };
-  if (is_type(v, Type::Values)) {
-    auto g = as_generic(v);
-    for (uint32_t i = 0; i < g->nvals; ++i) one(g->vals[i]);
-  } else {
-    one(v);
-  }
-}
+static void print_result(Interp& I, Value v) { print_results(I, v, false); }
 
 bool Engine::load_file(const std::string& path) {
   return guarded([&] { interp_->load_file(path); });

@@ -37,22 +37,7 @@ void fresh_line(Port& p) {
 // Racket's REPL prints each result with pretty-print in print style. Its
 // output port counts columns from the end of the input just read, so a
 // result printed after other output on the same line is laid out from there.
-void show(Interp& I, Value v) {
-  Port& out = I.output_port();
-  auto one = [&](Value x) {
-    if (x.is_void()) return;
-    std::string s;
-    pretty_print(I, s, x, PrintStyle::Print, pretty_print_width(I), out.column());
-    s += '\n';
-    out.write(s);
-  };
-  if (is_type(v, Type::Values)) {
-    auto g = as_generic(v);
-    for (uint32_t i = 0; i < g->nvals; ++i) one(g->vals[i]);
-  } else {
-    one(v);
-  }
-}
+void show(Interp& I, Value v) { print_results(I, v, true); }
 
 // Evaluate one datum, reporting an uncaught error; false only at end of input.
 template <class F>

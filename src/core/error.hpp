@@ -28,6 +28,30 @@ enum class ExnKind {
   Break,             // exn:break
 };
 
+// The exn structure types, parents first: name, and the kind of the parent
+// (kind == parent for the direct subtypes of exn itself).
+struct ExnTypeDef {
+  ExnKind kind;
+  const char* name;
+  ExnKind parent;
+  bool parent_is_exn;
+};
+inline constexpr ExnTypeDef kExnTypes[] = {
+    {ExnKind::Fail, "exn:fail", ExnKind::Fail, true},
+    {ExnKind::Contract, "exn:fail:contract", ExnKind::Fail, false},
+    {ExnKind::Arity, "exn:fail:contract:arity", ExnKind::Contract, false},
+    {ExnKind::DivideByZero, "exn:fail:contract:divide-by-zero", ExnKind::Contract, false},
+    {ExnKind::Variable, "exn:fail:contract:variable", ExnKind::Contract, false},
+    {ExnKind::Syntax, "exn:fail:syntax", ExnKind::Fail, false},
+    {ExnKind::Read, "exn:fail:read", ExnKind::Fail, false},
+    {ExnKind::ReadEof, "exn:fail:read:eof", ExnKind::Read, false},
+    {ExnKind::Filesystem, "exn:fail:filesystem", ExnKind::Fail, false},
+    {ExnKind::Network, "exn:fail:network", ExnKind::Fail, false},
+    {ExnKind::OutOfMemory, "exn:fail:out-of-memory", ExnKind::Fail, false},
+    {ExnKind::User, "exn:fail:user", ExnKind::Fail, false},
+    {ExnKind::Break, "exn:break", ExnKind::Break, true},
+};
+
 // The C++ exception that carries a raised Scheme value up to the VM, which
 // turns it into a Scheme raise at the point of the failing primitive. The
 // value is also held in a root of the Interp while in flight.

@@ -271,48 +271,20 @@ Value p_time_thunk(Interp& I, Value* a, int) {
   return r;
 }
 
-Value p_exn_struct_types(Interp& I, Value*, int) {
-  (void)I;
-  return kVoid;
-}
-
+// The exn hierarchy (kExnTypes in core/error.hpp), each type bound as
+// struct:NAME; predicates and accessors come from register_struct_primitives.
 void define_exn_types(Interp& I) {
   Value names = I.list({I.intern("message"), I.intern("continuation-marks")});
   Value exn = make_struct_type(I, I.intern("exn"), kFalse, 2, true, false, names);
   I.roots.push_back(exn);
-  auto sub = [&](const char* name, Value super) {
-    Value t = make_struct_type(I, I.intern(name), super, 0, true, false, kNull);
-    I.roots.push_back(t);
-    return t;
-  };
-  Value fail = sub("exn:fail", exn);
-  Value contract = sub("exn:fail:contract", fail);
-  I.set_exn_type(ExnKind::Fail, fail);
-  I.set_exn_type(ExnKind::Contract, contract);
-  I.set_exn_type(ExnKind::Arity, sub("exn:fail:contract:arity", contract));
-  I.set_exn_type(ExnKind::DivideByZero, sub("exn:fail:contract:divide-by-zero", contract));
-  I.set_exn_type(ExnKind::Variable, sub("exn:fail:contract:variable", contract));
-  I.set_exn_type(ExnKind::Syntax, sub("exn:fail:syntax", fail));
-  Value read = sub("exn:fail:read", fail);
-  I.set_exn_type(ExnKind::Read, read);
-  I.set_exn_type(ExnKind::ReadEof, sub("exn:fail:read:eof", read));
-  I.set_exn_type(ExnKind::Filesystem, sub("exn:fail:filesystem", fail));
-  I.set_exn_type(ExnKind::Network, sub("exn:fail:network", fail));
-  I.set_exn_type(ExnKind::OutOfMemory, sub("exn:fail:out-of-memory", fail));
-  I.set_exn_type(ExnKind::User, sub("exn:fail:user", fail));
-  I.set_exn_type(ExnKind::Break, sub("exn:break", exn));
   I.define_global("struct:exn", exn);
-  // The exn types are bound as struct:NAME; predicates and accessors come
-  // from the struct primitives (register_struct_primitives).
-  const std::pair<const char*, ExnKind> kinds[] = {
-      {"exn:fail", ExnKind::Fail},           {"exn:fail:contract", ExnKind::Contract},
-      {"exn:fail:contract:arity", ExnKind::Arity}, {"exn:fail:contract:divide-by-zero", ExnKind::DivideByZero},
-      {"exn:fail:contract:variable", ExnKind::Variable}, {"exn:fail:syntax", ExnKind::Syntax},
-      {"exn:fail:read", ExnKind::Read},      {"exn:fail:read:eof", ExnKind::ReadEof},
-      {"exn:fail:filesystem", ExnKind::Filesystem}, {"exn:fail:network", ExnKind::Network},
-      {"exn:fail:out-of-memory", ExnKind::OutOfMemory}, {"exn:fail:user", ExnKind::User},
-      {"exn:break", ExnKind::Break}};
-  for (auto& [name, kind] : kinds) I.define_global(std::string("struct:") + name, I.exn_type(kind));
+  for (const ExnTypeDef& d : kExnTypes) {
+    Value super = d.parent_is_exn ? exn : I.exn_type(d.parent);
+    Value t = make_struct_type(I, I.intern(d.name), super, 0, true, false, kNull);
+    I.roots.push_back(t);
+    I.set_exn_type(d.kind, t);
+    I.define_global(std::string("struct:") + d.name, t);
+  }
 }
 
 const PrimDef kControlPrims[] = {

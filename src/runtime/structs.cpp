@@ -524,31 +524,23 @@ void register_struct_primitives(Interp& I) {
   C.define_native_macro("define-record-type", m_define_record_type);
   C.define_native_macro("struct-copy", m_struct_copy);
 
-  // Predicates and accessors of the exn hierarchy.
-  const std::pair<const char*, ExnKind> kinds[] = {
-      {"exn:fail", ExnKind::Fail},           {"exn:fail:contract", ExnKind::Contract},
-      {"exn:fail:contract:arity", ExnKind::Arity}, {"exn:fail:contract:divide-by-zero", ExnKind::DivideByZero},
-      {"exn:fail:contract:variable", ExnKind::Variable}, {"exn:fail:syntax", ExnKind::Syntax},
-      {"exn:fail:read", ExnKind::Read},      {"exn:fail:read:eof", ExnKind::ReadEof},
-      {"exn:fail:filesystem", ExnKind::Filesystem}, {"exn:fail:network", ExnKind::Network},
-      {"exn:fail:out-of-memory", ExnKind::OutOfMemory}, {"exn:fail:user", ExnKind::User},
-      {"exn:break", ExnKind::Break}};
+  // Predicates and accessors of the exn hierarchy (kExnTypes).
   Value exn = struct_type_super(I.exn_type(ExnKind::Fail));
   I.define_global("exn?", I.make_primitive_with_data("exn?", p_struct_pred, 1, 1, {exn}));
   I.define_global("exn-message", I.make_primitive_with_data("exn-message", p_struct_ref, 1, 1, {exn, Value::fixnum(0)}));
   I.define_global("exn-continuation-marks",
                   I.make_primitive_with_data("exn-continuation-marks", p_struct_ref, 1, 1, {exn, Value::fixnum(1)}));
-  for (auto& [name, kind] : kinds) {
-    std::string pred = std::string(name) + "?";
-    I.define_global(pred, I.make_primitive_with_data(pred, p_struct_pred, 1, 1, {I.exn_type(kind)}));
+  for (const ExnTypeDef& d : kExnTypes) {
+    std::string pred = std::string(d.name) + "?";
+    I.define_global(pred, I.make_primitive_with_data(pred, p_struct_pred, 1, 1, {I.exn_type(d.kind)}));
   }
   // Constructors of the exn types: (exn:fail message marks) ...
   I.define_global("exn", I.make_primitive_with_data("exn", p_construct, 2, 2, {exn, kFalse}));
   I.define_global("make-exn", I.make_primitive_with_data("make-exn", p_construct, 2, 2, {exn, kFalse}));
-  for (auto& [name, kind] : kinds) {
-    I.define_global(name, I.make_primitive_with_data(name, p_construct, 2, 2, {I.exn_type(kind), kFalse}));
-    std::string maker = std::string("make-") + name;
-    I.define_global(maker, I.make_primitive_with_data(maker, p_construct, 2, 2, {I.exn_type(kind), kFalse}));
+  for (const ExnTypeDef& d : kExnTypes) {
+    I.define_global(d.name, I.make_primitive_with_data(d.name, p_construct, 2, 2, {I.exn_type(d.kind), kFalse}));
+    std::string maker = std::string("make-") + d.name;
+    I.define_global(maker, I.make_primitive_with_data(maker, p_construct, 2, 2, {I.exn_type(d.kind), kFalse}));
   }
 }
 

@@ -266,6 +266,8 @@ Value Vm::run(Value* entry_slot, int entry_argc) {
   Value r = kVoid;
 
   enum class Resume { Call, Return, Dispatch } resume = Resume::Call;
+  Value pending_raise;  // set by the catch clauses below (a C++ error to raise)
+  bool pending_continuable = false;
 
   const Value* orig = I.inline_originals();
   uint32_t fb_word = 0;  // the inline-primitive instruction being turned into a call
@@ -1014,60 +1016,11 @@ Value Vm::run(Value* entry_slot, int entry_argc) {
       goto do_call;
     }
     } catch (SchemeError& e) {
-      Value payload = e.payload;
-      I.inflight.set(payload);
-      I.annotate_exn(payload);
-      if (!raise_proc.is_object()) throw UncaughtException{payload};
-      // Replace the failing operation by (raise payload).
-      sp = e_base;
-      fp = fp_;
-      pc = pc_;
-      if (fp && fp > stack_base_ && is_closure(fp[-1])) {
-        ci = code_info(closure_code(fp[-1]));
-        K = ci->consts;
-      }
-      call_slot = sp;
-      call_slot[0] = raise_proc;
-      call_slot[1] = payload;
-      call_slot[2] = Value::boolean(e.continuable);
-      argc = 2;
-      sp = call_slot + 3;
-      tail = e_tail;
-      if (e_tail) {
-        ret_fp = e_ret_fp;
-        ret_pc = e_ret_pc;
-      } else {
-        ret_fp = fix(fp - stack_base_);
-        ret_pc = fix(pc - ci->insns);
-      }
-      resume = Resume::Call;
+      pending_raise = e.payload;
+      pending_continuable = e.continuable;
     } catch (OutOfMemory&) {
-      // Retry as a Scheme exception.
-      Value exn = I.make_exn(ExnKind::OutOfMemory, "out of memory");
-      I.inflight.set(exn);
-      sp = e_base;
-      fp = fp_;
-      pc = pc_;
-      if (fp && fp > stack_base_ && is_closure(fp[-1])) {
-        ci = code_info(closure_code(fp[-1]));
-        K = ci->consts;
-      }
-      if (!raise_proc.is_object()) throw UncaughtException{exn};
-      call_slot = sp;
-      call_slot[0] = raise_proc;
-      call_slot[1] = exn;
-      call_slot[2] = kFalse;
-      argc = 2;
-      sp = call_slot + 3;
-      tail = e_tail;
-      if (e_tail) {
-        ret_fp = e_ret_fp;
-        ret_pc = e_ret_pc;
-      } else {
-        ret_fp = fix(fp - stack_base_);
-        ret_pc = fix(pc - ci->insns);
-      }
-      resume = Resume::Call;
+      pending_raise = I.make_exn(ExnKind::OutOfMemory, "out of memory");
+      pending_continuable = false;
     } catch (ContinuationJump& j) {
       ContInfo* kinfo = cont_info(j.continuation);
       if (kinfo->level != level_) throw;
@@ -1080,6 +1033,37 @@ Value Vm::run(Value* entry_slot, int entry_argc) {
       ret_pc = fix(kinfo->ret_pc);
       r = j.value;
       resume = Resume::Return;
+    }
+    if (!pending_raise.is_empty_slot()) {
+      // A C++ error: replace the failing operation by (raise payload
+      // continuable?), at the point recorded in e_base / e_tail.
+      Value payload = pending_raise;
+      pending_raise = Value();
+      I.inflight.set(payload);
+      I.annotate_exn(payload);
+      if (!raise_proc.is_object()) throw UncaughtException{payload};
+      sp = e_base;
+      fp = fp_;
+      pc = pc_;
+      if (fp && fp > stack_base_ && is_closure(fp[-1])) {
+        ci = code_info(closure_code(fp[-1]));
+        K = ci->consts;
+      }
+      call_slot = sp;
+      call_slot[0] = raise_proc;
+      call_slot[1] = payload;
+      call_slot[2] = Value::boolean(pending_continuable);
+      argc = 2;
+      sp = call_slot + 3;
+      tail = e_tail;
+      if (e_tail) {
+        ret_fp = e_ret_fp;
+        ret_pc = e_ret_pc;
+      } else {
+        ret_fp = fix(fp - stack_base_);
+        ret_pc = fix(pc - ci->insns);
+      }
+      resume = Resume::Call;
     }
   }
 #undef SYNC
