@@ -24,6 +24,7 @@ find_package(Boost 1.74 REQUIRED)
 set(ERGO_SCHEME_LIBS
   ergo/prelude.scm
   ergo/lists.scm
+  ergo/ports.scm
 )
 list(TRANSFORM ERGO_SCHEME_LIBS PREPEND "${CMAKE_SOURCE_DIR}/lib/" OUTPUT_VARIABLE ERGO_SCHEME_LIB_PATHS)
 set(ERGO_EMBEDDED_CPP "${CMAKE_BINARY_DIR}/generated/embedded_libraries.cpp")

@@ -4,7 +4,9 @@
 #include <poll.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <cstring>
 
 namespace ergo {
 
@@ -81,44 +83,67 @@ void Port::write_char(char32_t c) {
   write(s);
 }
 
-bool Port::fill() {
-  if (eof_) return false;
-  if (inpos_ < inbuf_.size()) return true;
-  inbuf_.resize(4096);
-  inpos_ = 0;
-  size_t n = get(inbuf_.data(), inbuf_.size());
-  inbuf_.resize(n);
-  if (n == 0) {
-    eof_ = true;
-    return false;
+size_t Port::ensure(size_t n) {
+  while (buffered() < n) {
+    if (inpos_ > 0) {
+      inbuf_.erase(0, inpos_);
+      inpos_ = 0;
+    }
+    if (flush_before_input_) flush_before_input_->flush();
+    size_t have = inbuf_.size();
+    size_t want = std::max<size_t>(4096, n - have);
+    inbuf_.resize(have + want);
+    size_t got = get(inbuf_.data() + have, want);
+    inbuf_.resize(have + got);
+    if (got == 0) break;  // end of file (for now)
   }
-  return true;
+  return buffered();
+}
+
+void Port::count_byte(unsigned char c) {
+  if (c == '\n') {
+    ++line_;
+    col_ = 0;
+  } else if ((c & 0xc0) != 0x80) {
+    ++col_;
+  }
+  if ((c & 0xc0) != 0x80) ++chars_read_;
 }
 
 int Port::read_byte() {
-  if (inpos_ >= inbuf_.size() && !fill()) {
-    eof_ = false;  // a later read may see more (terminals, sockets)
-    return -1;
-  }
+  if (buffered() == 0 && ensure(1) == 0) return -1;
   unsigned char c = static_cast<unsigned char>(inbuf_[inpos_++]);
-  if (c == '\n') { ++line_; col_ = 0; }
-  else if ((c & 0xc0) != 0x80) ++col_;
+  count_byte(c);
   return c;
 }
 
 int Port::peek_byte() {
-  if (inpos_ >= inbuf_.size() && !fill()) {
-    eof_ = false;
-    return -1;
-  }
+  if (buffered() == 0 && ensure(1) == 0) return -1;
   return static_cast<unsigned char>(inbuf_[inpos_]);
 }
+
+int Port::peek_byte_at(size_t skip) {
+  if (buffered() <= skip && ensure(skip + 1) <= skip) return -1;
+  return static_cast<unsigned char>(inbuf_[inpos_ + skip]);
+}
+
+namespace {
+// Number of continuation bytes after a UTF-8 lead byte, or -1 if c cannot
+// start a sequence.
+int utf8_trailing(int c) {
+  if (c < 0x80) return 0;
+  if ((c >> 5) == 6) return 1;
+  if ((c >> 4) == 14) return 2;
+  if ((c >> 3) == 30) return 3;
+  return -1;
+}
+}  // namespace
 
 int32_t Port::read_char() {
   int c = read_byte();
   if (c < 0x80) return c;
-  int n = (c >> 5) == 6 ? 1 : (c >> 4) == 14 ? 2 : (c >> 3) == 30 ? 3 : 0;
-  if (n == 0) return 0xfffd;
+  int n = utf8_trailing(c);
+  if (n < 0) return 0xfffd;
   int32_t cp = c & (0x3f >> n);
   for (int k = 0; k < n; ++k) {
     int d = peek_byte();
@@ -132,24 +157,20 @@ int32_t Port::read_char() {
 int32_t Port::peek_char() {
   int c = peek_byte();
   if (c < 0x80) return c;
-  // Decode without consuming: the rest of a character is in the buffer or
-  // arrives with it.
-  int n = (c >> 5) == 6 ? 1 : (c >> 4) == 14 ? 2 : (c >> 3) == 30 ? 3 : 0;
-  if (n == 0) return 0xfffd;
-  while (inbuf_.size() - inpos_ < size_t(n) + 1) {
-    std::string more(4096, '\0');
-    size_t got = get(more.data(), more.size());
-    if (got == 0) return 0xfffd;
-    inbuf_.erase(0, inpos_);
-    inpos_ = 0;
-    inbuf_.append(more.data(), got);
-  }
+  int n = utf8_trailing(c);
+  if (n < 0) return 0xfffd;
+  // The rest of a character is in the buffer or arrives with it.
+  if (buffered() < size_t(n) + 1 && ensure(size_t(n) + 1) < size_t(n) + 1) return 0xfffd;
   int32_t cp = c & (0x3f >> n);
-  for (int k = 1; k <= n; ++k) cp = (cp << 6) | (static_cast<unsigned char>(inbuf_[inpos_ + k]) & 0x3f);
+  for (int k = 1; k <= n; ++k) {
+    int d = static_cast<unsigned char>(inbuf_[inpos_ + k]);
+    if ((d >> 6) != 2) return 0xfffd;
+    cp = (cp << 6) | (d & 0x3f);
+  }
   return cp;
 }
 
-bool Port::char_ready() { return inpos_ < inbuf_.size(); }
+bool Port::char_ready() { return buffered() > 0; }
 
 // ---------------------------------------------------------------------------
 // FdPort
@@ -203,6 +224,8 @@ size_t FdPort::get(char* buf, size_t n) {
   }
 }
 
+bool FdPort::is_terminal() const { return fd_ >= 0 && ::isatty(fd_) == 1; }
+
 bool FdPort::char_ready() {
   if (Port::char_ready()) return true;
   if (fd_ < 0) return true;
@@ -229,9 +252,46 @@ Value make_port_object(Interp& I, Port* port) {
   return I.make_native(port, delete_port, "port", 0, Type::Port);
 }
 
+// The file output ports that are open, as a list kept in a hidden global:
+// they are flushed when the process exits (see flush_all_output_ports).
+// Closing a port takes it off the list.
+namespace {
+constexpr std::string_view kOpenFilePortsName = "%open-file-output-ports";
+}  // namespace
+
+Value open_file_output_ports(Interp& I) {
+  Value v = cell_value(I.global_cell(kOpenFilePortsName));
+  return is_pair(v) ? v : kNull;
+}
+
+void note_open_file_output_port(Interp& I, Value port) {
+  Value cell = I.global_cell(kOpenFilePortsName);
+  I.set_global(cell, I.heap.cons(port, open_file_output_ports(I)));
+}
+
+void note_closed_port(Interp& I, Value port) {
+  Value kept = kNull;
+  bool found = false;
+  RootedValues rest(I.heap);
+  for (Value l = open_file_output_ports(I); is_pair(l); l = cdr(l)) {
+    if (car(l) == port) found = true;
+    else rest.push_back(car(l));
+  }
+  if (!found) return;
+  kept = I.list_from(rest.vec().data(), rest.size());
+  I.set_global(I.global_cell(kOpenFilePortsName), kept);
+}
+
 Port* port_of(Value v) {
   auto slot = reinterpret_cast<NativeSlot*>(as_generic(v)->raw());
   return static_cast<Port*>(slot->ptr);
+}
+
+void flush_all_output_ports(Interp& I) {
+  for (Value l = open_file_output_ports(I); is_pair(l); l = cdr(l)) port_of(car(l))->flush();
+  port_of(I.current_output())->flush();
+  port_of(I.stdout_port)->flush();
+  port_of(I.stderr_port)->flush();
 }
 
 }  // namespace ergo

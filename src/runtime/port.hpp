@@ -12,18 +12,36 @@ namespace ergo {
 // A Port is a C++ object owned by a Port heap object (Type::Port, raw
 // NativeSlot); the collector deletes it when the heap object dies. Ports
 // hold no Values. Characters are Unicode code points; bytes are UTF-8.
+//
+// Input is buffered: bytes come from the device (get) into an internal
+// buffer, and the reading calls take them from there. A read asks the device
+// only when the buffer holds nothing unread (or, for peeking, too little),
+// and a device returns what it has without waiting for more (a pipe that is
+// held open is never read past the data a caller needs). End of file is not
+// sticky: after a read returns eof, the next read asks the device again
+// (terminals, sockets).
+//
+// Ports are not synchronized: code that uses one port from several threads
+// must serialize the calls itself.
 class Port {
  public:
   enum Direction : unsigned { kInput = 1, kOutput = 2 };
 
   Port(std::string name, unsigned direction) : name_(std::move(name)), direction_(direction) {}
   virtual ~Port() = default;
+  Port(const Port&) = delete;
+  Port& operator=(const Port&) = delete;
 
   const std::string& name() const { return name_; }
   bool is_input() const { return direction_ & kInput; }
   bool is_output() const { return direction_ & kOutput; }
   bool closed() const { return closed_; }
   virtual void close() { if (!closed_) { flush(); closed_ = true; } }
+  // Ports on files (open-input-file, open-output-file, the standard ports).
+  virtual bool is_file_stream() const { return false; }
+  // Ports on strings (open-input-string, open-output-string).
+  virtual bool is_string_port() const { return false; }
+  virtual bool is_terminal() const { return false; }
 
   // --- output ---
   void write(std::string_view utf8);
@@ -36,7 +54,10 @@ class Port {
   // Next byte, or -1 at end of file. May block.
   int read_byte();
   int peek_byte();
-  // Next code point (decoding UTF-8), or -1 at end of file.
+  // The byte `skip` bytes after the next one, or -1 when the input ends first.
+  int peek_byte_at(size_t skip);
+  // Next code point (decoding UTF-8; a malformed sequence gives U+FFFD), or
+  // -1 at end of file.
   int32_t read_char();
   int32_t peek_char();
   // Is a character available without blocking?
@@ -44,6 +65,13 @@ class Port {
   // Line (1-based) and column (0-based) of the next character to read.
   uint32_t line() const { return line_; }
   uint32_t col() const { return col_; }
+  // Number of characters read so far.
+  uint64_t chars_read() const { return chars_read_; }
+
+  // Before this port asks its device for input it flushes `out` (the
+  // standard input flushes the standard output, so prompts appear before
+  // the program waits for an answer). `out` must outlive this port.
+  void set_flush_before_input(Port* out) { flush_before_input_ = out; }
 
  protected:
   // Deliver bytes to the device.
@@ -57,12 +85,18 @@ class Port {
   size_t column_ = 0;
 
  private:
-  bool fill();
+  // Make at least n unread bytes available unless the device reaches end
+  // of file first; the number of unread bytes available afterwards.
+  size_t ensure(size_t n);
+  size_t buffered() const { return inbuf_.size() - inpos_; }
+  void count_byte(unsigned char c);
+
   std::string inbuf_;
   size_t inpos_ = 0;
-  bool eof_ = false;
   uint32_t line_ = 1;
   uint32_t col_ = 0;
+  uint64_t chars_read_ = 0;
+  Port* flush_before_input_ = nullptr;
 };
 
 // A port on a file descriptor. Output is buffered unless `unbuffered`.
@@ -73,6 +107,8 @@ class FdPort : public Port {
   void flush() override;
   void close() override;
   bool char_ready() override;
+  bool is_file_stream() const override { return true; }
+  bool is_terminal() const override;
   int fd() const { return fd_; }
   void set_unbuffered(bool u) { unbuffered_ = u; }
 
@@ -90,9 +126,10 @@ class FdPort : public Port {
 // An output port collecting a string (open-output-string).
 class StringOutputPort : public Port {
  public:
-  StringOutputPort() : Port("string", kOutput) {}
+  explicit StringOutputPort(std::string name = "string") : Port(std::move(name), kOutput) {}
   const std::string& contents() const { return out_; }
   void reset() { out_.clear(); column_ = 0; }
+  bool is_string_port() const override { return true; }
 
  protected:
   void put(std::string_view bytes) override { out_.append(bytes); }
@@ -107,6 +144,7 @@ class StringInputPort : public Port {
   explicit StringInputPort(std::string text, std::string name = "string")
       : Port(std::move(name), kInput), text_(std::move(text)) {}
   bool char_ready() override { return true; }
+  bool is_string_port() const override { return true; }
 
  protected:
   void put(std::string_view) override {}
@@ -121,10 +159,22 @@ class StringInputPort : public Port {
 Value make_port_object(Interp& I, Port* port);
 inline bool is_port(Value v) { return is_type(v, Type::Port); }
 Port* port_of(Value v);  // v must be a port object
+inline bool is_input_port(Value v) { return is_port(v) && port_of(v)->is_input(); }
+inline bool is_output_port(Value v) { return is_port(v) && port_of(v)->is_output(); }
 
 void utf8_append(std::string& out, char32_t c);
 std::u32string utf8_decode(std::string_view s);
 std::string utf8_encode(std::u32string_view s);
+
+// File output ports that are still open are flushed when the process exits,
+// as Racket's plumber does: opening one adds it to a list of the Interp,
+// closing it removes it.
+void note_open_file_output_port(Interp& I, Value port);
+void note_closed_port(Interp& I, Value port);
+Value open_file_output_ports(Interp& I);  // a list of ports
+// Flush the standard output and error ports, the current output port and
+// every file output port still open, as the process does when it exits.
+void flush_all_output_ports(Interp& I);
 
 void register_port_primitives(Interp& I);
 
