@@ -67,7 +67,7 @@ Value string_arg(Interp& I, const char* who, Value v) {
 
 size_t natural_arg(Interp& I, const char* who, Value v, int index, Value* a, int n) {
   int64_t k;
-  if (!num::to_int64(v, &k) || k < 0) throw_wrong_type_at(I, who, "exact-nonnegative-integer?", index, a, n);
+  if (!num::to_int64(v, &k) || k < 0) throw_wrong_type(I, who, "exact-nonnegative-integer?", v);
   return size_t(k);
 }
 
@@ -95,7 +95,7 @@ Value p_print(Interp& I, Value* a, int n) {
   if (supplied(a, n, 2)) {
     int64_t depth;
     if (!num::to_int64(a[2], &depth) || depth < 0 || depth > 1)
-      throw_wrong_type_at(I, "print", "(or/c 0 1)", 2, a, n);
+      throw_wrong_type(I, "print", "(or/c 0 1)", a[2]);
     // quote depth 1: the value is already inside a quote
     if (depth == 1) {
       print_to(I, out, a[0], PrintStyle::Write);
@@ -128,27 +128,26 @@ void index_range(Interp& I, const char* who, Value* a, int n, int at, size_t len
                  size_t* end) {
   *start = 0;
   *end = len;
+  auto tail = [&]() {
+    return "\n  valid range: [0, " + std::to_string(len) + "]\n  byte string: " + print_to_string(I, seq, PrintStyle::Print);
+  };
   if (supplied(a, n, at)) {
     int64_t s;
-    if (!num::to_int64(a[at], &s) || s < 0) throw_wrong_type_at(I, who, "exact-nonnegative-integer?", at, a, n);
-    if (size_t(s) > len) {
+    if (!num::to_int64(a[at], &s) || s < 0) throw_wrong_type(I, who, "exact-nonnegative-integer?", a[at]);
+    if (size_t(s) > len)
       throw_exn(I, ExnKind::Contract, std::string(who) + ": starting index is out of range\n  starting index: " +
-                                          std::to_string(s) + "\n  valid range: [0, " + std::to_string(len) +
-                                          "]\n  byte string: " + print_to_string(I, seq, PrintStyle::Print));
-    }
+                                          std::to_string(s) + tail());
     *start = size_t(s);
   }
   if (supplied(a, n, at + 1)) {
     int64_t e;
-    if (!num::to_int64(a[at + 1], &e) || e < 0)
-      throw_wrong_type_at(I, who, "exact-nonnegative-integer?", at + 1, a, n);
-    if (size_t(e) < *start || size_t(e) > len) {
+    if (!num::to_int64(a[at + 1], &e) || e < 0) throw_wrong_type(I, who, "exact-nonnegative-integer?", a[at + 1]);
+    if (size_t(e) > len)
       throw_exn(I, ExnKind::Contract, std::string(who) + ": ending index is out of range\n  ending index: " +
-                                          std::to_string(e) + "\n  starting index: " + std::to_string(*start) +
-                                          "\n  valid range: [" + std::to_string(*start) + ", " +
-                                          std::to_string(len) + "]\n  byte string: " +
-                                          print_to_string(I, seq, PrintStyle::Print));
-    }
+                                          std::to_string(e) + tail());
+    if (size_t(e) < *start)
+      throw_exn(I, ExnKind::Contract, std::string(who) + ": ending index is smaller than starting index\n  ending index: " +
+                                          std::to_string(e) + "\n  starting index: " + std::to_string(*start) + tail());
     *end = size_t(e);
   }
 }
@@ -164,21 +163,21 @@ Value p_write_string(Interp& I, Value* a, int n) {
 }
 
 Value p_write_char(Interp& I, Value* a, int n) {
-  if (!a[0].is_char()) throw_wrong_type_at(I, "write-char", "char?", 0, a, n);
+  if (!a[0].is_char()) throw_wrong_type(I, "write-char", "char?", a[0]);
   out_arg(I, "write-char", a, n, 1, "write-byte").write_char(a[0].as_char());
   return kVoid;
 }
 
 Value p_write_byte(Interp& I, Value* a, int n) {
   int64_t b;
-  if (!num::to_int64(a[0], &b) || b < 0 || b > 255) throw_wrong_type_at(I, "write-byte", "byte?", 0, a, n);
+  if (!num::to_int64(a[0], &b) || b < 0 || b > 255) throw_wrong_type(I, "write-byte", "byte?", a[0]);
   char c = char(b);
   out_arg(I, "write-byte", a, n, 1).write(std::string_view(&c, 1));
   return kVoid;
 }
 
 Value p_write_bytes(Interp& I, Value* a, int n) {
-  if (!is_type(a[0], Type::Bytes)) throw_wrong_type_at(I, "write-bytes", "bytes?", 0, a, n);
+  if (!is_type(a[0], Type::Bytes)) throw_wrong_type(I, "write-bytes", "bytes?", a[0]);
   Port& out = out_arg(I, "write-bytes", a, n, 1);
   size_t start, end;
   index_range(I, "write-bytes", a, n, 2, as_generic(a[0])->nraw, a[0], &start, &end);
@@ -277,7 +276,7 @@ LineMode line_mode_arg(Interp& I, const char* who, Value* a, int n, int at) {
   if (m == I.intern("return-linefeed")) return LineMode::ReturnLinefeed;
   if (m == I.intern("any")) return LineMode::Any;
   if (m == I.intern("any-one")) return LineMode::AnyOne;
-  throw_wrong_type_at(I, who, "(or/c 'linefeed 'return 'return-linefeed 'any 'any-one)", at, a, n);
+  throw_wrong_type(I, who, "(or/c 'linefeed 'return 'return-linefeed 'any 'any-one)", m);
 }
 
 // One line without its terminator; false at end of file before any character.

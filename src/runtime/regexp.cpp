@@ -288,8 +288,11 @@ Value p_regexp_split(Interp& I, Value* a, int n) {
   return I.list_from(out.vec().data(), out.size());
 }
 
-// The replacement for one match: the insert string with & \0 \N \& \\ \$,
-// or the result of calling the insert procedure on the match and groups.
+// The replacement for one match: the insert string, where & and \0 stand
+// for the match, \N for group N (nothing if it did not match), \& \\ for
+// & and \, \$ for nothing, and a backslash before anything else (or at the
+// end) for the match; or the result of calling the insert procedure on the
+// match and its groups.
 void append_replacement(Interp& I, const char* who, std::u32string& out, Value insert, const Subject& s,
                         const std::vector<ptrdiff_t>& spans) {
   auto group = [&](size_t g, std::u32string& to) {
@@ -327,8 +330,12 @@ void append_replacement(Interp& I, const char* who, std::u32string& out, Value i
         group(g, out);
       } else if (d == '$') {
         // separates a group number from following digits
-      } else {
+      } else if (d == '&' || d == '\\') {
         out.push_back(d);
+      } else {
+        // a backslash before anything else stands for the match
+        group(0, out);
+        --i;
       }
     } else {
       out.push_back(c);
