@@ -659,18 +659,25 @@ Value p_open_output_file_plain(Interp& I, Value* a, int) {
   return open_output_file(I, "open-output-file", a[0], a[1], a[2]);
 }
 
-// Guards of the port parameters (parameterize applies them).
-Value p_guard_output(Interp& I, Value* a, int) {
-  if (!is_output_port(a[0])) throw_wrong_type(I, "current-output-port", "output-port?", a[0]);
-  return a[0];
+// current-output-port, current-error-port and current-input-port: with no
+// argument the port in the Interp's Parameter object, with one argument a
+// new port for it (checked, so that the Parameter always holds a port of the
+// right direction; parameterize goes through these procedures too).
+Value port_parameter(Interp& I, Value param, const char* who, bool input, Value* a, int n) {
+  if (n == 0) return as_generic(param)->vals[0];
+  if (input ? !is_input_port(a[0]) : !is_output_port(a[0]))
+    throw_wrong_type(I, who, input ? "input-port?" : "output-port?", a[0]);
+  I.heap.store(param.as_object(), &as_generic(param)->vals[0], a[0]);
+  return kVoid;
 }
-Value p_guard_error(Interp& I, Value* a, int) {
-  if (!is_output_port(a[0])) throw_wrong_type(I, "current-error-port", "output-port?", a[0]);
-  return a[0];
+Value p_current_output_port(Interp& I, Value* a, int n) {
+  return port_parameter(I, I.param_current_output, "current-output-port", false, a, n);
 }
-Value p_guard_input(Interp& I, Value* a, int) {
-  if (!is_input_port(a[0])) throw_wrong_type(I, "current-input-port", "input-port?", a[0]);
-  return a[0];
+Value p_current_error_port(Interp& I, Value* a, int n) {
+  return port_parameter(I, I.param_current_error, "current-error-port", false, a, n);
+}
+Value p_current_input_port(Interp& I, Value* a, int n) {
+  return port_parameter(I, I.param_current_input, "current-input-port", true, a, n);
 }
 
 const PrimDef kIoPrims[] = {
@@ -705,6 +712,9 @@ const PrimDef kIoPrims[] = {
     {"peek-string", p_peek_string, 2, 3},
     {"read-bytes", p_read_bytes, 1, 2},
     {"eof-object?", p_eof_object_p, 1, 1},
+    {"current-output-port", p_current_output_port, 0, 1},
+    {"current-error-port", p_current_error_port, 0, 1},
+    {"current-input-port", p_current_input_port, 0, 1},
     {"port->string", p_port_to_string, 0, 3, kPrimKeywords},
     {"port->lines", p_port_to_lines, 0, 5, kPrimKeywords},
     // ports
@@ -744,15 +754,6 @@ void register_io_primitives(Interp& I) {
   I.define_primitives(kIoPrims);
   register_format_primitives(I);
   I.define_global("eof", kEof);
-  // The port parameters: parameterize checks new values with their guards.
-  auto guard = [&](Value param, const char* name, PrimFn fn) {
-    Value g = I.make_primitive_object(name, fn, 1, 1, 0, 0);
-    I.heap.store(param.as_object(), &as_generic(param)->vals[1], g);
-    I.define_global(name, param);
-  };
-  guard(I.param_current_output, "current-output-port", p_guard_output);
-  guard(I.param_current_error, "current-error-port", p_guard_error);
-  guard(I.param_current_input, "current-input-port", p_guard_input);
   // Reading the standard input first shows what was written to the standard output.
   port_of(I.stdin_port)->set_flush_before_input(port_of(I.stdout_port));
 }
