@@ -16,10 +16,7 @@ Engine::Engine() : interp_(std::make_unique<Interp>()) {}
 
 Engine::~Engine() { flush(); }
 
-void Engine::flush() {
-  port_of(interp_->stdout_port)->flush();
-  port_of(interp_->stderr_port)->flush();
-}
+void Engine::flush() { flush_all_output_ports(*interp_); }
 
 bool Engine::guarded(const std::function<void()>& f) {
   Interp& I = *interp_;

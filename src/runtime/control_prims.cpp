@@ -235,10 +235,7 @@ Value p_exit(Interp& I, Value* a, int n) {
     if (num::to_int64(a[0], &c)) code = int(c & 0xff);
     else if (a[0].is_false()) code = 1;
   }
-  port_of(I.stdout_port)->flush();
-  port_of(I.stderr_port)->flush();
-  Port& out = I.output_port();
-  out.flush();
+  flush_all_output_ports(I);
   std::fflush(nullptr);
   std::_Exit(code);
 }

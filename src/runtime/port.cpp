@@ -67,6 +67,7 @@ std::string utf8_encode(std::u32string_view s) {
 
 void Port::write(std::string_view utf8) {
   if (utf8.empty()) return;
+  std::lock_guard<std::mutex> hold(out_mutex_);
   put(utf8);
   size_t nl = utf8.rfind('\n');
   if (nl == std::string_view::npos) {
@@ -180,16 +181,16 @@ FdPort::FdPort(std::string name, int fd, unsigned direction, bool owns_fd, bool 
     : Port(std::move(name), direction), fd_(fd), owns_fd_(owns_fd), unbuffered_(unbuffered) {}
 
 FdPort::~FdPort() {
-  if (!closed_) flush();
+  if (!closed_) flush_output();
   if (owns_fd_ && fd_ >= 0) ::close(fd_);
 }
 
 void FdPort::put(std::string_view bytes) {
   outbuf_.append(bytes);
-  if (unbuffered_ || outbuf_.size() >= 8192) flush();
+  if (unbuffered_ || outbuf_.size() >= 8192) flush_output();
 }
 
-void FdPort::flush() {
+void FdPort::flush_output() {
   size_t off = 0;
   while (off < outbuf_.size()) {
     ssize_t n = ::write(fd_, outbuf_.data() + off, outbuf_.size() - off);
@@ -289,7 +290,7 @@ Port* port_of(Value v) {
 
 void flush_all_output_ports(Interp& I) {
   for (Value l = open_file_output_ports(I); is_pair(l); l = cdr(l)) port_of(car(l))->flush();
-  port_of(I.current_output())->flush();
+  if (is_port(I.current_output())) port_of(I.current_output())->flush();
   port_of(I.stdout_port)->flush();
   port_of(I.stderr_port)->flush();
 }

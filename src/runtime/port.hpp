@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <mutex>
 #include <string>
 #include <string_view>
 
@@ -21,8 +22,9 @@ namespace ergo {
 // sticky: after a read returns eof, the next read asks the device again
 // (terminals, sockets).
 //
-// Ports are not synchronized: code that uses one port from several threads
-// must serialize the calls itself.
+// Output is serialized per port (a mutex around writing and flushing), so
+// several threads may write to one port; input is not synchronized: one
+// thread at a time reads a given port.
 class Port {
  public:
   enum Direction : unsigned { kInput = 1, kOutput = 2 };
@@ -46,7 +48,10 @@ class Port {
   // --- output ---
   void write(std::string_view utf8);
   void write_char(char32_t c);
-  virtual void flush() {}
+  void flush() {
+    std::lock_guard<std::mutex> hold(out_mutex_);
+    flush_output();
+  }
   // Column of the next character written (for pretty-printing, fresh-line).
   size_t column() const { return column_; }
 
@@ -74,8 +79,10 @@ class Port {
   void set_flush_before_input(Port* out) { flush_before_input_ = out; }
 
  protected:
-  // Deliver bytes to the device.
+  // Deliver bytes to the device (called with the output lock held).
   virtual void put(std::string_view bytes) = 0;
+  // Push buffered output to the device (called with the output lock held).
+  virtual void flush_output() {}
   // Fill buf with up to n bytes; 0 at end of file. May block.
   virtual size_t get(char* buf, size_t n) { (void)buf; (void)n; return 0; }
 
@@ -83,6 +90,7 @@ class Port {
   unsigned direction_;
   bool closed_ = false;
   size_t column_ = 0;
+  std::mutex out_mutex_;
 
  private:
   // Make at least n unread bytes available unless the device reaches end
@@ -104,7 +112,6 @@ class FdPort : public Port {
  public:
   FdPort(std::string name, int fd, unsigned direction, bool owns_fd, bool unbuffered = false);
   ~FdPort() override;
-  void flush() override;
   void close() override;
   bool char_ready() override;
   bool is_file_stream() const override { return true; }
@@ -114,6 +121,7 @@ class FdPort : public Port {
 
  protected:
   void put(std::string_view bytes) override;
+  void flush_output() override;
   size_t get(char* buf, size_t n) override;
 
  private:
