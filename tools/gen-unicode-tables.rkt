@@ -11,11 +11,17 @@
 
 (define (case-ignorable? c)
   ;; Racket lowers a final sigma that follows a cased letter through
-  ;; case-ignorable characters. (A cased character cannot be told apart
-  ;; this way; it counts as cased.)
-  (and (not (or (char-upper-case? c) (char-lower-case? c) (char-title-case? c)))
+  ;; case-ignorable characters. (A character with a case mapping cannot be
+  ;; told apart this way; for this rule it counts as cased.)
+  (and (char=? (char-upcase c) c) (char=? (char-downcase c) c) (char=? (char-titlecase c) c)
        (let ([s (string-downcase (string #\A c #\u03A3))])
          (char=? (string-ref s (sub1 (string-length s))) #\u03C2))))
+
+(define (joins-following-letter? c)
+  ;; Racket's titlecase keeps the b of "acb" lower case when a, c and b are
+  ;; in one word (for the word-break rules of string-titlecase).
+  (let ([s (string-titlecase (string #\a c #\b))])
+    (char=? (string-ref s (sub1 (string-length s))) #\b)))
 
 (define (info i)
   (if (<= #xD800 i #xDFFF)
@@ -25,7 +31,8 @@
              [flags (+ (bit (char-alphabetic? c) 0) (bit (char-lower-case? c) 1) (bit (char-upper-case? c) 2)
                        (bit (char-title-case? c) 3) (bit (char-numeric? c) 4) (bit (char-symbolic? c) 5)
                        (bit (char-punctuation? c) 6) (bit (char-graphic? c) 7) (bit (char-whitespace? c) 8)
-                       (bit (char-blank? c) 9) (bit (char-iso-control? c) 10) (bit (case-ignorable? c) 11))])
+                       (bit (char-blank? c) 9) (bit (char-iso-control? c) 10) (bit (case-ignorable? c) 11)
+                       (bit (joins-following-letter? c) 12))])
         (+ (index-of categories (char-general-category c)) (arithmetic-shift flags 5)))))
 
 (define (code-points) (for/list ([i (in-range #x110000)] #:unless (<= #xD800 i #xDFFF)) i))
@@ -43,13 +50,16 @@
       (printf " {~a, ~a}," (hex i) (hex m))))
   (printf "\n};\nconst size_t ~aCount = ~a;\n\n" name n))
 
-(define (emit-special name string-f char-f)
+(define (emit-special name string-f char-f [prefix ""])
+  ;; The mappings of one character to several (ß to SS): single-character
+  ;; differences come from context (final sigma, word starts), not from
+  ;; the character itself.
   (printf "const SpecialCasing ~a[] = {\n" name)
   (define n 0)
   (for ([i (code-points)])
     (define c (integer->char i))
-    (define full (string-f (string c)))
-    (unless (equal? full (string (char-f c)))
+    (define full (substring (string-f (string-append prefix (string c))) (string-length prefix)))
+    (when (> (string-length full) 1)
       (set! n (add1 n))
       (printf "    {~a, {~a}},\n" (hex i)
               (string-join (map (lambda (ch) (hex (char->integer ch))) (string->list full)) ", "))))
@@ -78,6 +88,6 @@
 (emit-pairs "kFoldcase" char-foldcase)
 (emit-special "kSpecialUpcase" string-upcase char-upcase)
 (emit-special "kSpecialDowncase" string-downcase char-downcase)
-(emit-special "kSpecialTitlecase" string-titlecase char-titlecase)
+(emit-special "kSpecialTitlecase" string-titlecase char-titlecase "1")  ; "1c": c begins the word
 (emit-special "kSpecialFoldcase" string-foldcase char-foldcase)
 (printf "}  // namespace ergo::unicode::tables\n")

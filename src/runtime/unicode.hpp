@@ -26,6 +26,7 @@ enum Flag : uint32_t {
   kBlank = 1u << 9,
   kIsoControl = 1u << 10,
   kCaseIgnorable = 1u << 11,  // skipped when deciding a final sigma
+  kWordLetter = 1u << 12,     // joins the letters around it into one word (titlecase)
 };
 
 // Category indices, in the order of kCategoryNames.

@@ -202,3 +202,8 @@
 (when (with-handlers ((exn? (lambda (e) #f))) (exact? (/ 1 3)))
   (test "format ~x rational" "1/2" (format "~x" (/ 1 2)))
   (test "~r rationals" '("0.333333" "0.143") (list (~r (/ 1 3)) (~r (/ 1 7) #:precision '(= 3)))))
+
+;; Case conversion in context (word boundaries, final sigma, letters without case mappings).
+(test "titlecase words" '("A;B" "A:b" "A.1B" "1,2A" "A_b" "中A" "Ffa" "ªA" "ͅA" "_Ι" "1'ΙA" "Aא" "Aאσ" "Ɑ-ǅ")
+      (map string-titlecase (list "a;b" "a:b" "a.1b" "1,2a" "a_b" "中a" "ﬀa" "ªa" "\u0345a" "_\u0345" "1'\u0345a" "aא" "aאσ" "ɑ-ǆ")))
+(test "final sigma context" '("aǰσ" "σςŉ_" "éaςß") (map string-downcase (list "aǰΣ" "ΣΣŉ_" "ÉaΣß")))
