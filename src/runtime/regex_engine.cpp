@@ -138,6 +138,7 @@ struct Node {
   int index = -1;      // Class: class index; Group: capture number (-1: none); Backref, Cond: group
   int min = 0, max = 0;  // Repeat (max -1: unbounded)
   bool greedy = true;
+  bool question = false;  // Repeat written with ? (not {0,1})
   bool negative = false, behind = false;  // Look
   std::vector<Node*> kids;  // Cond: [test look or null, yes, no]
 };
@@ -159,6 +160,14 @@ class Parser {
       fail("unmatched `)` in pattern");
     }
     if (max_backref_ > groups_) fail("backreference number is larger than the highest-numbered cluster");
+    // Operands of * + {} must not match the empty string. A backreference
+    // or a conditional on a group can be empty when that group can, so the
+    // check waits until every group is known.
+    // (Racket also rejects an operand holding a conditional on a group that
+    // can be empty, whatever surrounds the conditional.)
+    for (const Node* r : repeats_)
+      if (nullable(r->kids[0]) || has_empty_condition(r->kids[0]))
+        fail("`*`, `+`, or `{...}` operand could be empty");
     return n;
   }
   int groups() const { return groups_; }
@@ -199,7 +208,9 @@ class Parser {
     return seq;
   }
 
-  static bool nullable(const Node* n) {
+  // Can n match the empty string? A group being examined counts as not
+  // empty (so a backreference inside its own group does not loop).
+  bool nullable(const Node* n) {
     switch (n->kind) {
       case Node::Char: case Node::Any: case Node::Class: return false;
       case Node::Concat:
@@ -212,9 +223,25 @@ class Parser {
         return false;
       case Node::Repeat: return n->min == 0 || nullable(n->kids[0]);
       case Node::Group: case Node::Atomic: return nullable(n->kids[0]);
-      case Node::Cond: return nullable(n->kids[1]) || nullable(n->kids[2]);
-      default: return true;  // empty, anchors, lookaround, backreferences
+      case Node::Cond:
+        return nullable(n->kids[1]) || nullable(n->kids[2]) || (!n->kids[0] && group_nullable(n->index));
+      case Node::Backref: return group_nullable(n->index);
+      default: return true;  // empty, anchors, lookaround
     }
+  }
+  bool has_empty_condition(const Node* n) {
+    if (n->kind == Node::Cond && !n->kids[0] && group_nullable(n->index)) return true;
+    for (const Node* k : n->kids)
+      if (k && has_empty_condition(k)) return true;
+    return false;
+  }
+  bool group_nullable(int g) {
+    if (g <= 0 || size_t(g) >= group_nodes_.size() || !group_nodes_[size_t(g)]) return false;
+    if (examining_[size_t(g)]) return false;
+    examining_[size_t(g)] = true;
+    bool r = nullable(group_nodes_[size_t(g)]->kids[0]);
+    examining_[size_t(g)] = false;
+    return r;
   }
 
   Node* parse_quantifiers(Node* atom) {
@@ -242,13 +269,12 @@ class Parser {
       if (d == '*' || d == '+' || d == '?') fail(std::string("nested `") + char(d) + "` in patten");
       if (d == '{' && px_) fail("nested `{` in pattern");
     }
-    if (max != 1 || min != 0) {
-      if (nullable(atom)) fail("`*`, `+`, or `{...}` operand could be empty");
-    }
     Node* r = make(Node::Repeat);
+    if (max != 1 || min != 0) repeats_.push_back(r);
     r->min = min;
     r->max = max;
     r->greedy = greedy;
+    r->question = c == '?';
     r->kids.push_back(atom);
     return r;
   }
@@ -395,6 +421,9 @@ class Parser {
       int number = ++groups_;
       Node* g = make(Node::Group);
       g->index = number;
+      group_nodes_.resize(size_t(number) + 1, nullptr);
+      examining_.resize(size_t(number) + 1, false);
+      group_nodes_[size_t(number)] = g;
       g->kids.push_back(parse_alternation(fold, multi));
       close_paren();
       return g;
@@ -516,6 +545,12 @@ class Parser {
     return cnd;
   }
 
+
+ public:
+  // The least and greatest length of what n matches; false if unbounded.
+  static bool length_bounds_of(const Node* n, int* lo, int* hi) { return length_bounds(n, lo, hi); }
+
+ private:
   static bool length_bounds(const Node* n, int* lo, int* hi) {
     switch (n->kind) {
       case Node::Char: case Node::Any: case Node::Class: *lo = *hi = 1; return true;
@@ -649,6 +684,9 @@ class Parser {
   size_t pos_ = 0;
   int groups_ = 0;
   int max_backref_ = 0;
+  std::vector<const Node*> repeats_;     // repeats whose operand must not be empty
+  std::vector<const Node*> group_nodes_;  // by group number
+  std::vector<bool> examining_;
   std::vector<std::unique_ptr<Node>>& nodes_;
   std::vector<CharClass>& classes_;
 };
@@ -682,6 +720,11 @@ enum class Op : uint8_t {
   CounterLoop,  // a: counter; b: exit target; the body follows; min/max/greedy in the Counter table
   CounterInc,   // a: counter
   AssertTarget, // the position must be the run's target (lookbehind bodies)
+  ClearGroup,   // a: group; unset it (restored on backtracking)
+  ProgressMark, // a: register; remember the position
+  ProgressCheck,// a: register; fail unless the position moved since the mark
+  SetLastSpan,  // a: group, b: register (marked at the loop start, its Counter.min the width):
+                // the group is the last iteration, if the loop moved
   Match,
 };
 
@@ -714,6 +757,7 @@ class Program {
   std::vector<SubProgram> subs;
   std::vector<CharClass> classes;
   std::vector<Counter> counters;
+  uint32_t main_match = 0;    // the Match instruction of the whole pattern
   int groups = 0;
   bool anchored = false;      // begins with a non-multi ^
   bool has_first = false;     // every match begins with first_char
@@ -734,7 +778,7 @@ class CodeGen {
     emit(Op::Save, 0);
     gen(root);
     emit(Op::Save, 1);
-    emit(Op::Match);
+    P.main_match = emit(Op::Match);
     // Bodies of lookaround and atomic groups, each ending in Match.
     for (size_t i = 0; i < pending_.size(); ++i) {
       Node* n = pending_[i].node;
@@ -846,7 +890,68 @@ class CodeGen {
     }
   }
 
+  static bool contains(const Node* n, Node::Kind k) {
+    if (n->kind == k) return true;
+    for (const Node* c : n->kids)
+      if (c && contains(c, k)) return true;
+    return false;
+  }
+  static bool has_capture(const Node* n) {
+    if (n->kind == Node::Group && n->index >= 0) return true;
+    for (const Node* c : n->kids)
+      if (c && has_capture(c)) return true;
+    return false;
+  }
+  // Racket repeats a greedy * or {} whose operand is one capturing group of
+  // fixed width as a counted loop: the group is not set while the loop
+  // runs, and afterwards holds the last repetition (or nothing after zero
+  // repetitions). The group node, or null; *width its width.
+  static Node* counted_group(Node* n, int* width) {
+    if (!n->greedy || n->question) return nullptr;
+    Node* op = n->kids[0];
+    while (op->kind == Node::Group && op->index < 0) op = op->kids[0];
+    if (op->kind != Node::Group) return nullptr;
+    int lo, hi;
+    if (has_capture(op->kids[0]) || !Parser::length_bounds_of(op->kids[0], &lo, &hi) || lo != hi) return nullptr;
+    *width = lo;
+    return op;
+  }
+  uint32_t new_register() {
+    P.counters.push_back(Counter{0, 0, true});
+    return uint32_t(P.counters.size() - 1);
+  }
+
+  // The body of a loop; when it holds a backreference (which can match the
+  // empty string) an iteration must consume something.
+  void gen_loop_body(Node* body) {
+    if (!contains(body, Node::Backref)) {
+      gen(body);
+      return;
+    }
+    uint32_t reg = new_register();
+    emit(Op::ProgressMark, reg);
+    gen(body);
+    emit(Op::ProgressCheck, reg);
+  }
+
   void gen_repeat(Node* n) {
+    int width;
+    if (Node* group = counted_group(n, &width)) {
+      int g = group->index;
+      uint32_t reg = new_register();
+      P.counters[reg].min = width;
+      emit(Op::ClearGroup, uint32_t(g));
+      emit(Op::ProgressMark, reg);
+      group->index = -1;  // not captured inside the loop
+      gen_repeat_plain(n);
+      group->index = g;
+      emit(Op::SetLastSpan, uint32_t(g), reg);
+      return;
+    }
+    gen_repeat_plain(n);
+  }
+
+  void gen_repeat_plain(Node* n) {
     Node* body = n->kids[0];
     int min = n->min, max = n->max;
     if (max >= 0 && max < min) {
@@ -866,7 +971,7 @@ class CodeGen {
       if (min >= 1) {
         for (int i = 0; i < min - 1; ++i) gen(body);
         uint32_t top = here();
-        gen(body);
+        gen_loop_body(body);
         uint32_t split = emit(Op::Split);
         if (n->greedy) {
           P.code[split].a = top;
@@ -878,7 +983,7 @@ class CodeGen {
       } else {
         uint32_t split = emit(Op::Split);
         uint32_t start = here();
-        gen(body);
+        gen_loop_body(body);
         emit(Op::Jmp, split);
         if (n->greedy) {
           P.code[split].a = start;
@@ -916,7 +1021,7 @@ class CodeGen {
     P.counters.push_back(Counter{n->min, n->max, n->greedy});
     emit(Op::CounterInit, reg);
     uint32_t loop = emit(Op::CounterLoop, reg);
-    gen(n->kids[0]);
+    gen_loop_body(n->kids[0]);
     emit(Op::CounterInc, reg);
     emit(Op::Jmp, loop);
     P.code[loop].b = here();
@@ -1095,7 +1200,37 @@ class Matcher {
           ok = pos == target;
           ++pc;
           break;
+        case Op::ClearGroup:
+          for (uint32_t slot = 2 * in.a; slot <= 2 * in.a + 1; ++slot) {
+            stack_.push_back(Frame{Frame::RestoreSpan, slot, spans[slot]});
+            spans[slot] = -1;
+          }
+          ++pc;
+          break;
+        case Op::ProgressMark:
+          stack_.push_back(Frame{Frame::RestoreReg, in.a, regs_[in.a]});
+          regs_[in.a] = ptrdiff_t(pos);
+          ++pc;
+          break;
+        case Op::ProgressCheck:
+          ok = ptrdiff_t(pos) != regs_[in.a];
+          ++pc;
+          break;
+        case Op::SetLastSpan:
+          if (ptrdiff_t(pos) != regs_[in.b]) {
+            ptrdiff_t width = P.counters[in.b].min;
+            for (uint32_t slot = 2 * in.a; slot <= 2 * in.a + 1; ++slot)
+              stack_.push_back(Frame{Frame::RestoreSpan, slot, spans[slot]});
+            spans[2 * in.a] = ptrdiff_t(pos) - width;
+            spans[2 * in.a + 1] = ptrdiff_t(pos);
+          }
+          ++pc;
+          break;
         case Op::Match:
+          if (pc == P.main_match && pos == reject_empty_at_) {
+            ok = false;
+            break;
+          }
           *out = pos;
           return true;
       }
@@ -1122,6 +1257,9 @@ class Matcher {
     stack_.clear();
     std::fill(spans.begin(), spans.end(), -1);
   }
+  // A whole match ending at this position is rejected (so a match that
+  // starts there must be non-empty).
+  void reject_empty_at(size_t pos) { reject_empty_at_ = pos; }
 
  private:
   struct Frame {
@@ -1170,6 +1308,7 @@ class Matcher {
   const Program& P;
   const char32_t* s_;
   size_t begin_, end_;
+  size_t reject_empty_at_ = SIZE_MAX;
 
  public:
   std::vector<ptrdiff_t> spans;
@@ -1211,6 +1350,18 @@ bool search(const Program& p, const char32_t* subject, size_t begin, size_t star
     }
   }
   return false;
+}
+
+bool match_nonempty_at(const Program& p, const char32_t* subject, size_t begin, size_t at, size_t end,
+                       std::vector<ptrdiff_t>& spans) {
+  if (at >= end) return false;
+  if (p.anchored && at != begin) return false;
+  Matcher m(p, subject, begin, end);
+  m.reject_empty_at(at);
+  size_t e;
+  if (!m.run(0, at, SIZE_MAX, &e)) return false;
+  spans = m.spans;
+  return true;
 }
 
 }  // namespace ergo::rx

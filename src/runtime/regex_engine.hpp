@@ -56,4 +56,9 @@ size_t group_count(const Program& p);
 bool search(const Program& p, const char32_t* subject, size_t begin, size_t start, size_t end,
             std::vector<ptrdiff_t>& spans);
 
+// A match that begins exactly at `at` and is not empty (how Racket's
+// iterating procedures continue after an empty match at `at`).
+bool match_nonempty_at(const Program& p, const char32_t* subject, size_t begin, size_t at, size_t end,
+                       std::vector<ptrdiff_t>& spans);
+
 }  // namespace ergo::rx

@@ -160,22 +160,28 @@ const char* kInputContract = "(or/c bytes? string? input-port? path?)";
 
 // Every match in [start, end), in order, as Racket's iterating procedures
 // (regexp-match*, regexp-split, regexp-replace*) find them: after an empty
-// match at p the next search starts at p + 1.
+// match at p comes a non-empty match starting at p if there is one, else
+// the search goes on from p + 1.
 template <typename F>
 void each_match(Value rx, const Subject& s, size_t start, size_t end, F&& f) {
   const rx::Program& prog = program_of(rx);
   std::vector<ptrdiff_t> spans;
   size_t pos = start;
+  bool after_empty = false;
   while (pos <= end) {
-    if (!rx::search(prog, s.text.data(), start, pos, end, spans)) break;
+    if (after_empty) {
+      after_empty = false;
+      if (!rx::match_nonempty_at(prog, s.text.data(), start, pos, end, spans)) {
+        ++pos;
+        continue;
+      }
+    } else if (!rx::search(prog, s.text.data(), start, pos, end, spans)) {
+      break;
+    }
     f(spans);
     size_t ms = size_t(spans[0]), me = size_t(spans[1]);
-    if (me == ms) {
-      if (ms >= end) break;
-      pos = ms + 1;
-    } else {
-      pos = me;
-    }
+    after_empty = me == ms;
+    pos = me;
   }
 }
 

@@ -144,3 +144,15 @@
 (test "mode without colon" "regexp: expected `:` or another mode after `(?` and a mode sequence;\n a mode is `i`, `-i`, `m`, `-m`, `s`, or `-s`\n  pattern: \"(?i)a\"" (rx-error regexp "(?i)a"))
 (test "conditional branches" "regexp: expected `)` to close `(?(...)...` after second branch\n  pattern: \"(a)(?(1)a|b|c)\"" (rx-error regexp "(a)(?(1)a|b|c)"))
 (test "trailing backslash" #t (regexp? (regexp "a\\")))
+
+;; --- Racket's particular behaviours (found by comparing random patterns) --------------------------
+(test "after an empty match, a non-empty one at the same place" '((0 . 0) (1 . 1) (1 . 2) (2 . 2))
+      (regexp-match-positions* #rx"b*?" "ab"))
+(test "lazy optional iteration" '("" "b" "") (regexp-split #rx"\\w??" "b"))
+(test "counted group is unset after zero repetitions" '(("xax" #f) ("xax" "a") ("xax" "a" "a"))
+      (list (regexp-match #px"(?:x(a)*){2}" "xax") (regexp-match #px"(?:x(a)?){2}" "xax") (regexp-match #px"(?:x((a))*){2}" "xax")))
+(test "counted group is set after the loop" '((0 . 0) (1 . 2) (2 . 3) (3 . 3)) (regexp-match-positions* #px"a*?a?((?(1)a|b))*" "xba"))
+(test "backreference operand" '(("aa" "a") error error)
+      (list (regexp-match #px"(a)\\1*" "aa")
+            (with-handlers ((exn:fail? (lambda (e) 'error))) (pregexp "(a*)\\1*"))
+            (with-handlers ((exn:fail? (lambda (e) 'error))) (pregexp "(b*)(?:y+(?(1)a|b)x)*"))))
