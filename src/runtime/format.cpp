@@ -324,34 +324,59 @@ std::string mpz_digits(mpz_srcptr n, int base, bool upper) {
 // Digits of ax (exact, non-negative) rounded half up to `precision` places
 // in `base`: the integer part and the fraction (trailing zeros removed
 // unless exact_precision).
+// Digits of ax (non-negative) rounded half up to `precision` places in
+// `base`: the integer part and the fraction (trailing zeros removed unless
+// exact_precision). As Racket's ~r does, the integer part is taken first
+// and only the fraction is scaled and rounded; for an inexact number that
+// happens in floating point (ax_double), which decides the ties.
 void positional_digits(mpq_srcptr ax, int base, bool upper, int64_t precision, bool exact_precision,
-                       std::string* int_part, std::string* frac_part) {
+                       std::string* int_part, std::string* frac_part, bool inexact = false, double ax_double = 0) {
+  mpz_t whole, scaled_fraction, limit;
+  mpz_init(whole);
+  mpz_init(scaled_fraction);
+  mpz_init(limit);
+  mpz_ui_pow_ui(limit, unsigned(base), (unsigned long)precision);
   Rational scaled;
-  mpz_t power;
-  mpz_init(power);
-  mpz_ui_pow_ui(power, unsigned(base), (unsigned long)precision);
-  mpz_mul(mpq_numref(scaled.get()), mpq_numref(ax), power);
-  mpz_set(mpq_denref(scaled.get()), mpq_denref(ax));
-  mpq_canonicalize(scaled.get());
-  mpz_clear(power);
+  if (inexact) {
+    double w = std::floor(ax_double);
+    double f = ax_double - w;
+    mpz_set_d(whole, w);
+    mpq_set_d(scaled.get(), f * std::pow(double(base), double(precision)));
+  } else {
+    mpz_fdiv_q(whole, mpq_numref(ax), mpq_denref(ax));
+    // (ax - whole) * base^precision
+    Rational w;
+    mpq_set_z(w.get(), whole);
+    mpq_sub(scaled.get(), ax, w.get());
+    Rational power;
+    mpq_set_z(power.get(), limit);
+    mpq_mul(scaled.get(), scaled.get(), power.get());
+  }
   // floor(scaled + 1/2) = floor((2 num + den) / (2 den))
-  mpz_t n, d;
-  mpz_init(n);
+  mpz_t d;
   mpz_init(d);
-  mpz_mul_ui(n, mpq_numref(scaled.get()), 2);
-  mpz_add(n, n, mpq_denref(scaled.get()));
+  mpz_mul_ui(scaled_fraction, mpq_numref(scaled.get()), 2);
+  mpz_add(scaled_fraction, scaled_fraction, mpq_denref(scaled.get()));
   mpz_mul_ui(d, mpq_denref(scaled.get()), 2);
-  mpz_fdiv_q(n, n, d);
-  std::string digits = mpz_digits(n, base, upper);
-  mpz_clear(n);
+  mpz_fdiv_q(scaled_fraction, scaled_fraction, d);
   mpz_clear(d);
-  if (int64_t(digits.size()) <= precision) digits = std::string(size_t(precision - int64_t(digits.size()) + 1), '0') + digits;
-  *int_part = digits.substr(0, digits.size() - size_t(precision));
-  *frac_part = digits.substr(digits.size() - size_t(precision));
+  if (mpz_cmp(scaled_fraction, limit) >= 0) {  // the fraction rounded up to 1
+    mpz_sub(scaled_fraction, scaled_fraction, limit);
+    mpz_add_ui(whole, whole, 1);
+  }
+  *int_part = mpz_digits(whole, base, upper);
+  std::string fraction = precision > 0 ? mpz_digits(scaled_fraction, base, upper) : "";
+  if (int64_t(fraction.size()) < precision) fraction = std::string(size_t(precision) - fraction.size(), '0') + fraction;
+  *frac_part = fraction;
+  mpz_clear(whole);
+  mpz_clear(scaled_fraction);
+  mpz_clear(limit);
   if (!exact_precision) {
     while (!frac_part->empty() && frac_part->back() == '0') frac_part->pop_back();
   }
 }
+
+double flonum_or_zero(Value x) { return is_flonum(x) ? flonum_value(x) : 0.0; }
 
 // ax = m * base^e with 1 <= m < base (ax > 0): sets m and returns e.
 int64_t normalize_exponent(mpq_srcptr ax, int base, mpq_ptr m) {
@@ -476,9 +501,9 @@ Value p_tilde_r(Interp& I, Value* a, int n) {
   std::string body;
   if (!exponential) {
     std::string ip, fp;
-    positional_digits(ax.get(), base, upper, precision, exact_precision, &ip, &fp);
+    positional_digits(ax.get(), base, upper, precision, exact_precision, &ip, &fp, inexact, std::fabs(flonum_or_zero(x)));
     body = group_digits(ip, groups, group_sep);
-    if (!fp.empty()) body += decimal_sep + fp;
+    if (!fp.empty() || (exact_precision && precision == 0)) body += decimal_sep + fp;
   } else {
     // mantissa in [1, base) times base^e
     Rational m;
@@ -493,7 +518,7 @@ Value p_tilde_r(Interp& I, Value* a, int n) {
       positional_digits(m.get(), base, upper, precision, exact_precision, &ip, &fp);
     }
     body = ip;
-    if (!fp.empty()) body += decimal_sep + fp;
+    if (!fp.empty() || (exact_precision && precision == 0)) body += decimal_sep + fp;
     std::string exp_digits = std::to_string(e < 0 ? -e : e);
     if (exp_digits.size() < 2) exp_digits = "0" + exp_digits;
     std::string exp_text = (e < 0 ? "-" : "+") + exp_digits;

@@ -207,3 +207,6 @@
 (test "titlecase words" '("A;B" "A:b" "A.1B" "1,2A" "A_b" "中A" "Ffa" "ªA" "ͅA" "_Ι" "1'ΙA" "Aא" "Aאσ" "Ɑ-ǅ")
       (map string-titlecase (list "a;b" "a:b" "a.1b" "1,2a" "a_b" "中a" "ﬀa" "ªa" "\u0345a" "_\u0345" "1'\u0345a" "aא" "aאσ" "ɑ-ǆ")))
 (test "final sigma context" '("aǰσ" "σςŉ_" "éaςß") (map string-downcase (list "aǰΣ" "ΣΣŉ_" "ÉaΣß")))
+(test "~r rounds the fraction in floating point" '("0.0768" "13.4" "0.13" "-40482518919.828331" "0.")
+      (list (~r 0.07675 #:precision 4) (~r 13.45 #:precision '(= 1)) (~r 0.125 #:precision 2)
+            (~r -40482518919.82833) (~r 0.00002105003916155738 #:precision '(= 0))))
