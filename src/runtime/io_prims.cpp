@@ -281,6 +281,12 @@ LineMode line_mode_arg(Interp& I, const char* who, Value* a, int n, int at) {
 
 // One line without its terminator; false at end of file before any character.
 bool read_line(Port& in, LineMode mode, std::u32string& line) {
+  if (mode == LineMode::Linefeed) {
+    std::string bytes;
+    if (!in.read_until('\n', bytes)) return false;
+    line = utf8_decode(bytes);
+    return true;
+  }
   bool any = false;
   for (;;) {
     int32_t c = in.read_char();

@@ -171,6 +171,25 @@ int32_t Port::peek_char() {
   return cp;
 }
 
+bool Port::read_until(char delim, std::string& out) {
+  bool any = false;
+  for (;;) {
+    if (buffered() == 0 && ensure(1) == 0) return any;
+    any = true;
+    const char* start = inbuf_.data() + inpos_;
+    size_t n = buffered();
+    const void* hit = std::memchr(start, delim, n);
+    size_t take = hit ? size_t(static_cast<const char*>(hit) - start) : n;
+    for (size_t k = 0; k < take; ++k) count_byte(static_cast<unsigned char>(start[k]));
+    out.append(start, take);
+    inpos_ += take;
+    if (hit) {
+      count_byte(static_cast<unsigned char>(inbuf_[inpos_++]));
+      return true;
+    }
+  }
+}
+
 bool Port::char_ready() { return buffered() > 0; }
 
 // ---------------------------------------------------------------------------

@@ -65,6 +65,10 @@ class Port {
   // -1 at end of file.
   int32_t read_char();
   int32_t peek_char();
+  // Bytes up to and including the next `delim` (the delimiter is consumed,
+  // not stored), or to the end of input; false when the input had already
+  // ended. Faster than reading character by character.
+  bool read_until(char delim, std::string& out);
   // Is a character available without blocking?
   virtual bool char_ready();
   // Line (1-based) and column (0-based) of the next character to read.

@@ -10,6 +10,15 @@ namespace ergo {
 // A regexp is a Type::Regexp object: vals[0] is the source string, the raw
 // bytes a NativeSlot whose ptr is the compiled rx::Program (deleted by the
 // finalizer). The header flag kRegexpPregexp marks a pregexp (#px).
+//
+// The procedures follow Racket's (see regex_engine.hpp for the syntax),
+// with these limits: there are no byte regexps (#rx#"...", byte-regexp); a
+// byte string input is matched as UTF-8 text and its results are byte
+// strings with byte positions; an input port is read to its end before
+// matching (Racket consumes only through the match); the input-prefix and
+// output-port arguments are accepted and ignored. Patterns that combine
+// conditionals or backreferences with groups that can match the empty
+// string may be accepted where Racket rejects them, or the reverse.
 constexpr uint64_t kRegexpPregexp = kFlagA;
 
 inline bool is_regexp(Value v) { return is_type(v, Type::Regexp); }

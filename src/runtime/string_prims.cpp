@@ -22,7 +22,18 @@ using std::u32string_view;
 
 u32string_view view(Value s) { return u32string_view(string_data(s), string_length(s)); }
 
-Value new_string(Interp& I, u32string_view s) { return I.make_string(s); }
+// Strings hold at most kMaxStringLength characters (the object's raw size
+// is a 32-bit count of bytes).
+constexpr size_t kMaxStringLength = size_t(1) << 28;
+
+void check_length(Interp& I, size_t n) {
+  if (n > kMaxStringLength) throw_exn(I, ExnKind::OutOfMemory, "out of memory making a string of " + std::to_string(n) + " characters");
+}
+
+Value new_string(Interp& I, u32string_view s) {
+  check_length(I, s.size());
+  return I.make_string(s);
+}
 
 void check_string(Interp& I, const char* who, Value v) {
   if (!is_string(v)) throw_wrong_type(I, who, "string?", v);
@@ -102,8 +113,8 @@ Value p_string_p(Interp&, Value* a, int) { return Value::boolean(is_string(a[0])
 
 Value p_make_string(Interp& I, Value* a, int n) {
   int64_t k;
-  if (!num::to_int64(a[0], &k) || k < 0 || k > (int64_t(1) << 28))
-    throw_wrong_type(I, "make-string", "valid-string-length?", a[0]);
+  if (!num::to_int64(a[0], &k) || k < 0) throw_wrong_type(I, "make-string", "valid-string-length?", a[0]);
+  check_length(I, size_t(k));
   char32_t fill = 0;
   if (n > 1) {
     if (!a[1].is_char()) throw_wrong_type(I, "make-string", "char?", a[1]);
@@ -158,6 +169,7 @@ Value p_string_append(Interp& I, Value* a, int n) {
     if (!is_string(a[i])) throw_wrong_type(I, "string-append", "string?", a[i]);
     total += string_length(a[i]);
   }
+  check_length(I, total);
   Value r = I.make_string_filled(total, 0);
   char32_t* d = string_data(r);
   for (int i = 0; i < n; ++i) {
@@ -241,6 +253,7 @@ Value p_list_to_string(Interp& I, Value* a, int) {
 Value p_build_string(Interp& I, Value* a, int) {
   int64_t k;
   if (!num::to_int64(a[0], &k) || k < 0) throw_wrong_type(I, "build-string", "exact-nonnegative-integer?", a[0]);
+  check_length(I, size_t(k));
   Value proc = a[1];
   if (!(is_closure(proc) || is_primitive(proc) || is_type(proc, Type::CaseLambda)))
     throw_wrong_type(I, "build-string", "(exact-nonnegative-integer? . -> . char?)", proc);
