@@ -467,6 +467,54 @@ Value p_get_output_string(Interp& I, Value* a, int) {
   return I.make_string(p->contents());
 }
 
+Value p_open_input_bytes(Interp& I, Value* a, int n) {
+  if (!is_type(a[0], Type::Bytes)) throw_wrong_type(I, "open-input-bytes", "bytes?", a[0]);
+  std::string text(reinterpret_cast<const char*>(as_generic(a[0])->raw()), as_generic(a[0])->nraw);
+  return make_port_object(I, new StringInputPort(std::move(text), port_name_arg(I, a, n, 1)));
+}
+
+// (get-output-bytes out [reset?])
+Value p_get_output_bytes(Interp& I, Value* a, int n) {
+  StringOutputPort* p = string_output_port(a[0]);
+  if (!p) throw_wrong_type(I, "get-output-bytes", "(and/c output-port? string-port?)", a[0]);
+  const std::string& text = p->contents();
+  Value b = I.make_bytes(text.size());
+  if (!text.empty()) std::memcpy(as_generic(b)->raw(), text.data(), text.size());
+  if (n > 1 && a[1].is_true()) p->reset();
+  return b;
+}
+
+// Every port counts lines and columns (the reader needs them), so these
+// only check their argument.
+Value p_port_count_lines(Interp& I, Value* a, int) {
+  if (!is_port(a[0])) throw_wrong_type(I, "port-count-lines!", "port?", a[0]);
+  return kVoid;
+}
+Value p_port_counts_lines_p(Interp& I, Value* a, int) {
+  if (!is_port(a[0])) throw_wrong_type(I, "port-counts-lines?", "port?", a[0]);
+  return kTrue;
+}
+
+// (file-stream-buffer-mode port [mode]): 'block or 'none for output file
+// streams ('line is treated as 'block, which is flushed before input is
+// read from the standard input); #f for other ports.
+Value p_file_stream_buffer_mode(Interp& I, Value* a, int n) {
+  if (!is_port(a[0])) throw_wrong_type(I, "file-stream-buffer-mode", "port?", a[0]);
+  Port* p = port_of(a[0]);
+  if (!p->is_file_stream()) {
+    if (n > 1) throw_contract(I, "file-stream-buffer-mode", "cannot set buffer mode on port\n  port: " + print_to_string(I, a[0], PrintStyle::Print));
+    return kFalse;
+  }
+  auto* fd = static_cast<FdPort*>(p);
+  if (n == 1) return I.intern(fd->unbuffered() ? "none" : "block");
+  Value m = a[1];
+  if (m != I.intern("none") && m != I.intern("line") && m != I.intern("block"))
+    throw_wrong_type(I, "file-stream-buffer-mode", "(or/c 'none 'line 'block)", m);
+  fd->flush();
+  fd->set_unbuffered(m == I.intern("none"));
+  return kVoid;
+}
+
 Value p_close_input_port(Interp& I, Value* a, int) {
   if (!is_input_port(a[0])) throw_wrong_type(I, "close-input-port", "input-port?", a[0]);
   port_of(a[0])->close();
@@ -734,6 +782,12 @@ const PrimDef kIoPrims[] = {
     {"open-input-string", p_open_input_string, 1, 2},
     {"open-output-string", p_open_output_string, 0, 1},
     {"get-output-string", p_get_output_string, 1, 1},
+    {"open-input-bytes", p_open_input_bytes, 1, 2},
+    {"open-output-bytes", p_open_output_string, 0, 1},
+    {"get-output-bytes", p_get_output_bytes, 1, 2},
+    {"port-count-lines!", p_port_count_lines, 1, 1},
+    {"port-counts-lines?", p_port_counts_lines_p, 1, 1},
+    {"file-stream-buffer-mode", p_file_stream_buffer_mode, 1, 2},
     {"close-input-port", p_close_input_port, 1, 1},
     {"close-output-port", p_close_output_port, 1, 1},
     // files

@@ -122,6 +122,7 @@ class FdPort : public Port {
   bool is_terminal() const override;
   int fd() const { return fd_; }
   void set_unbuffered(bool u) { unbuffered_ = u; }
+  bool unbuffered() const { return unbuffered_; }
 
  protected:
   void put(std::string_view bytes) override;

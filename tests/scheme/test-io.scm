@@ -177,3 +177,11 @@
 ;; --- require -------------------------------------------------------------------------------------------
 (test "require builtin" #t (begin (eval '(require racket/list racket/string (only-in racket/list first))) #t))
 (test-error "require unknown" (eval '(require no-such-collection/at-all)))
+
+;; --- byte string ports and buffering -----------------------------------------------------------------
+(test "bytes ports" '(#"\"x\"" #"\"x\"" #"" #\a)
+      (let ((o (open-output-bytes)))
+        (write "x" o)
+        (list (get-output-bytes o) (get-output-bytes o #t) (get-output-bytes o) (read-char (open-input-bytes #"ab")))))
+(test "buffer modes" '(block none #f) (list (file-stream-buffer-mode (current-output-port)) (file-stream-buffer-mode (current-error-port))
+                                           (file-stream-buffer-mode (open-output-string))))
