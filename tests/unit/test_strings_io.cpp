@@ -1,7 +1,10 @@
 // test_strings_io.cpp — unit tests of the regexp engine, the Unicode tables and the port layer.
 #include <catch2/catch.hpp>
 
+#include <poll.h>
 #include <unistd.h>
+
+#include <cstring>
 
 #include "runtime/port.hpp"
 #include "runtime/regex_engine.hpp"
@@ -156,6 +159,23 @@ TEST_CASE("ports: a pipe held open is read only as far as needed", "[port]") {
   CHECK(!in.char_ready());  // nothing more yet, and no end of file
   pipe.send("c");
   CHECK(in.read_char() == 'c');
+}
+
+TEST_CASE("ports: reading the input first flushes the tied output", "[port]") {
+  Pipe input, output;
+  FdPort in("in", input.fds[0], Port::kInput, true);
+  FdPort out("out", output.fds[1], Port::kOutput, false);
+  in.set_flush_before_input(&out);
+  out.write("prompt> ");
+  char buf[16];
+  pollfd p{output.fds[0], POLLIN, 0};
+  CHECK(::poll(&p, 1, 0) == 0);  // still buffered
+  input.send("y\n");
+  CHECK(in.read_char() == 'y');
+  REQUIRE(::poll(&p, 1, 0) == 1);
+  ssize_t n = ::read(output.fds[0], buf, sizeof buf);
+  CHECK(std::string(buf, size_t(n)) == "prompt> ");
+  ::close(output.fds[0]);
 }
 
 TEST_CASE("ports: output columns and string collection", "[port]") {
