@@ -1,9 +1,8 @@
-#lang racket/base
 ;;; gen-unicode-tables.rkt — writes src/runtime/unicode_tables.cpp from the character procedures of Racket.
 ;;;
 ;;; ERGO's character and string procedures must answer as Racket's do, so
-;;; the tables are taken from Racket itself:
-;;;   racket tools/gen-unicode-tables.rkt > src/runtime/unicode_tables.cpp
+;;; the tables are taken from Racket itself (loaded at Racket's top level):
+;;;   racket -f tools/gen-unicode-tables.rkt > src/runtime/unicode_tables.cpp
 (require racket/list racket/string)
 
 (define categories

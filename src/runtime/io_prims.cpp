@@ -65,7 +65,7 @@ Value string_arg(Interp& I, const char* who, Value v) {
   return v;
 }
 
-size_t natural_arg(Interp& I, const char* who, Value v, int index, Value* a, int n) {
+size_t natural_arg(Interp& I, const char* who, Value v) {
   int64_t k;
   if (!num::to_int64(v, &k) || k < 0) throw_wrong_type(I, who, "exact-nonnegative-integer?", v);
   return size_t(k);
@@ -233,7 +233,7 @@ Value p_peek_char(Interp& I, Value* a, int n) {
     return c < 0 ? kEof : Value::character(uint32_t(c));
   }
   // skip counts bytes; decode the character that starts there
-  size_t skip = natural_arg(I, "peek-char", a[1], 1, a, n);
+  size_t skip = natural_arg(I, "peek-char", a[1]);
   int b = in.peek_byte_at(skip);
   if (b < 0) return kEof;
   std::string bytes(1, char(b));
@@ -254,7 +254,7 @@ Value p_read_byte(Interp& I, Value* a, int n) {
 
 Value p_peek_byte(Interp& I, Value* a, int n) {
   Port& in = in_arg(I, "peek-byte", a, n, 0);
-  size_t skip = supplied(a, n, 1) ? natural_arg(I, "peek-byte", a[1], 1, a, n) : 0;
+  size_t skip = supplied(a, n, 1) ? natural_arg(I, "peek-byte", a[1]) : 0;
   int b = in.peek_byte_at(skip);
   return b < 0 ? kEof : Value::fixnum(b);
 }
@@ -340,7 +340,7 @@ Value p_read_bytes_line(Interp& I, Value* a, int n) {
 }
 
 Value p_read_string(Interp& I, Value* a, int n) {
-  size_t amt = natural_arg(I, "read-string", a[0], 0, a, n);
+  size_t amt = natural_arg(I, "read-string", a[0]);
   Port& in = in_arg(I, "read-string", a, n, 1);
   if (amt == 0) return I.make_string(std::u32string_view());
   std::u32string s;
@@ -354,8 +354,8 @@ Value p_read_string(Interp& I, Value* a, int n) {
 }
 
 Value p_peek_string(Interp& I, Value* a, int n) {
-  size_t amt = natural_arg(I, "peek-string", a[0], 0, a, n);
-  size_t skip = natural_arg(I, "peek-string", a[1], 1, a, n);
+  size_t amt = natural_arg(I, "peek-string", a[0]);
+  size_t skip = natural_arg(I, "peek-string", a[1]);
   Port& in = in_arg(I, "peek-string", a, n, 2);
   if (amt == 0) return I.make_string(std::u32string_view());
   // Collect enough bytes for amt characters after skipping skip bytes.
@@ -375,7 +375,7 @@ Value p_peek_string(Interp& I, Value* a, int n) {
 }
 
 Value p_read_bytes(Interp& I, Value* a, int n) {
-  size_t amt = natural_arg(I, "read-bytes", a[0], 0, a, n);
+  size_t amt = natural_arg(I, "read-bytes", a[0]);
   Port& in = in_arg(I, "read-bytes", a, n, 1);
   std::string s;
   while (s.size() < amt) {
