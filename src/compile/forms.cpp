@@ -1,5 +1,8 @@
 // forms.cpp — the core special forms: quote, lambda, define, if, let family, cond, case...
 #include "compile/analyzer.hpp"
+#include "expand/expand_prims.hpp"
+#include "expand/for_macros.hpp"
+#include "expand/sequences.hpp"
 #include "read/printer.hpp"
 #include "read/reader.hpp"
 #include "runtime/port.hpp"
@@ -645,6 +648,9 @@ void register_core_forms(Compiler& C) {
   C.define_special_form("let-values", f_let_values);
   C.define_special_form("let*-values", f_let_star_values);
   C.define_special_form("include", f_include);
+  register_for_forms(C);
+  register_sequence_primitives(C.interp());
+  register_expand_primitives(C.interp());
 }
 
 }  // namespace ergo

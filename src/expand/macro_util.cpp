@@ -1,0 +1,42 @@
+// macro_util.cpp — FormBuilder and the syntax errors of native macros.
+#include "expand/macro_util.hpp"
+
+#include "compile/compiler.hpp"
+#include "read/printer.hpp"
+
+namespace ergo {
+
+Value FormBuilder::keyword(const char* name) {
+  Generic* g = I.heap.make_generic(Type::Alias, 2, 0);
+  g->vals[0] = I.intern(name);
+  g->vals[1] = kTrue;  // resolved at top level, past every local scope
+  return keep(Value::object(g));
+}
+
+Value FormBuilder::fresh(const char* base) {
+  return keep(I.symbols.uninterned(std::string(base) + std::to_string(++I.gensym_counter)));
+}
+
+Value FormBuilder::builtin(const char* name) {
+  Value p = I.builtin(name);
+  if (p.is_false()) return keyword(name);  // defined in Scheme: refer to its global
+  return p;
+}
+
+void macro_syntax_error(Interp& I, Value form, const std::string& what, Value at) {
+  Value head = is_pair(form) ? car(form) : form;
+  std::string name = is_identifier(head) ? std::string(symbol_name(identifier_symbol(head))) : "?";
+  std::string msg = name + ": " + what;
+  if (!at.is_empty_slot()) msg += "\n  at: " + print_to_string(I, strip_aliases(I, at), PrintStyle::Write);
+  msg += "\n  in: " + print_to_string(I, strip_aliases(I, form), PrintStyle::Write);
+  std::string where = I.format_srcloc(Compiler::location_of(form));
+  throw_exn(I, ExnKind::Syntax, where.empty() ? msg : where + ": " + msg);
+}
+
+long proper_length(Value l) {
+  long n = 0;
+  for (; is_pair(l); l = cdr(l)) ++n;
+  return l.is_null() ? n : -1;
+}
+
+}  // namespace ergo
