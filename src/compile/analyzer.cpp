@@ -1,6 +1,7 @@
 // analyzer.cpp — identifier resolution, bodies with internal definitions, lambda lists.
 #include "compile/analyzer.hpp"
 
+#include "expand/macros.hpp"
 #include "read/printer.hpp"
 
 namespace ergo {
@@ -53,9 +54,15 @@ Analyzer::Analyzer(Interp& interp, Compiler& comp) : I(interp), C(comp), roots_(
 Scope* Analyzer::new_scope(Scope* parent, LambdaNode* lambda) {
   scopes_.push_back(std::make_unique<Scope>());
   Scope* s = scopes_.back().get();
+  known_scopes_.insert(s);
   s->parent = parent;
   s->lambda = lambda ? lambda : (parent ? parent->lambda : nullptr);
   return s;
+}
+
+Scope* Analyzer::scope_of_token(Value token) const {
+  auto s = reinterpret_cast<Scope*>(uintptr_t(token.as_fixnum()));
+  return known_scopes_.count(s) ? s : nullptr;
 }
 
 Var* Analyzer::new_var(Value name, Scope* s) {
@@ -137,9 +144,15 @@ Resolution Analyzer::resolve(Value id, Scope* s) {
     }
   }
   if (is_type(id, Type::Alias)) {
+    // Not bound by its own expansion: the identifier it renames means what
+    // it meant where the macro was defined (the top level, a local scope),
+    // or at the use for an Alias without environment.
     Generic* a = as_generic(id);
-    bool global = a->vals[1].is_true();
-    return resolve(a->vals[0], global ? nullptr : s);
+    Value env = a->vals[1];
+    Scope* where = s;
+    if (env.is_fixnum()) where = scope_of_token(env);
+    else if (env.is_true()) where = nullptr;
+    return resolve(a->vals[0], where);
   }
   Resolution r;
   r.symbol = id;
@@ -195,7 +208,7 @@ Node* Analyzer::analyze(Value form, Scope* s) {
           return n;
         }
         default:
-          bad_syntax(form);
+          bad_syntax(form, is_define_macro(r.macro) ? "bad form" : "bad syntax");
       }
     }
     if (is_pair(form)) {
@@ -216,7 +229,8 @@ Node* Analyzer::analyze(Value form, Scope* s) {
       return analyze_application(form, s);
     }
     if (form.is_null()) bad_syntax(form, "missing procedure expression; probably originally (), which is an illegal empty application");
-    return constant(form);
+    // a vector literal from a template may hold renamed identifiers
+    return constant(is_vector(form) ? strip_aliases(I, form) : form);
   }
 }
 

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <unordered_set>
 #include <vector>
 
 #include "compile/ast.hpp"
@@ -68,6 +69,12 @@ class Analyzer {
   Node* local_ref(Var* v, Scope* s);
   Var* new_var(Value name, Scope* s);
   Scope* new_scope(Scope* parent, LambdaNode* lambda = nullptr);
+  // A local macro's definition scope as the environment of the Aliases its
+  // expansions insert (a fixnum; see syntax_rules.hpp), and back. Scopes
+  // live as long as the compilation, which is as long as such Aliases are
+  // resolved; a token from elsewhere resolves to null.
+  static Value scope_token(Scope* s) { return Value::fixnum(int64_t(reinterpret_cast<uintptr_t>(s))); }
+  Scope* scope_of_token(Value token) const;
 
   [[noreturn]] void bad_syntax(Value form, const std::string& what = "bad syntax");
   Value root(Value v) {
@@ -88,6 +95,7 @@ class Analyzer {
   Node* analyze_application(Value form, Scope* s);
   RootedValues roots_;
   std::vector<std::unique_ptr<Scope>> scopes_;
+  std::unordered_set<const Scope*> known_scopes_;
 };
 
 // Registers the core special forms (quote, lambda, define, if, let...).

@@ -2,6 +2,8 @@
 #include "compile/analyzer.hpp"
 #include "expand/expand_prims.hpp"
 #include "expand/for_macros.hpp"
+#include "expand/macro_util.hpp"
+#include "expand/macros.hpp"
 #include "expand/sequences.hpp"
 #include "read/printer.hpp"
 #include "read/reader.hpp"
@@ -169,7 +171,7 @@ Node* f_set(Analyzer& A, Value form, Scope* s) {
     return A.arena.make<LocalSetNode>(r.var, val, false);
   }
   if (r.kind == Resolution::Global) return A.arena.make<GlobalSetNode>(r.cell, val, false);
-  A.bad_syntax(form, "cannot mutate syntax identifier");
+  macro_syntax_error(A.I, form, "cannot mutate syntax identifier", id);
 }
 
 // (if test then [else])
@@ -495,25 +497,31 @@ Node* f_delay(Analyzer& A, Value form, Scope* s) {
 // (define-syntax name transformer) / (define-syntax-rule (name . pat) tmpl) /
 // (define-macro (name . args) body ...) at top level
 Node* f_define_syntax(Analyzer& A, Value form, Scope* s) {
-  auto [name, macro] = A.I.local_macro_definition(form, A, s);
+  auto [name, macro] = macro_definition(A.I, A, form, s);
   Value cell = A.I.symbols.global_cell(identifier_symbol(name));
   A.I.define_global_cell(cell, macro);
   return A.void_node();
 }
 
-// (let-syntax ((name transformer) ...) body ...) and letrec-syntax
-Node* f_let_syntax(Analyzer& A, Value form, Scope* s) {
+// (let-syntax ((name transformer) ...) body ...) and letrec-syntax: the
+// transformers' templates see the scope around the form (let-syntax) or the
+// new macros too (letrec-syntax).
+Node* let_syntax(Analyzer& A, Value form, Scope* s, bool recursive) {
   if (nargs(A, form) < 2) A.bad_syntax(form);
   Scope* ls = A.new_scope(s);
-  for (Value l = arg(A, form, 0); is_pair(l); l = cdr(l)) {
+  Value l = arg(A, form, 0);
+  for (; is_pair(l); l = cdr(l)) {
     Value b = car(l);
-    if (!is_pair(b) || !is_identifier(car(b)) || !is_pair(cdr(b))) A.bad_syntax(form);
+    if (!is_pair(b) || !is_identifier(car(b)) || !is_pair(cdr(b)) || !cdr(cdr(b)).is_null()) A.bad_syntax(form);
     Value def = A.root(A.I.list({A.I.intern("define-syntax"), car(b), car(cdr(b))}));
-    auto [name, macro] = A.I.local_macro_definition(def, A, ls);
+    auto [name, macro] = macro_definition(A.I, A, def, recursive ? ls : s);
     ls->bindings.push_back(Binding{A.root(name), nullptr, A.root(macro)});
   }
+  if (!l.is_null()) A.bad_syntax(form);
   return A.analyze_body(cdr(cdr(form)), ls, form);
 }
+Node* f_let_syntax(Analyzer& A, Value form, Scope* s) { return let_syntax(A, form, s, false); }
+Node* f_letrec_syntax(Analyzer& A, Value form, Scope* s) { return let_syntax(A, form, s, true); }
 
 // (define-values (id ...) expr) at top level
 Node* f_define_values(Analyzer& A, Value form, Scope* s) {
@@ -621,6 +629,9 @@ void register_core_forms(Compiler& C) {
   C.define_special_form("λ", f_lambda);
   C.define_special_form("case-lambda", f_case_lambda);
   C.define_special_form("define", f_define);
+  // One phase: what runs at expansion time is ordinary code.
+  C.define_special_form("define-for-syntax", f_define);
+  C.define_special_form("begin-for-syntax", f_begin);
   C.define_special_form("set!", f_set);
   C.define_special_form("if", f_if);
   C.define_special_form("begin", f_begin);
@@ -643,7 +654,7 @@ void register_core_forms(Compiler& C) {
   C.define_special_form("define-syntax-rule", f_define_syntax);
   C.define_special_form("define-macro", f_define_syntax);
   C.define_special_form("let-syntax", f_let_syntax);
-  C.define_special_form("letrec-syntax", f_let_syntax);
+  C.define_special_form("letrec-syntax", f_letrec_syntax);
   C.define_special_form("define-values", f_define_values);
   C.define_special_form("let-values", f_let_values);
   C.define_special_form("let*-values", f_let_star_values);

@@ -10,7 +10,7 @@
 #include "compile/analyzer.hpp"
 #include "compile/code.hpp"
 #include "compile/compiler.hpp"
-#include "expand/syntax_rules.hpp"
+#include "expand/macros.hpp"
 #include "core/embedded.hpp"
 #include "read/printer.hpp"
 #include "read/reader.hpp"
@@ -292,79 +292,10 @@ Value Interp::include_forms(Value form) {
 // Macros
 // ---------------------------------------------------------------------------
 
-Value Interp::expand_macro(Value macro, Value form, bool global) {
-  (void)global;
-  Generic* m = as_generic(macro);
-  Value transformer = m->vals[0];
-  switch (MacroKind(m->vals[1].as_fixnum())) {
-    case MacroKind::Procedure: {
-      RootedValues args(heap);
-      Value l = cdr(form);
-      for (; is_pair(l); l = cdr(l)) args.push_back(strip_aliases(*this, car(l)));
-      if (!l.is_null()) compiler_->syntax_error(form, "bad syntax (illegal use of `.`)");
-      return apply(transformer, args.vec().data(), int(args.size()));
-    }
-    case MacroKind::SyntaxRules:
-      return expand_syntax_rules(*this, transformer, form);
-    case MacroKind::Native:
-    case MacroKind::FormProcedure:
-      return apply(transformer, &form, 1);
-  }
-  return form;
-}
+Value Interp::expand_macro(Value macro, Value form, bool) { return expand_macro_use(*this, macro, form); }
 
 std::pair<Value, Value> Interp::local_macro_definition(Value form, Analyzer& A, Scope* s) {
-  Value head = identifier_symbol(car(form));
-  std::string_view h = symbol_name(head);
-  bool global = s == nullptr || s->parent == nullptr;
-  if (h == "define-syntax-rule") {
-    // (define-syntax-rule (name . pattern) template)
-    Value pat = is_pair(cdr(form)) ? car(cdr(form)) : kFalse;
-    if (!is_pair(pat) || !is_identifier(car(pat)) || !is_pair(cdr(cdr(form))))
-      compiler_->syntax_error(form, "bad syntax");
-    Value tmpl = car(cdr(cdr(form)));
-    Value rules = list({intern("syntax-rules"), kNull, list({pat, tmpl})});
-    A.root(rules);
-    return {car(pat), compiler_->make_macro(make_syntax_rules(*this, rules, global), MacroKind::SyntaxRules, car(pat))};
-  }
-  if (h == "define-macro") {
-    // (define-macro (name . args) body ...) or (define-macro name proc-expr)
-    Value target = is_pair(cdr(form)) ? car(cdr(form)) : kFalse;
-    Value proc;
-    Value name;
-    if (is_pair(target)) {
-      name = car(target);
-      Value lam = heap.cons(sym.lambda, heap.cons(cdr(target), cdr(cdr(form))));
-      A.root(lam);
-      proc = eval(strip_aliases(*this, lam));
-    } else if (is_identifier(target) && is_pair(cdr(cdr(form)))) {
-      name = target;
-      proc = eval(strip_aliases(*this, car(cdr(cdr(form)))));
-    } else {
-      compiler_->syntax_error(form, "bad syntax");
-    }
-    return {name, compiler_->make_macro(proc, MacroKind::Procedure, name)};
-  }
-  // (define-syntax name rhs) or (define-syntax (name stx) body ...)
-  Value target = is_pair(cdr(form)) ? car(cdr(form)) : kFalse;
-  if (!is_pair(cdr(form)) || !is_pair(cdr(cdr(form)))) compiler_->syntax_error(form, "bad syntax");
-  Value name = target;
-  Value rhs = car(cdr(cdr(form)));
-  if (is_pair(target)) {
-    name = car(target);
-    rhs = heap.cons(sym.lambda, heap.cons(cdr(target), cdr(cdr(form))));
-    A.root(rhs);
-  }
-  if (!is_identifier(name)) compiler_->syntax_error(form, "bad syntax");
-  if (is_pair(rhs) && is_identifier(car(rhs)) && identifier_symbol(car(rhs)) == intern("syntax-rules")) {
-    return {name, compiler_->make_macro(make_syntax_rules(*this, rhs, global), MacroKind::SyntaxRules, name)};
-  }
-  if (is_pair(rhs) && is_identifier(car(rhs)) && identifier_symbol(car(rhs)) == intern("er-macro-transformer")) {
-    compiler_->syntax_error(form, "er-macro-transformer is not supported");
-  }
-  // A procedure of the whole form (datum in, datum out).
-  Value proc = eval(strip_aliases(*this, rhs));
-  return {name, compiler_->make_macro(proc, MacroKind::FormProcedure, name)};
+  return macro_definition(*this, A, form, s);
 }
 
 // ---------------------------------------------------------------------------
