@@ -136,6 +136,9 @@
 ;; --- parameters ---------------------------------------------------------------
 
 (define (%parameterize params vals thunk)
+  (for-each (lambda (p)
+              (unless (parameter? p) (raise-argument-error 'extend-parameterization "parameter?" p)))
+            params)
   (let ((news (map (lambda (p v)
                      (let ((g (%parameter-guard p))) (if g (g v) v)))
                    params vals))

@@ -74,13 +74,59 @@ Var* Analyzer::new_var(Value name, Scope* s) {
   return v;
 }
 
-void Analyzer::bad_syntax(Value form, const std::string& what) {
+void Analyzer::bad_syntax(Value form, const std::string& what, Value at) {
   Value head = is_pair(form) ? car(form) : form;
   std::string name = is_identifier(head) ? std::string(symbol_name(identifier_symbol(head))) : "?";
-  std::string msg = name + ": " + what + "\n  in: " + print_to_string(I, strip_aliases(I, form), PrintStyle::Write);
+  std::string msg = name + ": " + what;
+  if (!at.is_empty_slot()) msg += "\n  at: " + print_to_string(I, strip_aliases(I, at), PrintStyle::Write);
+  msg += "\n  in: " + print_to_string(I, strip_aliases(I, form), PrintStyle::Write);
   SrcLoc loc = Compiler::location_of(form);
   std::string where = I.format_srcloc(loc);
   throw_exn(I, ExnKind::Syntax, where.empty() ? msg : where + ": " + msg);
+}
+
+Value Analyzer::toplevel_keyword(const char* name) {
+  Generic* g = I.heap.make_generic(Type::Alias, 2, 0);
+  g->vals[0] = I.intern(name);
+  g->vals[1] = kTrue;
+  return root(Value::object(g));
+}
+
+Analyzer::DefineParts Analyzer::define_parts(Value f) {
+  DefineParts d;
+  if (!is_pair(cdr(f))) bad_syntax(f);
+  Value target = car(cdr(f));
+  Value body = cdr(cdr(f));
+  if (proper_list_length(body) < 0) bad_syntax(f);
+  if (is_identifier(target)) {
+    if (body.is_null()) bad_syntax(f, "bad syntax (missing expression after identifier)");
+    if (!cdr(body).is_null()) bad_syntax(f, "bad syntax (multiple expressions after identifier)");
+    d.id = target;
+    d.expr = car(body);
+    return d;
+  }
+  if (!is_pair(target)) bad_syntax(f, "bad syntax", target);
+  if (body.is_null()) bad_syntax(f, "bad syntax (no expressions for procedure body)");
+  // curried: (define ((f a) b) e ...) is (define (f a) (lambda (b) e ...))
+  while (is_pair(target) && is_pair(car(target))) {
+    Value lam = root(I.heap.cons(toplevel_keyword("lambda"), I.heap.cons(cdr(target), body)));
+    body = root(I.list({lam}));
+    target = car(target);
+  }
+  if (!is_pair(target) || !is_identifier(car(target)))
+    bad_syntax(f, "bad syntax (not an identifier for procedure name, and not a nested procedure form)",
+               is_pair(target) ? car(target) : target);
+  d.id = car(target);
+  d.procedure = true;
+  d.formals = cdr(target);
+  d.body = body;
+  return d;
+}
+
+long Analyzer::proper_list_length(Value l) {
+  long n = 0;
+  for (; is_pair(l); l = cdr(l)) ++n;
+  return l.is_null() ? n : -1;
 }
 
 Value Analyzer::list_ref(Value lst, size_t i) {
@@ -265,11 +311,12 @@ struct BodyItem {
   bool is_values = false;
   bool is_lambda_def = false;    // (define (f ...) ...) or (define f (lambda ...))
   Value lambda_formals, lambda_body, whole;
+  Value definition;              // the definition form itself
 };
 }  // namespace
 
 Node* Analyzer::analyze_body(Value forms, Scope* outer, Value whole) {
-  if (forms.is_null()) bad_syntax(whole, "bad syntax (no expressions in body)");
+  if (forms.is_null()) bad_syntax(whole);
   Scope* s = new_scope(outer);
   std::vector<BodyItem> items;
   RootedValues pending(I.heap);  // forms still to examine, in order (a stack, reversed)
@@ -301,38 +348,24 @@ Node* Analyzer::analyze_body(Value forms, Scope* outer, Value whole) {
       }
       if (refers_to(h, s, sym_define)) {
         any_def = true;
-        Value target = is_pair(cdr(f)) ? car(cdr(f)) : kFalse;
+        DefineParts d = define_parts(f);
         BodyItem item;
         item.whole = f;
-        // curried define: (define ((f a) b) ...) => (define (f a) (lambda (b) ...))
-        while (is_pair(target) && is_pair(car(target))) {
-          Value inner_formals = cdr(target);
-          Value body = cdr(cdr(f));
-          Value lam = root(I.heap.cons(sym_lambda, I.heap.cons(inner_formals, body)));
-          f = root(I.list({car(f), car(target), lam}));
-          target = car(target);
-        }
-        if (is_pair(target)) {
-          if (!is_identifier(car(target))) bad_syntax(f);
-          item.var = new_var(car(target), s);
+        item.definition = f;
+        item.var = new_var(d.id, s);
+        if (d.procedure) {
           item.is_lambda_def = true;
-          item.lambda_formals = cdr(target);
-          item.lambda_body = cdr(cdr(f));
-        } else if (is_identifier(target)) {
-          item.var = new_var(target, s);
-          Value rest = cdr(cdr(f));
-          if (rest.is_null()) item.form = Value();  // (define x): unassigned
-          else if (!is_pair(rest) || !cdr(rest).is_null()) bad_syntax(f);
-          else item.form = car(rest);
-          if (item.form.is_object() && is_pair(item.form) && is_identifier(car(item.form)) &&
-              refers_to(car(item.form), s, sym_lambda) && is_pair(cdr(item.form))) {
+          item.lambda_formals = d.formals;
+          item.lambda_body = d.body;
+        } else {
+          item.form = d.expr;
+          if (is_pair(item.form) && is_identifier(car(item.form)) && refers_to(car(item.form), s, sym_lambda) &&
+              is_pair(cdr(item.form)) && is_pair(cdr(cdr(item.form)))) {
             item.is_lambda_def = true;
             item.lambda_formals = car(cdr(item.form));
             item.lambda_body = cdr(cdr(item.form));
             item.whole = item.form;
           }
-        } else {
-          bad_syntax(f);
         }
         item.var->letrec = true;
         items.push_back(item);
@@ -344,6 +377,7 @@ Node* Analyzer::analyze_body(Value forms, Scope* outer, Value whole) {
         BodyItem item;
         item.is_values = true;
         item.whole = f;
+        item.definition = f;
         for (Value l = car(cdr(f)); is_pair(l); l = cdr(l)) {
           Var* v = new_var(car(l), s);
           v->letrec = true;
@@ -366,10 +400,12 @@ Node* Analyzer::analyze_body(Value forms, Scope* outer, Value whole) {
     items.push_back(item);
   }
   if (items.empty() || items.back().var || items.back().is_values) {
-    if (items.empty() || any_def) {
-      // Racket: a body must end with an expression
-      bad_syntax(whole, "bad syntax (no expression after a sequence of internal definitions)");
-    }
+    // Racket: a body must end with an expression
+    std::string msg = "begin (possibly implicit): the last form is not an expression";
+    if (!items.empty()) msg += "\n  at: " + print_to_string(I, strip_aliases(I, items.back().definition), PrintStyle::Write);
+    msg += "\n  in: " + print_to_string(I, strip_aliases(I, I.heap.cons(I.intern("begin"), forms)), PrintStyle::Write);
+    std::string where = I.format_srcloc(Compiler::location_of(whole));
+    throw_exn(I, ExnKind::Syntax, where.empty() ? msg : where + ": " + msg);
   }
   if (!any_def) {
     if (items.size() == 1) return analyze(items[0].form, s);
@@ -451,15 +487,16 @@ LambdaNode* Analyzer::analyze_lambda(Value formals, Value body, Scope* s, Value 
   current_lambda = lam;
   Scope* ps = new_scope(s, lam);
 
-  struct Pending { Var* var; Value dflt; };
-  std::vector<Pending> req, opt, keys;
+  // Racket's wording differs between (define (f ...) ...) and (lambda ...).
+  bool in_define = is_pair(whole) && is_identifier(car(whole)) && identifier_symbol(car(whole)) == I.sym.define;
+  const char* for_arg = in_define ? " for procedure argument" : "";
   Var* rest = nullptr;
   Value l = formals;
   bool seen_opt = false;
-  std::vector<Value> param_names;
+  std::vector<Value> param_names, keywords_seen;
   auto check_dup = [&](Value id) {
     for (Value p : param_names)
-      if (p == id) bad_syntax(whole, "duplicate argument name");
+      if (p == id) bad_syntax(whole, in_define ? "duplicate argument identifier" : "duplicate argument name", id);
     param_names.push_back(id);
   };
   // First collect names so defaults can see earlier parameters: bind in order.
@@ -467,40 +504,46 @@ LambdaNode* Analyzer::analyze_lambda(Value formals, Value body, Scope* s, Value 
   struct KeySpec { Value kw, id, dflt; bool has_default; };
   std::vector<KeySpec> keyspecs;
   std::vector<int> kinds;  // 0 req, 1 opt
+  auto is_id_with_default = [](Value p) {
+    return is_pair(p) && is_identifier(car(p)) && is_pair(cdr(p)) && cdr(cdr(p)).is_null();
+  };
   for (; is_pair(l); l = cdr(l)) {
     Value p = car(l);
     if (is_keyword(p)) {
+      for (Value k : keywords_seen)
+        if (k == p) bad_syntax(whole, "duplicate keyword for argument", p);
+      keywords_seen.push_back(p);
+      if (!is_pair(cdr(l))) bad_syntax(whole, "missing argument identifier after keyword", p);
       l = cdr(l);
-      if (!is_pair(l)) bad_syntax(whole);
       Value spec = car(l);
       if (is_identifier(spec)) {
         check_dup(spec);
         keyspecs.push_back({p, spec, Value(), false});
-      } else if (is_pair(spec) && is_identifier(car(spec)) && is_pair(cdr(spec)) && cdr(cdr(spec)).is_null()) {
+      } else if (is_id_with_default(spec)) {
         check_dup(car(spec));
         keyspecs.push_back({p, car(spec), car(cdr(spec)), true});
       } else {
-        bad_syntax(whole);
+        bad_syntax(whole, "after keyword, not an identifier or identifier with default", spec);
       }
       continue;
     }
     if (is_identifier(p)) {
-      if (seen_opt) bad_syntax(whole, "bad syntax (default-value expression missing)");
+      if (seen_opt) bad_syntax(whole, "default-value expression missing", p);
       check_dup(p);
       order.emplace_back(p, Value());
       kinds.push_back(0);
-    } else if (is_pair(p) && is_identifier(car(p)) && is_pair(cdr(p)) && cdr(cdr(p)).is_null()) {
+    } else if (is_id_with_default(p)) {
       seen_opt = true;
       check_dup(car(p));
       order.emplace_back(car(p), car(cdr(p)));
       kinds.push_back(1);
     } else {
-      bad_syntax(whole);
+      bad_syntax(whole, std::string("not an identifier, identifier with default, or keyword") + for_arg, p);
     }
   }
   Value rest_id;
   if (!l.is_null()) {
-    if (!is_identifier(l)) bad_syntax(whole);
+    if (!is_identifier(l)) bad_syntax(whole, in_define ? "not an identifier for procedure argument" : "bad argument sequence", l);
     check_dup(l);
     rest_id = l;
   }

@@ -54,6 +54,19 @@ class Analyzer {
   // (lambda formals body ...). self: the letrec variable bound to it, if any.
   LambdaNode* analyze_lambda(Value formals, Value body, Scope* s, Value name, Value whole, Var* self = nullptr);
 
+  // The parts of (define id expr), (define (id . formals) body ...+) or a
+  // curried (define ((id . a) . b) body ...+) (whose inner levels become
+  // lambdas in the body), checked with Racket's messages.
+  struct DefineParts {
+    Value id;
+    bool procedure = false;
+    Value formals, body;  // procedure
+    Value expr;           // otherwise
+  };
+  DefineParts define_parts(Value form);
+  // An identifier that always means the top-level binding of name.
+  Value toplevel_keyword(const char* name);
+
   Resolution resolve(Value id, Scope* s);
   // Does identifier id, in scope s, mean the top-level keyword sym (else, =>)?
   bool refers_to(Value id, Scope* s, Value sym);
@@ -76,7 +89,8 @@ class Analyzer {
   static Value scope_token(Scope* s) { return Value::fixnum(int64_t(reinterpret_cast<uintptr_t>(s))); }
   Scope* scope_of_token(Value token) const;
 
-  [[noreturn]] void bad_syntax(Value form, const std::string& what = "bad syntax");
+  // "[loc: ]name: what[\n  at: <at>]\n  in: <form>", name being the form's head.
+  [[noreturn]] void bad_syntax(Value form, const std::string& what = "bad syntax", Value at = Value());
   Value root(Value v) {
     roots_.push_back(v);
     return v;
@@ -84,6 +98,7 @@ class Analyzer {
   // (list) helpers on data
   Value list_ref(Value lst, size_t i);
   size_t list_length(Value lst, Value form);  // proper list or bad syntax
+  static long proper_list_length(Value lst);  // -1 when improper
   Value gensym(const char* base);
 
   Interp& I;

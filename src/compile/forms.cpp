@@ -83,8 +83,12 @@ Node* qq(Analyzer& A, Value x, int depth, Scope* s, Value form) {
     if (is_tagged(A, x, s, I.sym.quasiquote)) {
       return A.primitive_call("list", {A.constant(I.sym.quasiquote), qq(A, car(cdr(x)), depth + 1, s, form)}, form);
     }
+    if (depth == 1 && is_tagged(A, x, s, I.sym.unquote_splicing))
+      named_syntax_error(I, "unquote-splicing", form, "invalid context within quasiquote", x);
     Value head = car(x);
     if (is_tagged(A, head, s, I.sym.unquote_splicing)) {
+      // ,@e last in a list is the list's tail itself, as in Racket: `(1 ,@e) is (cons 1 e)
+      if (depth == 1 && cdr(x).is_null()) return A.analyze(car(cdr(head)), s);
       Node* rest = qq(A, cdr(x), depth, s, form);
       if (depth == 1) return A.primitive_call("append", {A.analyze(car(cdr(head)), s), rest}, form);
       Node* inner = A.primitive_call(
@@ -106,81 +110,72 @@ Node* f_quasiquote(Analyzer& A, Value form, Scope* s) {
   return qq(A, arg(A, form, 0), 1, s, form);
 }
 
+// unquote and unquote-splicing outside a quasiquote
+Node* f_unquote(Analyzer& A, Value form, Scope*) { A.bad_syntax(form, "not in quasiquote"); }
+
 // (lambda formals body ...+)
 Node* f_lambda(Analyzer& A, Value form, Scope* s) {
   if (!is_pair(cdr(form)) || !is_pair(cdr(cdr(form)))) A.bad_syntax(form);
   return A.analyze_lambda(arg(A, form, 0), cdr(cdr(form)), s, Value(), form);
 }
 
-// (case-lambda [formals body ...+] ...)
+// (case-lambda [formals body ...+] ...): plain formals only, as in Racket
 Node* f_case_lambda(Analyzer& A, Value form, Scope* s) {
   std::vector<Node*> clauses;
-  for (Value l = cdr(form); is_pair(l); l = cdr(l)) {
+  Value l = cdr(form);
+  for (; is_pair(l); l = cdr(l)) {
     Value c = car(l);
-    if (!is_pair(c) || !is_pair(cdr(c))) A.bad_syntax(form);
+    if (!is_pair(c) || !is_pair(cdr(c)) || Analyzer::proper_list_length(c) < 0) A.bad_syntax(form);
+    Value f = car(c);
+    for (; is_pair(f); f = cdr(f))
+      if (!is_identifier(car(f))) A.bad_syntax(form, "not an identifier", car(f));
+    if (!f.is_null() && !is_identifier(f)) A.bad_syntax(form, "not an identifier", f);
     clauses.push_back(A.analyze_lambda(car(c), cdr(c), s, Value(), form));
   }
+  if (!l.is_null()) A.bad_syntax(form);
   return A.primitive_call("%case-lambda", clauses, form);
 }
 
 // (define id expr) | (define (id . formals) body ...+) | curried; top level only here
 Node* f_define(Analyzer& A, Value form, Scope* s) {
   if (!at_toplevel(A, s)) A.bad_syntax(form, "not allowed in an expression context");
-  if (!is_pair(cdr(form))) A.bad_syntax(form);
-  Value target = arg(A, form, 0);
-  Value body = cdr(cdr(form));
+  Analyzer::DefineParts d = A.define_parts(form);
   Interp& I = A.I;
-  while (is_pair(target) && is_pair(car(target))) {
-    Value lam = A.root(I.heap.cons(kw(A, "lambda"), I.heap.cons(cdr(target), body)));
-    body = A.root(I.list({lam}));
-    target = car(target);
-  }
-  if (is_pair(target)) {
-    Value name = car(target);
-    if (!is_identifier(name)) A.bad_syntax(form);
-    Value sym = identifier_symbol(name);
-    Value cell = I.symbols.global_cell(sym);
-    Node* lam = A.analyze_lambda(cdr(target), body, s, sym, form);
-    return A.arena.make<GlobalSetNode>(cell, lam, true);
-  }
-  if (!is_identifier(target)) A.bad_syntax(form);
-  Value sym = identifier_symbol(target);
+  Value sym = identifier_symbol(d.id);
   Value cell = I.symbols.global_cell(sym);
-  Node* val;
-  if (body.is_null()) {
-    val = A.constant(kUndefined);
-  } else {
-    if (!cdr(body).is_null()) A.bad_syntax(form, "bad syntax (multiple expressions after identifier)");
-    val = A.analyze(car(body), s);
-    if (val->kind == NodeKind::Lambda) {
-      auto* ln = static_cast<LambdaNode*>(val);
-      if (!ln->name.is_object()) ln->name = sym;
-    }
+  if (d.procedure) return A.arena.make<GlobalSetNode>(cell, A.analyze_lambda(d.formals, d.body, s, sym, form), true);
+  Node* val = A.analyze(d.expr, s);
+  if (val->kind == NodeKind::Lambda) {
+    auto* ln = static_cast<LambdaNode*>(val);
+    if (!ln->name.is_object()) ln->name = sym;
   }
   return A.arena.make<GlobalSetNode>(cell, val, true);
 }
 
 // (set! id expr)
 Node* f_set(Analyzer& A, Value form, Scope* s) {
-  if (nargs(A, form) != 2 || !is_identifier(arg(A, form, 0))) A.bad_syntax(form);
+  if (nargs(A, form) != 2) A.bad_syntax(form);
   Value id = arg(A, form, 0);
+  if (!is_identifier(id)) A.bad_syntax(form, "not an identifier", id);
   Resolution r = A.resolve(id, s);
+  if (r.kind != Resolution::Local && r.kind != Resolution::Global)
+    A.bad_syntax(form, "cannot mutate syntax identifier", id);
   Node* val = A.analyze(arg(A, form, 1), s);
   if (r.kind == Resolution::Local) {
     r.var->assigned = true;
     return A.arena.make<LocalSetNode>(r.var, val, false);
   }
-  if (r.kind == Resolution::Global) return A.arena.make<GlobalSetNode>(r.cell, val, false);
-  macro_syntax_error(A.I, form, "cannot mutate syntax identifier", id);
+  return A.arena.make<GlobalSetNode>(r.cell, val, false);
 }
 
-// (if test then [else])
+// (if test then else): Racket requires the else branch
 Node* f_if(Analyzer& A, Value form, Scope* s) {
   size_t n = nargs(A, form);
-  if (n != 2 && n != 3) A.bad_syntax(form);
+  if (n == 2) A.bad_syntax(form, "missing an \"else\" expression");
+  if (n != 3) A.bad_syntax(form);
   Node* c = A.analyze(arg(A, form, 0), s);
   Node* t = A.analyze(arg(A, form, 1), s);
-  Node* e = n == 3 ? A.analyze(arg(A, form, 2), s) : A.void_node();
+  Node* e = A.analyze(arg(A, form, 2), s);
   return A.arena.make<IfNode>(c, t, e);
 }
 
@@ -206,37 +201,49 @@ Node* f_begin0(Analyzer& A, Value form, Scope* s) {
   return let;
 }
 
-// Parse ((id init) ...) bindings.
-void parse_bindings(Analyzer& A, Value form, Value bindings, std::vector<Value>* ids, std::vector<Value>* inits) {
-  for (Value l = bindings; is_pair(l); l = cdr(l)) {
+// Parse ((id init) ...) bindings, Racket's way.
+void parse_bindings(Analyzer& A, Value form, Value bindings, std::vector<Value>* ids, std::vector<Value>* inits,
+                    bool distinct) {
+  Value l = bindings;
+  for (; is_pair(l); l = cdr(l)) {
     Value b = car(l);
-    if (is_identifier(b)) {  // Racket does not allow this, but (let (x) ...) is harmless: x = void
-      ids->push_back(b);
-      inits->push_back(Value());
-      continue;
-    }
-    if (!is_pair(b) || !is_identifier(car(b)) || !is_pair(cdr(b)) || !cdr(cdr(b)).is_null()) A.bad_syntax(form);
+    if (!is_pair(b) || !is_pair(cdr(b)) || !cdr(cdr(b)).is_null())
+      A.bad_syntax(form, "bad syntax (not an identifier and expression for a binding)", b);
+    if (!is_identifier(car(b))) A.bad_syntax(form, "bad syntax (not an identifier)", car(b));
+    if (distinct)
+      for (Value id : *ids)
+        if (id == car(b)) A.bad_syntax(form, "duplicate identifier", car(b));
     ids->push_back(car(b));
     inits->push_back(car(cdr(b)));
   }
+  if (!l.is_null()) A.bad_syntax(form, "bad syntax (not a sequence of identifier--expression bindings)", bindings);
 }
 
+// The name a lambda gets from the variable it is bound to.
+void name_lambda(Node* n, Value id) {
+  if (n->kind != NodeKind::Lambda) return;
+  auto* ln = static_cast<LambdaNode*>(n);
+  if (!ln->name.is_object()) ln->name = identifier_symbol(id);
+}
+
+// (let name ((v init) ...) body ...) is ((letrec ((name (lambda (v ...) body ...))) name) init ...)
 Node* named_let(Analyzer& A, Value form, Scope* s) {
-  // (let name ((v init) ...) body ...) => ((letrec ((name (lambda (v ...) body ...))) name) init ...)
   Value name = arg(A, form, 0);
+  Value rest = cdr(cdr(form));
+  if (!is_pair(rest)) A.bad_syntax(form, "bad syntax (missing binding pairs or body)");
+  if (!is_pair(cdr(rest))) A.bad_syntax(form, "bad syntax (missing body)");
   std::vector<Value> ids, inits;
-  parse_bindings(A, form, arg(A, form, 1), &ids, &inits);
+  parse_bindings(A, form, car(rest), &ids, &inits, true);
   Interp& I = A.I;
-  Value formals = I.list_from(ids.data(), ids.size());
-  A.root(formals);
+  Value formals = A.root(I.list_from(ids.data(), ids.size()));
   std::vector<Node*> args;
-  for (Value init : inits) args.push_back(init.is_empty_slot() ? A.void_node() : A.analyze(init, s));
+  for (Value init : inits) args.push_back(A.analyze(init, s));
   auto rec = A.arena.make<LetrecNode>();
   Scope* rs = A.new_scope(s);
   Var* v = A.new_var(name, rs);
   v->letrec = true;
   rec->vars.push_back(v);
-  Node* lam = A.analyze_lambda(formals, cdr(cdr(cdr(form))), rs, identifier_symbol(name), form, v);
+  Node* lam = A.analyze_lambda(formals, cdr(rest), rs, identifier_symbol(name), form, v);
   auto seq = A.arena.make<SeqNode>();
   seq->body.push_back(A.arena.make<LocalSetNode>(v, lam, true));
   seq->body.push_back(A.call(A.local_ref(v, rs), args, form));
@@ -246,28 +253,18 @@ Node* named_let(Analyzer& A, Value form, Scope* s) {
 
 // (let ((id init) ...) body ...+) | named let
 Node* f_let(Analyzer& A, Value form, Scope* s) {
-  if (!is_pair(cdr(form))) A.bad_syntax(form);
-  if (is_identifier(arg(A, form, 0))) {
-    if (!is_pair(cdr(cdr(form))) || !is_pair(cdr(cdr(cdr(form))))) A.bad_syntax(form);
-    return named_let(A, form, s);
-  }
-  if (!is_pair(cdr(cdr(form)))) A.bad_syntax(form);
+  if (Analyzer::proper_list_length(form) < 0) A.bad_syntax(form);
+  if (!is_pair(cdr(form))) A.bad_syntax(form, "bad syntax (missing name or binding pairs)");
+  if (is_identifier(arg(A, form, 0))) return named_let(A, form, s);
+  if (!is_pair(cdr(cdr(form)))) A.bad_syntax(form, "bad syntax (missing binding pairs or body)");
   std::vector<Value> ids, inits;
-  parse_bindings(A, form, arg(A, form, 0), &ids, &inits);
+  parse_bindings(A, form, arg(A, form, 0), &ids, &inits, true);
   auto let = A.arena.make<LetNode>();
-  for (Value init : inits) {
-    Node* n = init.is_empty_slot() ? A.void_node() : A.analyze(init, s);
-    let->inits.push_back(n);
-  }
+  for (Value init : inits) let->inits.push_back(A.analyze(init, s));
   Scope* ls = A.new_scope(s);
   for (size_t i = 0; i < ids.size(); ++i) {
-    for (size_t j = 0; j < i; ++j)
-      if (ids[j] == ids[i]) A.bad_syntax(form, "duplicate identifier");
     let->vars.push_back(A.new_var(ids[i], ls));
-    if (let->inits[i]->kind == NodeKind::Lambda) {
-      auto* ln = static_cast<LambdaNode*>(let->inits[i]);
-      if (!ln->name.is_object()) ln->name = identifier_symbol(ids[i]);
-    }
+    name_lambda(let->inits[i], ids[i]);
   }
   let->body = A.analyze_body(cdr(cdr(form)), ls, form);
   return let;
@@ -275,20 +272,19 @@ Node* f_let(Analyzer& A, Value form, Scope* s) {
 
 // (let* ((id init) ...) body ...+)
 Node* f_let_star(Analyzer& A, Value form, Scope* s) {
-  if (!is_pair(cdr(form)) || !is_pair(cdr(cdr(form)))) A.bad_syntax(form);
+  if (Analyzer::proper_list_length(form) < 0) A.bad_syntax(form);
+  if (!is_pair(cdr(form))) A.bad_syntax(form, "bad syntax (missing binding pairs)");
+  if (!is_pair(cdr(cdr(form)))) A.bad_syntax(form, "bad syntax (missing body)");
   std::vector<Value> ids, inits;
-  parse_bindings(A, form, arg(A, form, 0), &ids, &inits);
+  parse_bindings(A, form, arg(A, form, 0), &ids, &inits, false);
   if (ids.empty()) return A.analyze_body(cdr(cdr(form)), A.new_scope(s), form);
   Scope* cur = s;
   LetNode* outer = nullptr;
   LetNode* last = nullptr;
   for (size_t i = 0; i < ids.size(); ++i) {
     auto let = A.arena.make<LetNode>();
-    Node* init = inits[i].is_empty_slot() ? A.void_node() : A.analyze(inits[i], cur);
-    if (init->kind == NodeKind::Lambda) {
-      auto* ln = static_cast<LambdaNode*>(init);
-      if (!ln->name.is_object()) ln->name = identifier_symbol(ids[i]);
-    }
+    Node* init = A.analyze(inits[i], cur);
+    name_lambda(init, ids[i]);
     let->inits.push_back(init);
     Scope* ls = A.new_scope(cur);
     let->vars.push_back(A.new_var(ids[i], ls));
@@ -303,9 +299,11 @@ Node* f_let_star(Analyzer& A, Value form, Scope* s) {
 
 // (letrec ((id init) ...) body ...+) and letrec*
 Node* f_letrec(Analyzer& A, Value form, Scope* s) {
-  if (!is_pair(cdr(form)) || !is_pair(cdr(cdr(form)))) A.bad_syntax(form);
+  if (Analyzer::proper_list_length(form) < 0) A.bad_syntax(form);
+  if (!is_pair(cdr(form))) A.bad_syntax(form, "bad syntax (missing binding pairs)");
+  if (!is_pair(cdr(cdr(form)))) A.bad_syntax(form, "bad syntax (missing body)");
   std::vector<Value> ids, inits;
-  parse_bindings(A, form, arg(A, form, 0), &ids, &inits);
+  parse_bindings(A, form, arg(A, form, 0), &ids, &inits, true);
   auto rec = A.arena.make<LetrecNode>();
   Scope* rs = A.new_scope(s);
   std::vector<Var*> vars;
@@ -319,11 +317,11 @@ Node* f_letrec(Analyzer& A, Value form, Scope* s) {
   for (size_t i = 0; i < ids.size(); ++i) {
     Value init = inits[i];
     Node* val;
-    if (!init.is_empty_slot() && is_pair(init) && A.refers_to(car(init), rs, A.I.sym.lambda) &&
-        is_pair(cdr(init)) && is_pair(cdr(cdr(init)))) {
+    if (is_pair(init) && A.refers_to(car(init), rs, A.I.sym.lambda) && is_pair(cdr(init)) && is_pair(cdr(cdr(init)))) {
       val = A.analyze_lambda(car(cdr(init)), cdr(cdr(init)), rs, identifier_symbol(ids[i]), init, vars[i]);
     } else {
-      val = init.is_empty_slot() ? A.void_node() : A.analyze(init, rs);
+      val = A.analyze(init, rs);
+      name_lambda(val, ids[i]);
     }
     seq->body.push_back(A.arena.make<LocalSetNode>(vars[i], val, true));
   }
@@ -361,16 +359,16 @@ Node* f_or(Analyzer& A, Value form, Scope* s) {
   return acc;
 }
 
-// (when test body ...) / (unless test body ...)
+// (when test body ...+) / (unless test body ...+)
 Node* f_when(Analyzer& A, Value form, Scope* s) {
-  if (nargs(A, form) < 1) A.bad_syntax(form);
+  if (nargs(A, form) < 2) A.bad_syntax(form);
   Node* c = A.analyze(arg(A, form, 0), s);
   Node* b = A.analyze_seq(cdr(cdr(form)), s, form);
   return A.arena.make<IfNode>(c, b, A.void_node());
 }
 
 Node* f_unless(Analyzer& A, Value form, Scope* s) {
-  if (nargs(A, form) < 1) A.bad_syntax(form);
+  if (nargs(A, form) < 2) A.bad_syntax(form);
   Node* c = A.analyze(arg(A, form, 0), s);
   Node* b = A.analyze_seq(cdr(cdr(form)), s, form);
   return A.arena.make<IfNode>(c, A.void_node(), b);
@@ -379,14 +377,17 @@ Node* f_unless(Analyzer& A, Value form, Scope* s) {
 // (cond [test body ...] [test => proc] [else body ...])
 Node* f_cond(Analyzer& A, Value form, Scope* s) {
   std::vector<Value> clauses;
+  A.list_length(cdr(form), form);
   for (Value l = cdr(form); is_pair(l); l = cdr(l)) clauses.push_back(car(l));
   Node* acc = A.void_node();
   Value else_sym = A.I.sym.else_, arrow = A.I.sym.arrow;
   for (size_t i = clauses.size(); i-- > 0;) {
     Value c = clauses[i];
-    if (!is_pair(c)) A.bad_syntax(form);
+    if (!is_pair(c) || Analyzer::proper_list_length(c) < 0)
+      A.bad_syntax(form, "bad syntax (clause is not a test-value pair)", c);
     if (A.refers_to(car(c), s, else_sym)) {
-      if (i != clauses.size() - 1) A.bad_syntax(form, "bad syntax (`else' clause must be last)");
+      if (i != clauses.size() - 1) A.bad_syntax(form, "bad syntax (`else' clause must be last)", c);
+      if (cdr(c).is_null()) A.bad_syntax(form, "missing expressions in `else' clause", c);
       acc = A.analyze_seq(cdr(c), s, c);
       continue;
     }
@@ -402,7 +403,8 @@ Node* f_cond(Analyzer& A, Value form, Scope* s) {
       continue;
     }
     if (is_pair(cdr(c)) && A.refers_to(car(cdr(c)), s, arrow)) {
-      if (!is_pair(cdr(cdr(c))) || !cdr(cdr(cdr(c))).is_null()) A.bad_syntax(form);
+      if (!is_pair(cdr(cdr(c))) || !cdr(cdr(cdr(c))).is_null())
+        A.bad_syntax(form, "bad syntax (bad clause form with =>)", c);
       auto let = A.arena.make<LetNode>();
       let->inits.push_back(A.analyze(car(c), s));
       Scope* ls = A.new_scope(s);
@@ -429,16 +431,23 @@ Node* f_case(Analyzer& A, Value form, Scope* s) {
   std::vector<Value> clauses;
   for (Value l = cdr(cdr(form)); is_pair(l); l = cdr(l)) clauses.push_back(car(l));
   Node* acc = A.void_node();
+  const char* not_datums = "bad syntax (not a datum sequence)";
   for (size_t i = clauses.size(); i-- > 0;) {
     Value c = clauses[i];
-    if (!is_pair(c)) A.bad_syntax(form);
+    if (!is_pair(c) || Analyzer::proper_list_length(c) < 0) A.bad_syntax(form, not_datums, c);
+    bool is_else = A.refers_to(car(c), ls, A.I.sym.else_);
+    if (is_else && i != clauses.size() - 1) A.bad_syntax(form, not_datums, car(c));
+    if (!is_else && Analyzer::proper_list_length(car(c)) < 0) A.bad_syntax(form, not_datums, car(c));
+    if (cdr(c).is_null())
+      A.bad_syntax(form, is_else ? "bad syntax (missing expression after else)"
+                                 : "bad syntax (missing expression after datum sequence)", c);
     Node* body;
     if (is_pair(cdr(c)) && A.refers_to(car(cdr(c)), ls, A.I.sym.arrow)) {
       body = A.call(A.analyze(car(cdr(cdr(c))), ls), {A.local_ref(t, ls)}, c);
     } else {
       body = A.analyze_seq(cdr(c), ls, c);
     }
-    if (A.refers_to(car(c), ls, A.I.sym.else_)) {
+    if (is_else) {
       acc = body;
       continue;
     }
@@ -463,12 +472,15 @@ Node* f_do(Analyzer& A, Value form, Scope* s) {
   Value specs = arg(A, form, 0);
   Value test_clause = arg(A, form, 1);
   Value body = cdr(cdr(cdr(form)));
-  if (!is_pair(test_clause)) A.bad_syntax(form);
+  if (!is_pair(test_clause) || Analyzer::proper_list_length(test_clause) < 0) A.bad_syntax(form);
   Value loop = A.gensym("do-loop");
   RootedValues bindings(I.heap), steps(I.heap);
+  if (Analyzer::proper_list_length(specs) < 0) A.bad_syntax(form);
   for (Value l = specs; is_pair(l); l = cdr(l)) {
     Value sp = car(l);
-    if (!is_pair(sp) || !is_pair(cdr(sp))) A.bad_syntax(form);
+    long n = Analyzer::proper_list_length(sp);
+    if (n < 2) A.bad_syntax(form);
+    if (n > 3 || !is_identifier(car(sp))) A.bad_syntax(form, "bad variable syntax");
     bindings.push_back(I.list({car(sp), car(cdr(sp))}));
     steps.push_back(is_pair(cdr(cdr(sp))) ? car(cdr(cdr(sp))) : car(sp));
   }
@@ -487,9 +499,9 @@ Node* f_do(Analyzer& A, Value form, Scope* s) {
   return A.analyze(named, s);
 }
 
-// (delay e) (delay-force e) (make-promise v)
+// (delay body ...+), (lazy body ...+), (delay-force e): a promise of the body
 Node* f_delay(Analyzer& A, Value form, Scope* s) {
-  if (nargs(A, form) != 1) A.bad_syntax(form);
+  if (nargs(A, form) < 1) A.bad_syntax(form);
   auto thunk = A.analyze_lambda(kNull, cdr(form), s, Value(), form);
   return A.primitive_call("%make-lazy-promise", {thunk}, form);
 }
@@ -523,11 +535,25 @@ Node* let_syntax(Analyzer& A, Value form, Scope* s, bool recursive) {
 Node* f_let_syntax(Analyzer& A, Value form, Scope* s) { return let_syntax(A, form, s, false); }
 Node* f_letrec_syntax(Analyzer& A, Value form, Scope* s) { return let_syntax(A, form, s, true); }
 
+// The identifiers of a define-values / let-values clause: a proper list of
+// distinct identifiers (also distinct from those in `seen`).
+void check_value_ids(Analyzer& A, Value form, Value ids, std::vector<Value>& seen) {
+  if (Analyzer::proper_list_length(ids) < 0) A.bad_syntax(form);
+  for (Value l = ids; is_pair(l); l = cdr(l)) {
+    if (!is_identifier(car(l))) A.bad_syntax(form, "not an identifier", car(l));
+    for (Value x : seen)
+      if (x == car(l)) A.bad_syntax(form, "duplicate binding name", car(l));
+    seen.push_back(car(l));
+  }
+}
+
 // (define-values (id ...) expr) at top level
 Node* f_define_values(Analyzer& A, Value form, Scope* s) {
   if (!at_toplevel(A, s)) A.bad_syntax(form, "not allowed in an expression context");
   if (nargs(A, form) != 2) A.bad_syntax(form);
   Interp& I = A.I;
+  std::vector<Value> seen;
+  check_value_ids(A, form, arg(A, form, 0), seen);
   // (call-with-values (lambda () e) (lambda (t ...) (define-global id t) ...))
   auto consumer = A.arena.make<LambdaNode>();
   consumer->parent = A.current_lambda;
@@ -567,7 +593,15 @@ Node* let_values(Analyzer& A, Value form, Scope* s, bool sequential) {
   Value clauses = arg(A, form, 0);
   Value body = cdr(cdr(form));
   std::vector<Value> cl;
-  for (Value l = clauses; is_pair(l); l = cdr(l)) cl.push_back(car(l));
+  if (Analyzer::proper_list_length(clauses) < 0) A.bad_syntax(form);
+  std::vector<Value> seen;
+  for (Value l = clauses; is_pair(l); l = cdr(l)) {
+    Value c = car(l);
+    if (!is_pair(c) || !is_pair(cdr(c)) || !cdr(cdr(c)).is_null()) A.bad_syntax(form);
+    if (sequential) seen.clear();
+    check_value_ids(A, form, car(c), seen);
+    cl.push_back(c);
+  }
   if (cl.empty()) return A.analyze_body(body, A.new_scope(s), form);
   Value inner = I.heap.cons(kw(A, "let"), I.heap.cons(kNull, body));
   if (!sequential) {
@@ -625,6 +659,8 @@ Node* f_include(Analyzer& A, Value form, Scope* s) {
 void register_core_forms(Compiler& C) {
   C.define_special_form("quote", f_quote);
   C.define_special_form("quasiquote", f_quasiquote);
+  C.define_special_form("unquote", f_unquote);
+  C.define_special_form("unquote-splicing", f_unquote);
   C.define_special_form("lambda", f_lambda);
   C.define_special_form("λ", f_lambda);
   C.define_special_form("case-lambda", f_case_lambda);

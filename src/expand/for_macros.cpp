@@ -482,7 +482,7 @@ Value ForExpander::post(Value loop) {
                 L({L({vec_len_var, L({B.builtin("%for-check-length"), vector_length_expr, B.quote(car(form))})}),
                    L({vec_var, L({B.builtin("make-vector"), vec_len_var,
                                   vector_fill_expr.is_empty_slot() ? Value::fixnum(0) : vector_fill_expr})})}),
-                L({K("if"), L({K("<"), Value::fixnum(0), vec_len_var}), loop}), vec_var});
+                L({K("if"), L({K("<"), Value::fixnum(0), vec_len_var}), loop, L({B.builtin("void")})}), vec_var});
     case ForKind::Fold:
       if (result_expr.is_empty_slot()) return loop;
       if (acc_ids.size() == 1) return L({K("let"), L({L({acc_ids[0], loop})}), result_expr});

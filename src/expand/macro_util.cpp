@@ -26,7 +26,11 @@ Value FormBuilder::builtin(const char* name) {
 void macro_syntax_error(Interp& I, Value form, const std::string& what, Value at) {
   Value head = is_pair(form) ? car(form) : form;
   std::string name = is_identifier(head) ? std::string(symbol_name(identifier_symbol(head))) : "?";
-  std::string msg = name + ": " + what;
+  named_syntax_error(I, name, form, what, at);
+}
+
+void named_syntax_error(Interp& I, std::string_view name, Value form, const std::string& what, Value at) {
+  std::string msg = std::string(name) + ": " + what;
   if (!at.is_empty_slot()) msg += "\n  at: " + print_to_string(I, strip_aliases(I, at), PrintStyle::Write);
   msg += "\n  in: " + print_to_string(I, strip_aliases(I, form), PrintStyle::Write);
   std::string where = I.format_srcloc(Compiler::location_of(form));

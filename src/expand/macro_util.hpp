@@ -43,6 +43,9 @@ class FormBuilder {
 // Raise Racket's syntax error for a macro use: "[loc: ]name: what", then
 // "\n  at: <at>" when `at` is given, then "\n  in: <form>".
 [[noreturn]] void macro_syntax_error(Interp& I, Value form, const std::string& what, Value at = Value());
+// The same with the name given.
+[[noreturn]] void named_syntax_error(Interp& I, std::string_view name, Value form, const std::string& what,
+                                     Value at = Value());
 
 // The number of elements of a proper list, or -1.
 long proper_length(Value l);
