@@ -268,7 +268,9 @@ Node* Analyzer::analyze(Value form, Scope* s) {
         }
         if (r.kind == Resolution::LocalMacro || r.kind == Resolution::GlobalMacro) {
           bool expanded;
+          bool top = form == toplevel_form;
           form = expand_head(form, s, &expanded);
+          if (top) toplevel_form = form;
           continue;
         }
       }
@@ -402,7 +404,10 @@ Node* Analyzer::analyze_body(Value forms, Scope* outer, Value whole) {
   if (items.empty() || items.back().var || items.back().is_values) {
     // Racket: a body must end with an expression
     std::string msg = "begin (possibly implicit): the last form is not an expression";
-    if (!items.empty()) msg += "\n  at: " + print_to_string(I, strip_aliases(I, items.back().definition), PrintStyle::Write);
+    Value last = items.empty() ? kFalse : items.back().definition;
+    if (items.empty())
+      for (Value l = forms; is_pair(l); l = cdr(l)) last = car(l);
+    msg += "\n  at: " + print_to_string(I, strip_aliases(I, last), PrintStyle::Write);
     msg += "\n  in: " + print_to_string(I, strip_aliases(I, I.heap.cons(I.intern("begin"), forms)), PrintStyle::Write);
     std::string where = I.format_srcloc(Compiler::location_of(whole));
     throw_exn(I, ExnKind::Syntax, where.empty() ? msg : where + ": " + msg);
@@ -608,6 +613,7 @@ LambdaNode* Analyzer::analyze_toplevel(Value form) {
   lam->nslots = 2;
   current_lambda = lam;
   Scope* s = new_scope(nullptr, lam);
+  toplevel_form = form;
   lam->body = analyze(form, s);
   current_lambda = nullptr;
   return lam;

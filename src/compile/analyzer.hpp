@@ -105,6 +105,9 @@ class Analyzer {
   Compiler& C;
   AstArena arena;
   LambdaNode* current_lambda = nullptr;
+  // The form being analyzed as a top-level form (a definition is allowed
+  // there): the compiled form, its expansion, a form of a top-level begin.
+  Value toplevel_form;
 
  private:
   Node* analyze_application(Value form, Scope* s);

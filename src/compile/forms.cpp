@@ -36,7 +36,10 @@ Value with_loc(Value built, Value from) {
 size_t nargs(Analyzer& A, Value form) { return A.list_length(cdr(form), form); }
 Value arg(Analyzer& A, Value form, size_t i) { return A.list_ref(cdr(form), i); }
 
-bool at_toplevel(Analyzer& A, Scope* s) { return s->parent == nullptr && A.current_lambda && !A.current_lambda->parent; }
+// Is form a top-level form (not inside an expression)?
+bool at_toplevel(Analyzer& A, Value form, Scope* s) {
+  return form == A.toplevel_form && s->parent == nullptr && A.current_lambda && !A.current_lambda->parent;
+}
 
 // (quote datum)
 Node* f_quote(Analyzer& A, Value form, Scope*) {
@@ -138,7 +141,7 @@ Node* f_case_lambda(Analyzer& A, Value form, Scope* s) {
 
 // (define id expr) | (define (id . formals) body ...+) | curried; top level only here
 Node* f_define(Analyzer& A, Value form, Scope* s) {
-  if (!at_toplevel(A, s)) A.bad_syntax(form, "not allowed in an expression context");
+  if (!at_toplevel(A, form, s)) A.bad_syntax(form, "not allowed in an expression context");
   Analyzer::DefineParts d = A.define_parts(form);
   Interp& I = A.I;
   Value sym = identifier_symbol(d.id);
@@ -181,8 +184,21 @@ Node* f_if(Analyzer& A, Value form, Scope* s) {
 
 // (begin expr ...)  (top-level begin is spliced by the evaluator)
 Node* f_begin(Analyzer& A, Value form, Scope* s) {
-  A.list_length(cdr(form), form);
-  return A.analyze_seq(cdr(form), s, form);
+  size_t n = A.list_length(cdr(form), form);
+  if (!at_toplevel(A, form, s)) {
+    if (n == 0) A.bad_syntax(form);
+    return A.analyze_seq(cdr(form), s, form);
+  }
+  // a top-level begin: each form is a top-level form
+  if (n == 0) return A.void_node();
+  auto seq = A.arena.make<SeqNode>();
+  seq->loc = Compiler::location_of(form);
+  for (Value l = cdr(form); is_pair(l); l = cdr(l)) {
+    A.toplevel_form = car(l);
+    seq->body.push_back(A.analyze(car(l), s));
+  }
+  A.toplevel_form = form;
+  return n == 1 ? seq->body[0] : seq;
 }
 
 // (begin0 expr expr ...)
@@ -509,6 +525,7 @@ Node* f_delay(Analyzer& A, Value form, Scope* s) {
 // (define-syntax name transformer) / (define-syntax-rule (name . pat) tmpl) /
 // (define-macro (name . args) body ...) at top level
 Node* f_define_syntax(Analyzer& A, Value form, Scope* s) {
+  if (!at_toplevel(A, form, s)) A.bad_syntax(form, "not allowed in an expression context");
   auto [name, macro] = macro_definition(A.I, A, form, s);
   Value cell = A.I.symbols.global_cell(identifier_symbol(name));
   A.I.define_global_cell(cell, macro);
@@ -549,7 +566,7 @@ void check_value_ids(Analyzer& A, Value form, Value ids, std::vector<Value>& see
 
 // (define-values (id ...) expr) at top level
 Node* f_define_values(Analyzer& A, Value form, Scope* s) {
-  if (!at_toplevel(A, s)) A.bad_syntax(form, "not allowed in an expression context");
+  if (!at_toplevel(A, form, s)) A.bad_syntax(form, "not allowed in an expression context");
   if (nargs(A, form) != 2) A.bad_syntax(form);
   Interp& I = A.I;
   std::vector<Value> seen;
