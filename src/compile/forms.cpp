@@ -665,8 +665,9 @@ Node* f_include(Analyzer& A, Value form, Scope* s) {
   Interp& I = A.I;
   Value forms = I.include_forms(form);
   A.root(forms);
-  Value seq = I.heap.cons(kw(A, "begin"), forms);
-  return A.analyze(with_loc(seq, form), s);
+  Value seq = with_loc(I.heap.cons(kw(A, "begin"), forms), form);
+  if (at_toplevel(A, form, s)) A.toplevel_form = seq;  // the included forms are top-level forms
+  return A.analyze(seq, s);
 }
 
 // (#%variable-reference) and friends are not supported; (void) is a call.
