@@ -330,6 +330,7 @@ Node* Analyzer::analyze_body(Value forms, Scope* outer, Value whole) {
   bool any_def = false;
   Value sym_define = I.sym.define;
   Value sym_begin = I.intern("begin");
+  Value sym_include = I.intern("include");
   Value sym_define_values = I.intern("define-values");
   Value sym_define_syntax = I.intern("define-syntax");
   Value sym_define_syntax_rule = I.intern("define-syntax-rule");
@@ -342,9 +343,12 @@ Node* Analyzer::analyze_body(Value forms, Scope* outer, Value whole) {
     while (expanded) f = expand_head(f, s, &expanded);
     if (is_pair(f) && is_identifier(car(f))) {
       Value h = car(f);
-      if (refers_to(h, s, sym_begin)) {
+      bool is_include = refers_to(h, s, sym_include);
+      if (refers_to(h, s, sym_begin) || is_include) {
+        // (begin form ...) and (include "file" ...) splice their forms into the body
+        Value spliced = is_include ? root(I.include_forms(f)) : cdr(f);
         std::vector<Value> sub;
-        for (Value l = cdr(f); is_pair(l); l = cdr(l)) sub.push_back(car(l));
+        for (Value l = spliced; is_pair(l); l = cdr(l)) sub.push_back(car(l));
         for (auto it = sub.rbegin(); it != sub.rend(); ++it) pending.push_back(*it);
         continue;
       }

@@ -203,3 +203,9 @@
 (test "unquote outside" "unquote: not in quasiquote\n  in: (unquote 1)" (eval-msg 'unquote 1))
 (test "unquote-splicing outside" "unquote-splicing: not in quasiquote\n  in: (unquote-splicing 1)" (eval-msg 'unquote-splicing 1))
 (test "user binding named unquote" 5 (let ((unquote (lambda (x) x))) (unquote 5)))
+
+;; --- include ------------------------------------------------------------------------------
+(include "fixture-include.scm")
+(test "include defines at top level" 42 (included-proc))
+(test "include defines a macro" 2 (included-macro 1))
+(test "include in a body" 41 (let () (include "fixture-include.scm") included-value))
