@@ -63,7 +63,8 @@ bool qq_constant(Analyzer& A, Value x, int depth, Scope* s) {
     }
     if (is_tagged(A, x, s, A.I.sym.quasiquote)) return qq_constant(A, car(cdr(x)), depth + 1, s);
     for (; is_pair(x); x = cdr(x)) {
-      if (is_tagged(A, x, s, A.I.sym.unquote)) return qq_constant(A, x, depth, s);
+      if (is_tagged(A, x, s, A.I.sym.unquote) || is_tagged(A, x, s, A.I.sym.unquote_splicing))
+        return qq_constant(A, x, depth, s);
       if (!qq_constant(A, car(x), depth, s)) return false;
     }
     return qq_constant(A, x, depth, s);
@@ -77,6 +78,10 @@ bool qq_constant(Analyzer& A, Value x, int depth, Scope* s) {
 
 Node* qq(Analyzer& A, Value x, int depth, Scope* s, Value form) {
   Interp& I = A.I;
+  if (is_pair(x) && depth == 1)
+    for (Value sym : {I.sym.unquote, I.sym.unquote_splicing})
+      if (A.refers_to(car(x), s, sym) && !is_tagged(A, x, s, sym))
+        named_syntax_error(I, std::string(symbol_name(sym)), form, "expects exactly one expression", x);
   if (qq_constant(A, x, depth, s)) return A.constant(strip_aliases(I, x));
   if (is_pair(x)) {
     if (is_tagged(A, x, s, I.sym.unquote)) {
@@ -450,7 +455,8 @@ Node* f_case(Analyzer& A, Value form, Scope* s) {
   const char* not_datums = "bad syntax (not a datum sequence)";
   for (size_t i = clauses.size(); i-- > 0;) {
     Value c = clauses[i];
-    if (!is_pair(c) || Analyzer::proper_list_length(c) < 0) A.bad_syntax(form, not_datums, c);
+    if (!is_pair(c)) A.bad_syntax(form, not_datums, c);
+    if (Analyzer::proper_list_length(c) < 0) A.bad_syntax(form, "bad syntax (illegal use of `.' in clause)", c);
     bool is_else = A.refers_to(car(c), ls, A.I.sym.else_);
     if (is_else && i != clauses.size() - 1) A.bad_syntax(form, not_datums, car(c));
     if (!is_else && Analyzer::proper_list_length(car(c)) < 0) A.bad_syntax(form, not_datums, car(c));

@@ -120,10 +120,10 @@ Value ForExpander::parse_options(Value rest) {
   // for/vector: #:length n [#:fill v]
   while (is_pair(rest) && is_keyword(car(rest))) {
     Value k = car(rest);
-    if (!is_pair(cdr(rest))) fail("missing expression after keyword", k);
+    if (!is_pair(cdr(rest)) || !is_pair(cdr(cdr(rest)))) fail("bad syntax");
     if (is_kw(I, k, "length")) vector_length_expr = car(cdr(rest));
     else if (is_kw(I, k, "fill")) vector_fill_expr = car(cdr(rest));
-    else fail("bad syntax", k);
+    else fail("bad syntax");
     rest = cdr(cdr(rest));
   }
   if (!vector_fill_expr.is_empty_slot() && vector_length_expr.is_empty_slot()) fail("bad syntax");
@@ -136,7 +136,9 @@ Value ForExpander::parse_accumulators(Value rest) {
   Value l = spec;
   for (; is_pair(l); l = cdr(l)) {
     Value b = car(l);
-    if (is_kw(I, b, "result") && is_pair(cdr(l)) && cdr(cdr(l)).is_null()) {
+    if (is_kw(I, b, "result")) {
+      if (!is_pair(cdr(l))) fail("expected expression for #:result option", cdr(l));
+      if (!cdr(cdr(l)).is_null()) fail("invalid accumulator binding clause(s)", spec);
       result_expr = car(cdr(l));
       l = kNull;
       break;
@@ -146,7 +148,7 @@ Value ForExpander::parse_accumulators(Value rest) {
     acc_ids.push_back(car(b));
     acc_inits.push_back(car(cdr(b)));
   }
-  if (!l.is_null()) fail("invalid accumulator binding clause(s)", spec);
+  if (!l.is_null()) fail("invalid accumulator binding clause(s)", is_pair(spec) ? l : spec);
   return cdr(rest);
 }
 
@@ -167,13 +169,17 @@ Value ForExpander::parse_lists_ids(Value rest) {
     acc_ids.push_back(B.fresh("acc"));
     acc_inits.push_back(B.quote(kNull));
   }
-  if (!l.is_null()) fail("bad syntax", spec);
+  if (!l.is_null()) fail("bad syntax");
   user_list_ids = B.list_from(ids.vec().data(), ids.size());
   return cdr(rest);
 }
 
 void ForExpander::parse_clauses(Value cl) {
-  if (proper_length(cl) < 0) fail("bad sequence binding clauses", cl);
+  if (proper_length(cl) < 0) {
+    Value tail = cl;
+    while (is_pair(tail)) tail = cdr(tail);
+    fail("bad sequence binding clauses", is_pair(cl) ? tail : cl);
+  }
   for (Value l = cl; is_pair(l); l = cdr(l)) {
     Value c = car(l);
     if (is_keyword(c)) {
@@ -190,7 +196,7 @@ void ForExpander::parse_clauses(Value cl) {
         fail("bad sequence binding clause", c);
       }
       l = cdr(l);
-      if (k == Clause::Do && proper_length(car(l)) < 0) fail("bad syntax", car(l));
+      if (k == Clause::Do && proper_length(car(l)) < 0) fail("expected parenthesized sequence after `#:do`", car(l));
       clauses.push_back({k, Value(), car(l), c});
       continue;
     }
@@ -223,8 +229,8 @@ void ForExpander::parse_clauses(Value cl) {
 }
 
 void ForExpander::check_body(Value body) {
+  if (!body.is_null() && proper_length(body) < 0) fail("bad syntax (illegal use of `.') after sequence bindings");
   if (!is_pair(body)) fail("missing body expression after sequence bindings");
-  if (proper_length(body) < 0) fail("bad syntax");
   Value last_kw;
   for (Value l = body; is_pair(l); l = cdr(l)) {
     Value x = car(l);
@@ -624,6 +630,7 @@ void ForExpander::emit_rows(Value ids, Value expr, Group& g) {
 void ForExpander::emit_clause(const Clause& c, Group& g) {
   Value ids = c.ids, expr = c.expr;
   long nids = proper_length(ids);
+  if (nids == 0) return emit_rows(ids, expr, g);  // zero-valued elements: an arity error at run time
   Value id = car(ids);
   if (nids == 1) {
     if (expr.is_fixnum() && expr.as_fixnum() >= 0) return emit_range(id, Value::fixnum(0), expr, Value::fixnum(1), true, g);

@@ -368,8 +368,15 @@ Value indexed_sequence(Interp& I, Value* a, int n, bool vector) {
     if (!a[3].is_fixnum() || a[3].as_fixnum() == 0) throw_wrong_type(I, who, "(and/c exact-integer? (not/c zero?))", a[3]);
     step = a[3].as_fixnum();
   }
-  if (start > len) throw_index_range(I, who, "starting index", a[1], size_t(len + 1), base);
-  if (stop > len) throw_index_range(I, who, "stopping index", a[2], size_t(len + 1), base);
+  auto out_of_range = [&](const char* which, Value index, int64_t lo, int64_t hi) {
+    std::string w(which);
+    throw_exn(I, ExnKind::Contract,
+              std::string(who) + ": " + w + " is out of range\n  " + w + ": " + print_to_string(I, index, PrintStyle::Print) +
+                  "\n  valid range: [" + std::to_string(lo) + ", " + std::to_string(hi) + "]\n  " +
+                  (vector ? "vector" : "string") + ": " + print_to_string(I, base, PrintStyle::Print));
+  };
+  if (start >= len && !(start == 0 && len == 0)) out_of_range("starting index", a[1], 0, len - 1);
+  if (stop > len || stop < (step > 0 ? start : -1)) out_of_range("stopping index", a[2], step > 0 ? start : -1, len);
   int64_t count = 0;
   if (step > 0 && stop > start) count = (stop - start + step - 1) / step;
   if (step < 0 && start > stop) count = (start - stop - step - 1) / -step;
@@ -474,6 +481,7 @@ void sequence_elements(Interp& I, Value s, RootedValues& out, const std::string&
     not_a_sequence(I, s, who);
   if (s.is_fixnum() && s.as_fixnum() < 0) not_a_sequence(I, s, who);
   Value lim = indexed_limit(I, s);
+  if (is_flonum(lim)) throw_contract(I, "sequence->list", "the sequence is infinite");
   for (Value i = Value::fixnum(0); num::compare(I, i, lim, "for") < 0; i = num::add(I, i, Value::fixnum(1)))
     out.push_back(s == lim ? i : indexed_ref(I, s, i));
 }

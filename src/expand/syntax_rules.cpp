@@ -115,12 +115,17 @@ std::vector<uint64_t> ellipsis_drivers(Interp& I, const Markers& m, Value sub, b
 
 std::string show(Interp& I, Value v) { return print_to_string(I, strip_aliases(I, v), PrintStyle::Write); }
 
-[[noreturn]] void rule_error(Interp& I, Value where_form, const std::string& what, Value at, Value in) {
-  std::string msg = "syntax-rules: " + what;
+[[noreturn]] void rule_error_named(Interp& I, const char* name, Value where_form, const std::string& what, Value at,
+                                   Value in) {
+  std::string msg = std::string(name) + ": " + what;
   if (!at.is_empty_slot()) msg += "\n  at: " + show(I, at);
   msg += "\n  in: " + show(I, in);
   std::string where = I.format_srcloc(Compiler::location_of(where_form));
   throw_exn(I, ExnKind::Syntax, where.empty() ? msg : where + ": " + msg);
+}
+
+[[noreturn]] void rule_error(Interp& I, Value where_form, const std::string& what, Value at, Value in) {
+  rule_error_named(I, "syntax-rules", where_form, what, at, in);
 }
 
 // --- checking a rule when the macro is defined -----------------------------------
@@ -376,7 +381,10 @@ class Expander {
       for (auto it = env.rbegin(); it != env.rend(); ++it)
         if (it->id == d) {
           size_t len = it->node->items.size();
-          if (!first && len != n) fail(form, "incompatible ellipsis match counts for template");
+          if (!first && len != n) {
+            Value shown = I.list({sub, m.ellipsis});
+            rule_error_named(I, "syntax", form, "incompatible ellipsis match counts for template", m.ellipsis, shown);
+          }
           n = len;
           first = false;
           break;
@@ -441,7 +449,7 @@ Value make_syntax_rules(Interp& I, Value form, Value env) {
     Value rule = car(r);
     if (!is_pair(rule) || !is_pair(cdr(rule)) || !cdr(cdr(rule)).is_null()) bad();
     Value pat = car(rule);
-    if (!is_pair(pat) && !is_identifier(pat)) bad();
+    if (!is_pair(pat)) bad();
     checker.check(pat, car(cdr(rule)));
   }
   if (!r.is_null()) bad();

@@ -203,3 +203,19 @@
 (test "long range" 49995000 (for/sum ((i (in-range 10000))) i))
 (test "book all-moves shape" 12 (length (for/append ((dir '(n s e w))) (for/list ((k 3)) (list dir k)))))
 (test "nested for/or for/and" #t (for/or ((ln '((1 2) (3 3)))) (for/and ((sq ln)) (= sq 3))))
+
+;; --- more syntax errors ------------------------------------------------------------------
+(define (eval-msg head . rest) (msg (lambda () (eval (cons head rest)))))
+(test "syntax: dotted clauses" "for/list: bad sequence binding clauses\n  at: 5\n  in: (for/list ((x (quote (1))) . 5) 1)"
+      (eval-msg 'for/list '((x '(1)) . 5) 1))
+(test "syntax: dotted body" "for/list: bad syntax (illegal use of `.') after sequence bindings\n  in: (for/list ((x (quote (1)))) . 5)"
+      (msg (lambda () (eval (cons 'for/list (cons '((x '(1))) 5))))))
+(test "syntax: #:result" "for/fold: expected expression for #:result option\n  at: ()\n  in: (for/fold ((a 0) #:result) ((x (quote (1)))) 1)"
+      (eval-msg 'for/fold '((a 0) #:result) '((x '(1))) 1))
+(test "syntax: #:do" "for/list: expected parenthesized sequence after `#:do`\n  at: 5\n  in: (for/list (#:do 5) 1)"
+      (eval-msg 'for/list '(#:do 5) 1))
+(test "syntax: zero ids" "result arity mismatch;\n expected number of values not received\n  expected: 0\n  received: 1"
+      (msg (lambda () (for/list ((() '(1))) 1))))
+(test "in-vector start" "in-vector: starting index is out of range\n  starting index: 5\n  valid range: [0, 2]\n  vector: '#(1 2 3)"
+      (msg (lambda () (for/list ((x (in-vector (vector 1 2 3) 5))) x))))
+(test "in-vector backwards" '(3 2) (for/list ((x (in-vector (vector 1 2 3) 2 0 -1))) x))

@@ -209,3 +209,9 @@
 (test "include defines at top level" 42 (included-proc))
 (test "include defines a macro" 2 (included-macro 1))
 (test "include in a body" 41 (let () (include "fixture-include.scm") included-value))
+(test "qq: splice in tail" "unquote-splicing: invalid context within quasiquote\n  at: (unquote-splicing (quote (2)))\n  in: (quasiquote (1 unquote-splicing (quote (2))))"
+      (eval-msg 'quasiquote '(1 . ,@'(2))))
+(test "qq: unquote arity" "unquote: expects exactly one expression\n  at: (unquote)\n  in: (quasiquote (unquote))"
+      (eval-msg 'quasiquote '(unquote)))
+(test "case: dotted clause" "case: bad syntax (illegal use of `.' in clause)\n  at: ((1) . 5)\n  in: (case 1 ((1) . 5))"
+      (eval-msg 'case 1 '((1) . 5)))
