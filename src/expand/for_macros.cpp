@@ -68,6 +68,7 @@ class ForExpander {
   Value continue_with(const std::vector<Value>& exprs);
   Value gen(size_t i);
   Value gen_group(size_t from, size_t to);
+  bool small_rest(size_t from);
   Value gen_body(Value forms);  // the body forms from `forms` on
   Value handle(Value body);
   Value post(Value loop);
@@ -77,6 +78,8 @@ class ForExpander {
   // The code of one group of parallel clauses, accumulated clause by clause.
   struct Group {
     explicit Group(Heap& h) : setup(h), params(h), pre(h), tests(h), elems(h), nexts(h) {}
+    bool allow_split = false;  // may one generic clause get a loop per kind?
+    Value split_seq, split_id;  // that clause: its normalised sequence and identifier
     RootedValues setup;   // (var expr), evaluated once per entry, in order
     RootedValues params;  // (pos init), loop variables besides the accumulators
     RootedValues pre;     // (var expr), bound at each step before the tests
@@ -85,6 +88,7 @@ class ForExpander {
     RootedValues nexts;   // the next value of each param
   };
   void emit_clause(const Clause& c, Group& g);
+  Value build_loop(Group& g, size_t to, bool was_bound);
   void emit_generic(Value id, Value expr, Group& g);
   void emit_rows(Value ids, Value expr, Group& g);
   void emit_range(Value id, Value start, Value end, Value step, bool checked, Group& g);
@@ -342,13 +346,34 @@ Value ForExpander::gen(size_t i) {
   return Value();
 }
 
-Value ForExpander::gen_group(size_t from, size_t to) {
-  Group g(I.heap);
-  for (size_t k = from; k < to; ++k) emit_clause(clauses[k], g);
+// Is the code from clause `from` on (clauses and body) small enough, and
+// free of nested loop forms, to be instantiated twice (see gen_group)?
+bool ForExpander::small_rest(size_t from) {
+  long budget = 64;
+  RootedValues todo(I.heap);
+  for (size_t k = from; k < clauses.size(); ++k) todo.push_back(clauses[k].expr);
+  todo.push_back(body);
+  while (!todo.empty()) {
+    Value x = todo.back();
+    todo.pop_back();
+    if (is_vector(x)) {
+      for (size_t i = 0; i < vector_length(x); ++i) todo.push_back(vector_data(x)[i]);
+      continue;
+    }
+    if (!is_pair(x)) continue;
+    if (--budget < 0) return false;
+    Value h = car(x);
+    if (is_identifier(h) && symbol_name(identifier_symbol(h)).substr(0, 3) == "for") return false;
+    todo.push_back(car(x));
+    todo.push_back(cdr(x));
+  }
+  return true;
+}
+
+// One named-let loop over the group's clauses, whose body is the rest of
+// the clauses and the body.
+Value ForExpander::build_loop(Group& g, size_t to, bool was_bound) {
   Value loop = B.fresh("for-loop");
-  bool was_bound = accs_bound;
-  accs_bound = true;
-  // the loop's own continuation
   level_loops.push_back(loop);
   level_nexts.push_back(B.list_from(g.nexts.vec().data(), g.nexts.size()));
   Value inner = gen(to);
@@ -372,11 +397,44 @@ Value ForExpander::gen_group(size_t from, size_t to) {
   RootedValues params(I.heap);
   for (size_t k = 0; k < acc_ids.size(); ++k) params.push_back(L({acc_ids[k], was_bound ? acc_ids[k] : acc_inits[k]}));
   for (Value p : g.params) params.push_back(p);
-  Value named = L({K("let"), loop, B.list_from(params.vec().data(), params.size()), body});
-  if (g.setup.empty()) return named;
-  return L({K("let*"), B.list_from(g.setup.vec().data(), g.setup.size()), named});
+  return L({K("let"), loop, B.list_from(params.vec().data(), params.size()), body});
 }
 
+// A group of parallel clauses. When one clause's sequence kind is known only
+// at run time and the rest of the code is small, the loop is made twice:
+// one iterating a list directly, one stepping through an indexed sequence,
+// chosen once per entry; otherwise the generic step serves every kind.
+Value ForExpander::gen_group(size_t from, size_t to) {
+  Group g(I.heap);
+  g.allow_split = small_rest(to);
+  for (size_t k = from; k < to; ++k) emit_clause(clauses[k], g);
+  bool was_bound = accs_bound;
+  accs_bound = true;
+  Value code;
+  if (g.split_seq.is_empty_slot()) {
+    code = build_loop(g, to, was_bound);
+  } else {
+    Value s = g.split_seq, id = g.split_id;
+    Group on_list = g;
+    Value lst = B.fresh("lst");
+    on_list.params.push_back(L({lst, s}));
+    on_list.tests.push_back(L({K("pair?"), lst}));
+    on_list.elems.push_back(L({id, L({K("car"), lst})}));
+    on_list.nexts.push_back(L({K("cdr"), lst}));
+    Value list_loop = build_loop(on_list, to, was_bound);
+    Group indexed = g;
+    Value lim = B.fresh("lim"), i = B.fresh("i");
+    indexed.params.push_back(L({i, Value::fixnum(0)}));
+    indexed.tests.push_back(L({K("<"), i, lim}));
+    indexed.elems.push_back(L({id, L({K("if"), L({K("eq?"), s, lim}), i, L({B.builtin("%for-ref"), s, i})})}));
+    indexed.nexts.push_back(L({K("+"), i, Value::fixnum(1)}));
+    Value indexed_loop = build_loop(indexed, to, was_bound);
+    code = L({K("if"), L({K("if"), L({K("pair?"), s}), kTrue, L({K("null?"), s})}), list_loop,
+              L({K("let"), L({L({lim, L({B.builtin("%for-limit"), s})})}), indexed_loop})});
+  }
+  if (g.setup.empty()) return code;
+  return L({K("let*"), B.list_from(g.setup.vec().data(), g.setup.size()), code});
+}
 
 // The body: forms up to a #:break or #:final run first (for effect), the
 // guard decides, then the rest; the last forms give the iteration's value.
@@ -696,6 +754,14 @@ void ForExpander::emit_clause(const Clause& c, Group& g) {
         return;
       }
     }
+  }
+  if (nids == 1 && g.allow_split && g.split_seq.is_empty_slot()) {
+    // the loop is built twice by gen_group; only the sequence is set up here
+    Value seq = B.fresh("seq");
+    g.setup.push_back(L({seq, L({B.builtin("%for-seq"), expr, B.quote(identifier_symbol(id))})}));
+    g.split_seq = seq;
+    g.split_id = id;
+    return;
   }
   if (nids == 1) return emit_generic(id, expr, g);
   emit_rows(ids, expr, g);
