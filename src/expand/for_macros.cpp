@@ -10,9 +10,11 @@
 //
 // A clause whose sequence is syntactically known (in-range, in-list,
 // in-naturals, in-vector, in-string, in-hash..., a literal count, list,
-// vector or string) iterates directly; any other expression is dispatched
-// at run time through the protocol of sequences.hpp, with lists and counts
-// handled inline.
+// vector or string) iterates directly. Any other expression is dispatched
+// at run time (sequences.hpp): when the rest of the code is small, the loop
+// is built twice, over a list and over an indexed sequence (counts inline),
+// and the kind chooses one at each entry; otherwise a single loop takes list
+// elements inline and steps through other sequences with %for-step.
 //
 // Hygiene: names the expansion introduces are fresh uninterned symbols;
 // references to core forms and primitives are top-level aliases or the
@@ -39,7 +41,6 @@ struct Clause {
   enum Kind { Bind, When, Unless, Break, Final, Do } kind;
   Value ids;   // Bind: the list of identifiers
   Value expr;  // Bind: the sequence; guards: the expression; Do: the list of forms
-  Value at;    // the clause, for errors
 };
 
 class ForExpander {
@@ -118,7 +119,7 @@ class ForExpander {
 
 // --- parsing ---------------------------------------------------------------------
 
-bool is_kw(Interp& I, Value v, const char* name) { return is_keyword(v) && keyword_name(v) == name; }
+bool is_kw(Interp&, Value v, const char* name) { return is_keyword(v) && keyword_name(v) == name; }
 
 Value ForExpander::parse_options(Value rest) {
   // for/vector: #:length n [#:fill v]
@@ -201,7 +202,7 @@ void ForExpander::parse_clauses(Value cl) {
       }
       l = cdr(l);
       if (k == Clause::Do && proper_length(car(l)) < 0) fail("expected parenthesized sequence after `#:do`", car(l));
-      clauses.push_back({k, Value(), car(l), c});
+      clauses.push_back({k, Value(), car(l)});
       continue;
     }
     // [id expr] or [(id ...) expr]
@@ -217,7 +218,7 @@ void ForExpander::parse_clauses(Value cl) {
         if (!is_identifier(car(t))) fail("bad sequence binding clause", c);
       ids = target;
     }
-    clauses.push_back({Clause::Bind, ids, car(cdr(c)), c});
+    clauses.push_back({Clause::Bind, ids, car(cdr(c))});
   }
   // identifiers bound together must differ
   for (size_t i = 0; i < clauses.size(); ++i) {
@@ -235,13 +236,11 @@ void ForExpander::parse_clauses(Value cl) {
 void ForExpander::check_body(Value body) {
   if (!body.is_null() && proper_length(body) < 0) fail("bad syntax (illegal use of `.') after sequence bindings");
   if (!is_pair(body)) fail("missing body expression after sequence bindings");
-  Value last_kw;
   for (Value l = body; is_pair(l); l = cdr(l)) {
     Value x = car(l);
     if (is_kw(I, x, "break") || is_kw(I, x, "final")) {
       if (!is_pair(cdr(l))) fail("missing expression after #:" + std::string(keyword_name(x)), x);
       l = cdr(l);
-      last_kw = x;
       if (cdr(l).is_null()) fail("missing body form after #:" + std::string(keyword_name(x)) + " clause", x);
     }
   }
