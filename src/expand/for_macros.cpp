@@ -89,6 +89,7 @@ class ForExpander {
     RootedValues nexts;   // the next value of each param
   };
   void emit_clause(const Clause& c, Group& g);
+  bool names_builtin(Value id);
   Value build_loop(Group& g, size_t to, bool was_bound);
   void emit_generic(Value id, Value expr, Group& g);
   void emit_rows(Value ids, Value expr, Group& g);
@@ -684,6 +685,17 @@ void ForExpander::emit_rows(Value ids, Value expr, Group& g) {
   g.nexts.push_back(L({K("cdr"), p}));
 }
 
+// Does the head of a sequence expression still name the builtin in-range,
+// in-list, ...? (A program may redefine them at top level; `quote` is a
+// special form.)
+bool ForExpander::names_builtin(Value id) {
+  Value sym = identifier_symbol(id);
+  std::string name(symbol_name(sym));
+  if (name == "quote") return true;
+  Value b = I.builtin(name);
+  return !b.is_false() && cell_value(I.symbols.global_cell(sym)) == b;
+}
+
 void ForExpander::emit_clause(const Clause& c, Group& g) {
   Value ids = c.ids, expr = c.expr;
   long nids = proper_length(ids);
@@ -694,7 +706,7 @@ void ForExpander::emit_clause(const Clause& c, Group& g) {
     if (is_vector(expr)) return emit_indexed(id, expr, true, true, g);
     if (is_string(expr)) return emit_indexed(id, expr, false, true, g);
   }
-  if (is_pair(expr) && is_identifier(car(expr))) {
+  if (is_pair(expr) && is_identifier(car(expr)) && names_builtin(car(expr))) {
     std::string_view h = symbol_name(identifier_symbol(car(expr)));
     Value args = cdr(expr);
     long nargs = proper_length(args);

@@ -237,3 +237,5 @@
 (test "dispatch two generic clauses" '((a . 0) (b . 1)) (let ((l '(a b)) (n 5)) (for/list ((x l) (i n)) (cons x i))))
 (test "dispatch error" "for: expected a sequence for x, got something else: 'oops" (msg (lambda () (kinds-small 'oops))))
 (test "dispatch nested error" "for: expected a sequence for x, got something else: 'oops" (msg (lambda () (kinds-nested 'oops))))
+(test "sequence constructor redefined at top level" '(a b)
+      (let () (eval '(define (in-list-renamed l) l)) (for/list ((i (in-list '(a b)))) i)))
