@@ -143,14 +143,15 @@
                      (let ((g (%parameter-guard p))) (if g (g v) v)))
                    params vals))
         (olds #f))
+    ;; the values are converted once, above; they are stored as they are
     (dynamic-wind
      (lambda ()
        (set! olds (map (lambda (p) (p)) params))
-       (for-each (lambda (p v) (p v)) params news))
+       (for-each %parameter-set-raw! params news))
      thunk
      (lambda ()
        (set! news (map (lambda (p) (p)) params))
-       (for-each (lambda (p v) (p v)) params olds)))))
+       (for-each %parameter-set-raw! params olds)))))
 
 (define-syntax parameterize
   (syntax-rules ()

@@ -1,6 +1,7 @@
 // bat_forms.cpp — the forms define-fluent, define-fluents, define-action, save-state-excursion.
 #include "ergo/bat.hpp"
-#include "ergo/form_builder.hpp"
+#include "compile/compiler.hpp"
+#include "expand/macro_util.hpp"
 #include "read/printer.hpp"
 
 namespace ergo {

@@ -3,6 +3,7 @@
 
 #include <initializer_list>
 #include <string>
+#include <vector>
 
 #include "core/interp.hpp"
 
@@ -18,7 +19,9 @@ namespace ergo {
 //  * fresh(base): an uninterned symbol, which no user identifier can name.
 class FormBuilder {
  public:
-  explicit FormBuilder(Interp& I) : I(I), kept_(I.heap) {}
+  // use: the macro use being expanded, whose source location located()
+  // copies onto the forms it builds.
+  explicit FormBuilder(Interp& I, Value use = Value()) : I(I), use_(use), kept_(I.heap) {}
 
   Value keep(Value v) {
     kept_.push_back(v);
@@ -34,11 +37,34 @@ class FormBuilder {
   Value cons(Value a, Value d) { return keep(I.heap.cons(a, d)); }
   Value quote(Value datum) { return list({keyword("quote"), datum}); }
 
+  // --- shorthands used by the ERGO forms ---
+  Value kw(const char* name) { return keyword(name); }
+  Value sym(const char* name) { return I.intern(name); }
+  Value list_from(const std::vector<Value>& xs, Value tail = kNull) { return list_from(xs.data(), xs.size(), tail); }
+  // (lambda formals body ...) from a list of body forms
+  Value lambda(Value formals, Value body_list) { return cons(keyword("lambda"), cons(formals, body_list)); }
+  Value thunk(Value expr) { return list({keyword("lambda"), kNull, expr}); }
+  Value thunk_body(Value body_list) { return lambda(kNull, body_list); }
+  Value str(const std::string& s) { return keep(I.make_string(s)); }
+  // Give a built form the source location of the macro use.
+  Value located(Value form) {
+    if (is_pair(form) && is_pair(use_) && use_.as_object()->has(kPairHasLoc)) {
+      form.as_object()->set_payload(use_.as_object()->payload());
+      form.as_object()->set(kPairHasLoc);
+    }
+    return form;
+  }
+
   Interp& I;
 
  private:
+  Value use_;
   RootedValues kept_;
 };
+
+// The elements of a proper list (a syntax error naming form otherwise). The
+// elements stay reachable through lst, which the caller holds.
+std::vector<Value> list_elements(Interp& I, Value lst, Value form);
 
 // Raise Racket's syntax error for a macro use: "[loc: ]name: what", then
 // "\n  at: <at>" when `at` is given, then "\n  in: <form>".

@@ -136,6 +136,14 @@ Value p_parameter_guard(Interp&, Value* a, int) {
 
 Value p_parameter_p(Interp&, Value* a, int) { return Value::boolean(is_type(a[0], Type::Parameter)); }
 
+// (%parameter-set-raw! p v): store v in p without its guard (parameterize
+// has converted it already).
+Value p_parameter_set_raw(Interp& I, Value* a, int) {
+  if (!is_type(a[0], Type::Parameter)) throw_wrong_type(I, "%parameter-set-raw!", "parameter?", a[0]);
+  I.heap.store(a[0].as_object(), &as_generic(a[0])->vals[0], a[1]);
+  return kVoid;
+}
+
 // Promises: vals [state, value-or-thunk]; state #t forced, #f pending.
 Value p_make_lazy_promise(Interp& I, Value* a, int) {
   Generic* g = I.heap.make_generic(Type::Promise, 2, 0);
@@ -300,6 +308,7 @@ const PrimDef kControlPrims[] = {
     {"make-parameter", p_make_parameter, 1, 2},
     {"%parameter-guard", p_parameter_guard, 1, 1},
     {"parameter?", p_parameter_p, 1, 1},
+    {"%parameter-set-raw!", p_parameter_set_raw, 2, 2},
     {"%make-lazy-promise", p_make_lazy_promise, 1, 1},
     {"make-promise", p_make_promise, 1, 1},
     {"force", p_force, 1, 1},

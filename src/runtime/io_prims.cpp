@@ -713,25 +713,16 @@ Value p_open_output_file_plain(Interp& I, Value* a, int) {
   return open_output_file(I, "open-output-file", a[0], a[1], a[2]);
 }
 
-// current-output-port, current-error-port and current-input-port: with no
-// argument the port in the Interp's Parameter object, with one argument a
-// new port for it (checked, so that the Parameter always holds a port of the
-// right direction; parameterize goes through these procedures too).
-Value port_parameter(Interp& I, Value param, const char* who, bool input, Value* a, int n) {
-  if (n == 0) return as_generic(param)->vals[0];
-  if (input ? !is_input_port(a[0]) : !is_output_port(a[0]))
-    throw_wrong_type(I, who, input ? "input-port?" : "output-port?", a[0]);
-  I.heap.store(param.as_object(), &as_generic(param)->vals[0], a[0]);
-  return kVoid;
+// The guards of current-output-port, current-error-port and
+// current-input-port (the Interp's Parameter objects): a new value must be a
+// port of the right direction.
+Value p_output_port_guard(Interp& I, Value* a, int) {
+  if (!is_output_port(a[0])) throw_wrong_type(I, std::string(symbol_name(primitive_data(a, 0))), "output-port?", a[0]);
+  return a[0];
 }
-Value p_current_output_port(Interp& I, Value* a, int n) {
-  return port_parameter(I, I.param_current_output, "current-output-port", false, a, n);
-}
-Value p_current_error_port(Interp& I, Value* a, int n) {
-  return port_parameter(I, I.param_current_error, "current-error-port", false, a, n);
-}
-Value p_current_input_port(Interp& I, Value* a, int n) {
-  return port_parameter(I, I.param_current_input, "current-input-port", true, a, n);
+Value p_input_port_guard(Interp& I, Value* a, int) {
+  if (!is_input_port(a[0])) throw_wrong_type(I, "current-input-port", "input-port?", a[0]);
+  return a[0];
 }
 
 const PrimDef kIoPrims[] = {
@@ -766,9 +757,7 @@ const PrimDef kIoPrims[] = {
     {"peek-string", p_peek_string, 2, 3},
     {"read-bytes", p_read_bytes, 1, 2},
     {"eof-object?", p_eof_object_p, 1, 1},
-    {"current-output-port", p_current_output_port, 0, 1},
-    {"current-error-port", p_current_error_port, 0, 1},
-    {"current-input-port", p_current_input_port, 0, 1},
+
     {"port->string", p_port_to_string, 0, 3, kPrimKeywords},
     {"port->lines", p_port_to_lines, 0, 5, kPrimKeywords},
     // ports
@@ -812,6 +801,20 @@ const PrimDef kIoPrims[] = {
 
 void register_io_primitives(Interp& I) {
   I.define_primitives(kIoPrims);
+  // The current ports are parameters with guards.
+  struct PortParam {
+    const char* name;
+    Value param;
+    bool input;
+  } params[] = {{"current-output-port", I.param_current_output, false},
+                {"current-error-port", I.param_current_error, false},
+                {"current-input-port", I.param_current_input, true}};
+  for (auto& p : params) {
+    Value guard = p.input ? I.make_primitive_with_data(p.name, p_input_port_guard, 1, 1, {I.intern(p.name)})
+                          : I.make_primitive_with_data(p.name, p_output_port_guard, 1, 1, {I.intern(p.name)});
+    I.heap.store(p.param.as_object(), &as_generic(p.param)->vals[1], guard);
+    I.define_global(p.name, p.param);
+  }
   register_format_primitives(I);
   I.define_global("eof", kEof);
   // Reading the standard input first shows what was written to the standard output.

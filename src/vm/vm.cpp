@@ -485,7 +485,15 @@ Value Vm::run(Value* entry_slot, int entry_argc) {
         if (argc == 0) {
           r = g->vals[0];
         } else if (argc == 1) {
-          I.heap.store(g, &g->vals[0], call_slot[1]);
+          Value v = call_slot[1];
+          if (!g->vals[1].is_false()) {
+            // the guard converts (and checks) the new value
+            e_base = call_slot; e_tail = tail; e_ret_fp = ret_fp; e_ret_pc = ret_pc;
+            sp = call_slot + 2;
+            SYNC();
+            v = I.call1(g->vals[1], v);
+          }
+          I.heap.store(g, &g->vals[0], v);
           r = kVoid;
         } else {
           e_base = call_slot; e_tail = tail; e_ret_fp = ret_fp; e_ret_pc = ret_pc;
