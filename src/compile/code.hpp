@@ -38,7 +38,11 @@ enum CodeVal : uint32_t {
   kCodeValCount
 };
 
-inline CodeInfo* code_info(Value code) { return reinterpret_cast<CodeInfo*>(as_generic(code)->raw()); }
+// A Code object always has kCodeValCount vals, so its CodeInfo is at a fixed
+// offset (no need to read nvals).
+inline CodeInfo* code_info(Value code) {
+  return reinterpret_cast<CodeInfo*>(as_generic(code)->vals + kCodeValCount);
+}
 inline Value code_name(Value code) { return as_generic(code)->vals[kCodeName]; }
 
 // Closure: vals[0] = code, vals[1..] = free variable values (or boxes).

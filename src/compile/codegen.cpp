@@ -336,6 +336,18 @@ class Emitter {
             return;
           }
         }
+        if (ctx == Ctx::Tail && c->fn->kind == NodeKind::LocalRef) {
+          // a tail call of the running procedure itself: a loop
+          Var* v = static_cast<LocalRefNode*>(c->fn)->var;
+          if (v->self_valid() && v->self_lambda == lam && lam->nopt == 0 && !lam->rest && lam->keywords.empty() &&
+              argc == lam->nreq) {
+            for (Node* a : c->args) gen(a, Ctx::Value);
+            mark(c->loc);
+            emit(encode(OP_SELF_TCALL, argc));
+            pop(argc);
+            return;
+          }
+        }
         gen(c->fn, Ctx::Value);
         for (Node* a : c->args) gen(a, Ctx::Value);
         mark(c->loc);

@@ -51,6 +51,7 @@ namespace ergo {
   OP(CLOSURE, 1, "make a closure of code consts[A] over the top B values")        \
   OP(CALL, 0, "call top-A-1 with the A values above it")                          \
   OP(TCALL, 0, "tail call: as CALL, replacing the running frame")                 \
+  OP(SELF_TCALL, 0, "tail call of the running procedure with A arguments: a loop")  \
   OP(RETURN, 0, "return the top")                                                 \
   /* inline primitives: A = consts index of the global cell; if the cell no */    \
   /* longer holds the builtin, the instruction becomes an ordinary call.    */    \

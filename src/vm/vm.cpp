@@ -751,6 +751,24 @@ Value Vm::run(Value* entry_slot, int entry_argc) {
       tail = true;
       goto do_call;
     }
+    L_SELF_TCALL: {
+      // A loop: the arguments become the parameters of the running frame
+      // and execution restarts at its first instruction. The frame's locals
+      // keep stale values, which is safe: every local is initialised before
+      // it is read (letrec resets its variables explicitly).
+      argc = int(insn_ua(*pc));
+      Value* src = sp - argc;
+      for (int i = 0; i < argc; ++i) fp[i] = src[i];
+      sp = fp + ci->frame_slots;
+      pc = ci->insns;
+      if (__builtin_expect(I.gil.waiting() | I.break_requested.load(std::memory_order_relaxed) |
+                               I.attention.load(std::memory_order_relaxed), 0)) {
+        e_base = sp; e_tail = false;
+        SYNC();
+        I.safe_point();
+      }
+      NEXT();
+    }
     L_RETURN:
       r = TOP();
       ret_fp = fp[ci->nparams];
