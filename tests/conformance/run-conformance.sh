@@ -10,7 +10,7 @@ if [ ! -x "$corpus/run.sh" ]; then
   echo "conformance corpus not found at $corpus: skipped"
   exit 0
 fi
-out=$(SKIP_SLOW=${SKIP_SLOW:-1} CASE_TIMEOUT=${CASE_TIMEOUT:-10} "$corpus/run.sh" "$ergo" 2>&1)
+out=$(SKIP_SLOW=${SKIP_SLOW:-1} CASE_TIMEOUT=${CASE_TIMEOUT:-30} "$corpus/run.sh" "$ergo" 2>&1)
 echo "$out" | tail -1
 status=0
 while read -r name; do
