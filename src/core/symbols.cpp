@@ -39,6 +39,7 @@ Value SymbolTable::intern(std::string_view name) {
   if (it != symbols_.end()) return it->second;
   Value s = make_symbol(name);
   symbols_.emplace(std::string(name), s);
+  roots_.push_back(s);
   return s;
 }
 
@@ -51,6 +52,7 @@ Value SymbolTable::keyword(std::string_view name) {
   std::memcpy(g->raw(), name.data(), name.size());
   Value k = Value::object(g);
   keywords_.emplace(std::string(name), k);
+  roots_.push_back(k);
   return k;
 }
 
@@ -62,11 +64,6 @@ Value SymbolTable::global_cell(Value symbol) {
   c->vals[1] = symbol;
   heap_.store(s, &s->vals[0], Value::object(c));
   return Value::object(c);
-}
-
-void SymbolTable::scan_roots(Heap& heap) {
-  for (auto& [name, v] : symbols_) heap.mark_value(v);
-  for (auto& [name, v] : keywords_) heap.mark_value(v);
 }
 
 }  // namespace ergo

@@ -11,11 +11,13 @@ namespace ergo {
 
 // Symbols and keywords are interned per Interp and never collected: the
 // table reports them all as roots, so C++ code may keep Symbol pointers in
-// its own maps (the compiler's special-form table does).
-class SymbolTable : public RootScanner {
+// its own maps (the compiler's special-form table does). They are kept in an
+// append-only root list, so a minor collection only scans the symbols made
+// since the previous one (every later write into a symbol goes through the
+// write barrier).
+class SymbolTable {
  public:
-  explicit SymbolTable(Heap& heap) : heap_(heap) { heap_.add_root_scanner(this); }
-  ~SymbolTable() override { heap_.remove_root_scanner(this); }
+  explicit SymbolTable(Heap& heap) : heap_(heap), roots_(heap) {}
 
   Value intern(std::string_view name);
   Value keyword(std::string_view name);
@@ -25,11 +27,11 @@ class SymbolTable : public RootScanner {
   // holds kUndefined.
   Value global_cell(Value symbol);
 
-  void scan_roots(Heap& heap) override;
 
  private:
   Value make_symbol(std::string_view name);
   Heap& heap_;
+  AppendOnlyRoots roots_;  // every interned symbol and keyword
   std::unordered_map<std::string, Value> symbols_;
   std::unordered_map<std::string, Value> keywords_;
 };
