@@ -23,3 +23,9 @@ endforeach()
 add_test(NAME conformance
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/conformance/run-conformance.sh $<TARGET_FILE:ergo>
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+
+# The command line and the piped REPL, end to end.
+add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/run-cli-tests.sh $<TARGET_FILE:ergo>)
+
+# Every program of examples/ against its expected output.
+add_test(NAME examples COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/examples/run-example-tests.sh $<TARGET_FILE:ergo>)

@@ -22,6 +22,7 @@
 #include "runtime/port.hpp"
 #include "runtime/structs.hpp"
 #include "vm/opcodes.hpp"
+#include <cstdlib>
 #include "vm/vm.hpp"
 
 namespace ergo {
@@ -29,13 +30,16 @@ namespace ergo {
 namespace {
 
 size_t default_stack_bytes() {
-  // The Scheme stack may use a quarter of physical memory (at most 8 GB).
-  long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
-  size_t phys = pages > 0 && page > 0 ? size_t(pages) * size_t(page) : (size_t(4) << 30);
-  size_t want = phys / 4;
-  if (want > (size_t(8) << 30)) want = size_t(8) << 30;
-  if (want < (size_t(256) << 20)) want = size_t(256) << 20;
-  return want;
+  // 512 MB of address space (committed only as it is used): room for some
+  // ten million nested non-tail calls, while a runaway recursion stops with
+  // an error in seconds rather than exhausting the machine. ERGO_STACK_MB
+  // overrides it.
+  size_t mb = 512;
+  if (const char* env = std::getenv("ERGO_STACK_MB")) {
+    long v = std::strtol(env, nullptr, 10);
+    if (v >= 16) mb = size_t(v);
+  }
+  return mb << 20;
 }
 
 std::string dirname_of(const std::string& path) {

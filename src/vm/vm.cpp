@@ -37,8 +37,13 @@ Vm::Vm(Interp& interp, size_t stack_bytes) : I(interp) {
     std::abort();
   }
   stack_base_ = static_cast<Value*>(p);
-  // Keep a margin so that primitives spreading arguments have room.
-  stack_limit_ = stack_base_ + stack_bytes_ / sizeof(Value) - 4096;
+  // Keep a margin so that primitives spreading arguments have room, and an
+  // overflow reserve (see check_stack) above the ordinary limit.
+  size_t slots = stack_bytes_ / sizeof(Value);
+  size_t reserve = slots / 16;
+  stack_hard_limit_ = stack_base_ + slots - 4096;
+  stack_normal_limit_ = stack_hard_limit_ - reserve;
+  stack_limit_ = stack_normal_limit_;
   sp_ = stack_base_;
   level_base_ = stack_base_;
   raise_proc = kFalse;
@@ -196,7 +201,10 @@ void Vm::adapt_arguments(Value callee, Value code, Value* a, int argc) {
 
 Value Vm::apply(Value proc, const Value* args, int argc) {
   Value* base = sp_;
-  if (base + argc + 1 + 64 > stack_limit_) throw_exn(I, ExnKind::OutOfMemory, "out of memory: the Scheme stack is full");
+  if (__builtin_expect(stack_limit_ != stack_normal_limit_, 0) && base < stack_normal_limit_ - (stack_hard_limit_ - stack_normal_limit_)) {
+    stack_limit_ = stack_normal_limit_;  // the overflow has been handled: re-arm the reserve
+  }
+  if (base + argc + 1 + 64 > stack_limit_) check_stack(base + argc + 1 + 64);
   base[0] = proc;
   for (int i = 0; i < argc; ++i) base[1 + i] = args[i];
   sp_ = base + 1 + argc;
@@ -222,8 +230,20 @@ Value Vm::apply(Value proc, const Value* args, int argc) {
   return run(base, argc);
 }
 
+// A stack overflow raises a Scheme exception, and the handlers of that
+// exception run on top of the full stack: so the first overflow opens the
+// reserve for them. The reserve is re-armed once the stack is back well
+// below the ordinary limit (checked in apply, which the REPL and the loader
+// go through for every form). Overflowing the reserve too means the handlers
+// themselves recurse without end: that is reported and the process exits.
 void Vm::check_stack(Value* top) {
   if (top > stack_limit_) {
+    if (stack_limit_ == stack_hard_limit_) {
+      std::fprintf(stderr, "ergo: out of memory: the Scheme stack is exhausted while handling a stack overflow\n");
+      std::fflush(stderr);
+      std::_Exit(70);
+    }
+    stack_limit_ = stack_hard_limit_;
     throw_exn(I, ExnKind::OutOfMemory,
               "out of memory: Scheme recursion too deep (the stack limit of " +
                   std::to_string(stack_bytes_ >> 20) + " MB is reached)");

@@ -84,7 +84,9 @@ class Vm : public RootScanner {
 
   Interp& I;
   Value* stack_base_ = nullptr;
-  Value* stack_limit_ = nullptr;
+  Value* stack_limit_ = nullptr;         // the limit checked: normal, or hard while an overflow is handled
+  Value* stack_normal_limit_ = nullptr;  // below it, ordinary execution
+  Value* stack_hard_limit_ = nullptr;    // the end of the usable stack (normal + the overflow reserve)
   size_t stack_bytes_ = 0;
 
   // Synchronised state (see the class comment).

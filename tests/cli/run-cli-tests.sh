@@ -1,0 +1,96 @@
+#!/bin/bash
+# run-cli-tests.sh — end-to-end tests of the ergo command line and the piped REPL.
+#
+#   tests/cli/run-cli-tests.sh path/to/ergo
+#
+# Each check runs the binary as a user would and compares what it prints and
+# its exit status with what is expected. Prints one line per check and fails
+# if any check fails.
+set -u
+ergo=$1
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+failures=0 count=0
+
+check() {  # check NAME EXPECTED ACTUAL
+  count=$((count + 1))
+  if [ "$2" == "$3" ]; then
+    echo "ok   $1"
+  else
+    echo "FAIL $1"
+    echo "  expected: $(printf '%q' "$2")"
+    echo "  actual:   $(printf '%q' "$3")"
+    failures=$((failures + 1))
+  fi
+}
+
+contains() {  # contains NAME NEEDLE HAYSTACK
+  count=$((count + 1))
+  if [[ "$3" == *"$2"* ]]; then
+    echo "ok   $1"
+  else
+    echo "FAIL $1: $(printf '%q' "$2") not in $(printf '%q' "$3")"
+    failures=$((failures + 1))
+  fi
+}
+
+cd "$tmp" || exit 1
+
+# -f FILE -m ARGS: main is called with the arguments; its value is printed unless void
+cat > main.scm <<'SCM'
+(define (main . args) (length args))
+SCM
+check "main value printed" "2" "$("$ergo" -f main.scm -m a b)"
+cat > void-main.scm <<'SCM'
+(define (main) (display "hi") (newline))
+SCM
+check "void main value not printed" "hi" "$("$ergo" -f void-main.scm -m)"
+check "-l ergo is accepted" "hi" "$("$ergo" -l ergo -f void-main.scm -m)"
+check "-e prints the value" "3/2" "$("$ergo" -e '(/ 6 4)')"
+check "-e after -f sees the file" "2" "$("$ergo" -f main.scm -e '(main 1 2)')"
+check "several -e values" "$(printf '1\n"a"')" "$("$ergo" -e '1' -e '"a"')"
+
+# errors name the file and line, go to stderr, and give a nonzero status
+printf '(define x 1)\n(display x)\n(car 5)\n' > err.scm
+out=$("$ergo" -f err.scm 2>"$tmp/stderr"); rc=$?
+check "output before the error" "1" "$out"
+check "error exit status" "1" "$rc"
+check "error names file and line" "err.scm:3:0: car: contract violation" "$(head -1 "$tmp/stderr")"
+printf '(define x 1)\n(display (+ x\n' > bad.scm
+"$ergo" -f bad.scm 2>"$tmp/stderr"; rc=$?
+check "malformed datum status" "1" "$rc"
+contains "malformed datum names file and line" "bad.scm:2:9: read: expected a \`)\` to close \`(\`" "$(cat "$tmp/stderr")"
+"$ergo" -f no-such-file.scm 2>"$tmp/stderr"; rc=$?
+check "missing file status" "1" "$rc"
+contains "missing file named" "no-such-file.scm" "$(cat "$tmp/stderr")"
+"$ergo" --frobnicate 2>"$tmp/stderr"; rc=$?
+check "unknown option status (usage error)" "2" "$rc"
+contains "unknown option named" "--frobnicate" "$(cat "$tmp/stderr")"
+printf '(define-fluents n 0)\n(define-action inc! n (+ n 1))\n' > bat.scm
+"$ergo" -f bat.scm -e '(ergo-do (:act frob!))' 2>"$tmp/stderr"; rc=$?
+check "unknown action status" "1" "$rc"
+contains "unknown action named" "frob!" "$(cat "$tmp/stderr")"
+
+# deep non-tail recursion does not crash; a runaway one stops with an error
+check "10^6-deep recursion" "1000000" \
+  "$("$ergo" -e '(define (f n) (if (= n 0) 0 (+ 1 (f (- n 1)))))' -e '(f 1000000)')"
+ERGO_STACK_MB=64 "$ergo" -e '(define (g n) (+ 1 (g n)))' -e '(g 1)' 2>"$tmp/stderr"; rc=$?
+check "runaway recursion status" "1" "$rc"
+contains "runaway recursion message" "out of memory" "$(cat "$tmp/stderr")"
+check "2^22-step ERGO program" "4194304" \
+  "$("$ergo" -f bat.scm -e '(length (ergo-do (:while (< n 4194304) (:act inc!))))' 2>&1 | tail -1)"
+
+# big numbers print quickly and completely
+check "2^2^20 digits" "315654" "$("$ergo" -e '(expt 2 (expt 2 20))' | wc -c | tr -d ' ')"
+
+# the REPL on a pipe: prompts, values, errors on stderr, survives errors
+repl_out=$(printf '(+ 1 2)\n(car 5)\n(define y 7)\n(* y 6)\n' | "$ergo" -i 2>"$tmp/stderr")
+check "piped REPL output" "$(printf '> 3\n> > > 42\n> ')" "$repl_out"
+contains "piped REPL error on stderr" "car: contract violation" "$(cat "$tmp/stderr")"
+repl_out=$(printf '(main 1 2 3)\n' | "$ergo" -f main.scm -i 2>&1)
+check "REPL after -f" "$(printf '> 3\n> ')" "$repl_out"
+repl_out=$(printf '(display (+ 1\n' | "$ergo" -i 2>&1; echo "rc=$?")
+contains "REPL ends on an unfinished datum" "rc=" "$repl_out"
+
+echo "$((count - failures)) passed, $failures failed"
+[ "$failures" -eq 0 ]

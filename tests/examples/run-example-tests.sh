@@ -1,0 +1,35 @@
+#!/bin/bash
+# run-example-tests.sh — run every program in examples/ and compare its output
+# with tests/examples/NAME.out.
+#
+#   tests/examples/run-example-tests.sh path/to/ergo
+#
+# The command line of an example is its ";;; Run:" comment (relative to the
+# project root). Elapsed times ("after 12 ms") are masked before comparing.
+set -u
+ergo=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
+here=$(cd "$(dirname "$0")" && pwd)
+root=$(cd "$here/../.." && pwd)
+cd "$root" || exit 1
+failures=0 count=0
+mask() { sed -E 's/[0-9]+ ms/N ms/g'; }
+for expected in "$here"/*.out; do
+  name=$(basename "$expected" .out)
+  file=examples/$name.scm
+  count=$((count + 1))
+  run=$(sed -n 's/^;;; Run: build\/ergo \(.*\)$/\1/p' "$file" | head -1)
+  if [ -z "$run" ]; then
+    echo "FAIL $name: no ';;; Run:' line in $file"; failures=$((failures + 1)); continue
+  fi
+  # shellcheck disable=SC2086
+  actual=$(timeout 120 "$ergo" $run 2>&1 </dev/null | mask)
+  if [ "$actual" == "$(mask <"$expected")" ]; then
+    echo "ok   $name"
+  else
+    echo "FAIL $name"
+    diff <(mask <"$expected") <(echo "$actual") | head -10
+    failures=$((failures + 1))
+  fi
+done
+echo "$((count - failures)) passed, $failures failed"
+[ "$failures" -eq 0 ]
