@@ -52,6 +52,11 @@ class Engine {
   // Flush the standard output and error ports.
   void flush();
 
+  // Ask the main thread to stop with exn:break ("user break") at its next
+  // safe point or blocking wait (Ctrl-C). Callable from any thread, but not
+  // from a signal handler.
+  void request_break();
+
   // The implementation (for the project's own tools and tests).
   Interp& interp() { return *interp_; }
 

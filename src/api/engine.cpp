@@ -8,6 +8,7 @@
 #include "runtime/print_prims.hpp"
 #include "runtime/structs.hpp"
 #include "vm/vm.hpp"
+#include "online/interrupts.hpp"
 #include "online/threads.hpp"
 
 namespace ergo {
@@ -19,6 +20,8 @@ Engine::Engine() : interp_(std::make_unique<Interp>()) {}
 Engine::~Engine() { flush(); }
 
 void Engine::flush() { flush_all_output_ports(*interp_); }
+
+void Engine::request_break() { ergo::request_break(*interp_); }
 
 bool Engine::guarded(const std::function<void()>& f) {
   Interp& I = *interp_;

@@ -1,5 +1,7 @@
 // main.cpp — the ergo command line: -f, -e, -m, -i, -l, processed left to right.
 #include <pthread.h>
+#include <signal.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <cstring>
@@ -25,6 +27,41 @@ const char* kUsage =
     "With no arguments, ergo runs the read-eval-print loop. Options are\n"
     "processed from left to right; an uncaught error stops the rest and exits\n"
     "with status 1.\n";
+
+// Ctrl-C: the SIGINT handler only writes a byte to a pipe; a watcher thread
+// reads it and asks the engine for a break, which wakes the main thread out
+// of any blocking wait. A write to a peer that has gone is an error of the write, not SIGPIPE.
+int g_break_pipe[2] = {-1, -1};
+ergo::Engine* g_break_engine = nullptr;  // set once, before the watcher reads it
+
+void on_sigint(int) {
+  char c = 1;
+  ssize_t r = ::write(g_break_pipe[1], &c, 1);
+  (void)r;
+}
+
+void* break_watcher(void*) {
+  for (;;) {
+    char c;
+    ssize_t r = ::read(g_break_pipe[0], &c, 1);
+    if (r <= 0) continue;
+    if (g_break_engine) g_break_engine->request_break();
+  }
+  return nullptr;
+}
+
+void install_signal_handlers(ergo::Engine& engine) {
+  g_break_engine = &engine;
+  if (::pipe(g_break_pipe) != 0) return;
+  pthread_t t;
+  pthread_create(&t, nullptr, break_watcher, nullptr);
+  pthread_detach(t);
+  struct sigaction sa{};
+  sa.sa_handler = on_sigint;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = SA_RESTART;
+  sigaction(SIGINT, &sa, nullptr);
+}
 
 struct Job {
   int argc;
@@ -53,6 +90,7 @@ void run(Job* job) {
   // output is flushed, so threads still blocked (online interfaces) cannot
   // outlive the interpreter they belong to.
   ergo::Engine& engine = *new ergo::Engine;
+  install_signal_handlers(engine);
   bool want_repl = args.empty();
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
@@ -112,6 +150,7 @@ void* thread_main(void* p) {
 int main(int argc, char** argv) {
   // The interpreter runs on a thread with a large stack, so that recursion in
   // C++ over deeply nested data (printing, equal?, the reader) has room.
+  ::signal(SIGPIPE, SIG_IGN);
   Job job{argc, argv};
   pthread_attr_t attr;
   pthread_attr_init(&attr);

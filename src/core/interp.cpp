@@ -14,6 +14,7 @@
 #include "ergo/bat.hpp"
 #include "ergo/ergo.hpp"
 #include "expand/macros.hpp"
+#include "online/tcp.hpp"
 #include "online/threads.hpp"
 #include "core/embedded.hpp"
 #include "read/printer.hpp"
@@ -61,6 +62,7 @@ Interp::Interp() : symbols(heap), roots(heap), inflight(heap, kFalse) {
       pthread_attr_destroy(&attr);
     }
   }
+  main_thread_.is_main = true;
   heap.add_thread_stack(&main_thread_.stack);
   gil.acquire(*this, main_thread_);
 
@@ -85,6 +87,7 @@ Interp::Interp() : symbols(heap), roots(heap), inflight(heap, kFalse) {
   stdout_port = make_port_object(*this, new FdPort("stdout", 1, Port::kOutput, false));
   stderr_port = make_port_object(*this, new FdPort("stderr", 2, Port::kOutput, false, true));
   stdin_port = make_port_object(*this, new FdPort("stdin", 0, Port::kInput, false));
+  for (Value p : {stdout_port, stderr_port, stdin_port}) port_of(p)->set_blocking(this);
   auto make_param = [&](Value v) {
     Generic* g = heap.make_generic(Type::Parameter, 2, 0);
     g->vals[0] = v;
@@ -98,6 +101,7 @@ Interp::Interp() : symbols(heap), roots(heap), inflight(heap, kFalse) {
   register_core_primitives(*this);
   register_ergo(*this);
   register_thread_primitives(*this);
+  register_tcp_primitives(*this);
   for (auto& ip : kInlinePrims) {
     Value p = builtin(ip.name);
     inline_originals_[ip.op] = p;
@@ -214,11 +218,8 @@ uint8_t Interp::inline_op_for(Value cell, int argc) const {
 Value Interp::apply(Value proc, const Value* args, int argc) { return current_->vm->apply(proc, args, argc); }
 
 void Interp::safe_point() {
-  if (break_requested.exchange(0)) throw_exn(*this, ExnKind::Break, "user break");
-  if (current_->kill_requested && attention.load() > 0) {
-    attention.fetch_sub(1);
-    throw ThreadKilled{};
-  }
+  if (current_ == &main_thread_ && break_requested.exchange(0)) throw_exn(*this, ExnKind::Break, "user break");
+  if (current_->kill_requested) throw ThreadKilled{};
   if (gil.waiting() > 0) gil.maybe_yield(*this, *current_);
 }
 

@@ -87,9 +87,11 @@ class Interp : public RootScanner {
   // --- threads (see online/gil.hpp) ---
   Gil gil;
   ThreadContext& current_thread() { return *current_; }
+  ThreadContext& main_thread() { return main_thread_; }
   void set_current_thread(ThreadContext* t) { current_ = t; }
-  // Set (from any thread or a signal handler) to make the running thread
-  // stop at its next safe point: a user break (Ctrl-C).
+  // Set (from any thread) to make the main thread stop at its next safe
+  // point or blocking wait: a user break (Ctrl-C). See request_break in
+  // online/interrupts.hpp, which also wakes the main thread.
   std::atomic<int> break_requested{0};
   // Pending events for safe points (kill-thread requests not yet handled).
   std::atomic<int> attention{0};

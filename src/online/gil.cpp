@@ -11,9 +11,21 @@ void Gil::make_current(Interp& I, ThreadContext& t) {
   I.heap.set_current_thread(&t.stack);
 }
 
-void Gil::acquire_locked(Interp& I, ThreadContext& t, std::unique_lock<std::mutex>& lk) {
-  uint64_t ticket = next_ticket_++;
+void Gil::reserve(ThreadContext& t) {
+  if (t.reserved_ticket >= 0) return;
+  t.reserved_ticket = int64_t(next_ticket_++);
   waiting_.fetch_add(1, std::memory_order_relaxed);
+}
+
+void Gil::acquire_locked(Interp& I, ThreadContext& t, std::unique_lock<std::mutex>& lk) {
+  uint64_t ticket;
+  if (t.reserved_ticket >= 0) {
+    ticket = uint64_t(t.reserved_ticket);
+    t.reserved_ticket = -1;
+  } else {
+    ticket = next_ticket_++;
+    waiting_.fetch_add(1, std::memory_order_relaxed);
+  }
   cv_.wait(lk, [&] { return !held_ && serving_ == ticket; });
   waiting_.fetch_sub(1, std::memory_order_relaxed);
   held_ = true;

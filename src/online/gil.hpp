@@ -27,10 +27,27 @@ class Vm;
 // Waiting never spins: it sleeps on condition variables.
 //
 // Invariant: a thread inside a BlockingRegion must not touch the heap.
+//
+// Wake-ups keep their order: a thread that wakes another one (a channel
+// rendezvous, the end of a thread) reserves the woken thread's place in the
+// lock's FIFO queue at that moment (Gil::reserve), so the woken thread runs
+// before any thread that asks for the lock later, whatever the OS scheduler
+// does. Blocking waits are interruptible (see online/interrupts.hpp): a
+// kill-thread request, or a break for the main thread, ends them.
 struct ThreadContext {
   Vm* vm = nullptr;
   ThreadStack stack;
   std::atomic<bool> kill_requested{false};  // set by kill-thread
+  bool is_main = false;                     // breaks (Ctrl-C) go to the main thread
+  // The condition variable the thread waits on while blocked (guarded by
+  // Gil::mutex()), so that an interruption can wake it.
+  std::condition_variable* blocked_on = nullptr;
+  // An eventfd that wakes the thread out of poll() (created on its first wait
+  // for a file descriptor; -1 before).
+  std::atomic<int> wake_fd{-1};
+  // A place in the lock's queue reserved by the thread that woke this one, or
+  // -1 (guarded by Gil::mutex()).
+  int64_t reserved_ticket = -1;
 };
 
 class Gil {
@@ -61,6 +78,9 @@ class Gil {
   // Release while holding mutex() (for a condition wait), and re-acquire.
   void release_locked(Interp& I, ThreadContext& t);
   void acquire_locked(Interp& I, ThreadContext& t, std::unique_lock<std::mutex>& lk);
+  // With mutex() held: reserve t's place in the queue now (t is blocked and
+  // has just been woken; its next acquire uses the place). Idempotent.
+  void reserve(ThreadContext& t);
 
  private:
   void make_current(Interp& I, ThreadContext& t);

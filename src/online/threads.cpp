@@ -8,6 +8,7 @@
 #include <deque>
 #include <memory>
 
+#include "online/interrupts.hpp"
 #include "read/printer.hpp"
 #include "runtime/numbers.hpp"
 #include "runtime/port.hpp"
@@ -89,6 +90,7 @@ void* thread_main(void* arg) {
   online_state(I).forget(rec.get());
   {
     std::lock_guard<std::mutex> lk(I.gil.mutex());
+    if (rec->ctx.kill_requested) I.attention.fetch_sub(1);
     rec->done = true;
     rec->done_cv.notify_all();
     I.gil.release_locked(I, rec->ctx);
@@ -104,7 +106,15 @@ struct ChannelWaiter {
   Value value;           // on the waiter's own C++ stack, so scanned while parked
   bool done = false;
   std::condition_variable cv;
+  ThreadContext* ctx = nullptr;  // the waiting thread
 };
+
+// Complete a waiter's rendezvous (Gil::mutex() held): it runs next.
+void complete(Interp& I, ChannelWaiter* w) {
+  w->done = true;
+  I.gil.reserve(*w->ctx);
+  w->cv.notify_one();
+}
 
 struct ChannelImpl {
   std::deque<ChannelWaiter*> putters;  // waiting to hand over a value
@@ -118,22 +128,6 @@ ChannelImpl* channel_of(Interp& I, const char* who, Value c) {
   return static_cast<ChannelImpl*>(reinterpret_cast<NativeSlot*>(as_generic(c)->raw())->ptr);
 }
 
-// Wait on w.cv until w.done or the deadline; the GIL is released meanwhile.
-// Returns false on timeout (the waiter is then removed by the caller).
-bool wait_parked(Interp& I, ChannelWaiter& w, std::unique_lock<std::mutex>& lk, const double* timeout_s) {
-  ThreadContext& me = I.current_thread();
-  I.gil.release_locked(I, me);
-  bool ok = true;
-  if (timeout_s) {
-    auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(*timeout_s);
-    ok = w.cv.wait_until(lk, until, [&] { return w.done; });
-  } else {
-    w.cv.wait(lk, [&] { return w.done; });
-  }
-  I.gil.acquire_locked(I, me, lk);
-  return ok;
-}
-
 template <class Q>
 void remove_waiter(Q& q, ChannelWaiter* w) {
   for (auto it = q.begin(); it != q.end(); ++it)
@@ -143,6 +137,26 @@ void remove_waiter(Q& q, ChannelWaiter* w) {
     }
 }
 
+// Wait on w.cv until w.done or the deadline; the GIL is released meanwhile.
+// Returns false on timeout, with the waiter taken off q. An interruption
+// (kill-thread, a break) takes it off q too and propagates.
+template <class Q>
+bool wait_parked(Interp& I, Q& q, ChannelWaiter& w, std::unique_lock<std::mutex>& lk, const double* timeout_s) {
+  Clock::time_point until;
+  if (timeout_s) until = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(*timeout_s));
+  bool ok;
+  try {
+    ok = wait_interruptible(I, w.cv, lk, timeout_s ? &until : nullptr, [&] { return w.done; });
+  } catch (...) {
+    if (!lk.owns_lock()) lk.lock();
+    if (!w.done) remove_waiter(q, &w);
+    lk.unlock();
+    throw;
+  }
+  if (!ok) remove_waiter(q, &w);
+  return ok;
+}
+
 // put v; with a timeout, false if no receiver came in time
 bool channel_put(Interp& I, ChannelImpl* ch, Value v, const double* timeout_s) {
   std::unique_lock<std::mutex> lk(I.gil.mutex());
@@ -150,20 +164,15 @@ bool channel_put(Interp& I, ChannelImpl* ch, Value v, const double* timeout_s) {
     ChannelWaiter* g = ch->getters.front();
     ch->getters.pop_front();
     g->value = v;
-    g->done = true;
-    g->cv.notify_one();
+    complete(I, g);
     return true;
   }
   if (timeout_s && *timeout_s <= 0) return false;
   ChannelWaiter w;
   w.value = v;
+  w.ctx = &I.current_thread();
   ch->putters.push_back(&w);
-  bool ok = wait_parked(I, w, lk, timeout_s);
-  if (!ok && !w.done) {
-    remove_waiter(ch->putters, &w);
-    return false;
-  }
-  return true;
+  return wait_parked(I, ch->putters, w, lk, timeout_s);
 }
 
 // get; with a timeout, kUndefined if nothing came in time
@@ -173,18 +182,14 @@ Value channel_get(Interp& I, ChannelImpl* ch, const double* timeout_s) {
     ChannelWaiter* p = ch->putters.front();
     ch->putters.pop_front();
     Value v = p->value;
-    p->done = true;
-    p->cv.notify_one();
+    complete(I, p);
     return v;
   }
   if (timeout_s && *timeout_s <= 0) return kUndefined;
   ChannelWaiter w;
+  w.ctx = &I.current_thread();
   ch->getters.push_back(&w);
-  bool ok = wait_parked(I, w, lk, timeout_s);
-  if (!ok && !w.done) {
-    remove_waiter(ch->getters, &w);
-    return kUndefined;
-  }
+  if (!wait_parked(I, ch->getters, w, lk, timeout_s)) return kUndefined;
   return w.value;
 }
 
@@ -228,11 +233,7 @@ Value p_thread_wait(Interp& I, Value* a, int) {
   if (!is_type(a[0], Type::Thread)) throw_wrong_type(I, "thread-wait", "thread?", a[0]);
   ThreadRecord* rec = record_of(a[0]);
   std::unique_lock<std::mutex> lk(I.gil.mutex());
-  if (rec->done) return kVoid;
-  ThreadContext& me = I.current_thread();
-  I.gil.release_locked(I, me);
-  rec->done_cv.wait(lk, [&] { return rec->done; });
-  I.gil.acquire_locked(I, me, lk);
+  wait_interruptible(I, rec->done_cv, lk, nullptr, [&] { return rec->done; });
   return kVoid;
 }
 
@@ -254,6 +255,7 @@ Value p_kill_thread(Interp& I, Value* a, int) {
   rec->ctx.kill_requested = true;
   if (&rec->ctx == &I.current_thread()) throw ThreadKilled{};
   I.attention.fetch_add(1);
+  wake_thread(I, rec->ctx);
   return kVoid;
 }
 
@@ -266,15 +268,10 @@ Value p_sleep(Interp& I, Value* a, int n) {
     I.gil.yield(I, I.current_thread());
     return kVoid;
   }
-  auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(secs);
-  BlockingRegion br(I);
-  // in slices, so that a break (Ctrl-C) is noticed promptly
-  while (std::chrono::steady_clock::now() < until) {
-    if (I.break_requested.load(std::memory_order_relaxed)) break;
-    auto left = until - std::chrono::steady_clock::now();
-    auto slice = std::chrono::milliseconds(50);
-    std::this_thread::sleep_for(left < slice ? left : slice);
-  }
+  Clock::time_point until = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(secs));
+  std::condition_variable cv;  // only interruptions notify it
+  std::unique_lock<std::mutex> lk(I.gil.mutex());
+  wait_interruptible(I, cv, lk, &until, [&] { return Clock::now() >= until; });
   return kVoid;
 }
 
@@ -323,13 +320,8 @@ Value p_sync_timeout(Interp& I, Value* a, int) {
   if (is_type(evt, Type::Thread)) {
     ThreadRecord* rec = record_of(evt);
     std::unique_lock<std::mutex> lk(I.gil.mutex());
-    if (rec->done) return evt;
-    ThreadContext& me = I.current_thread();
-    I.gil.release_locked(I, me);
-    bool ok = true;
-    if (tp) ok = rec->done_cv.wait_for(lk, std::chrono::duration<double>(t), [&] { return rec->done; });
-    else rec->done_cv.wait(lk, [&] { return rec->done; });
-    I.gil.acquire_locked(I, me, lk);
+    Clock::time_point until = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(tp ? t : 0));
+    bool ok = wait_interruptible(I, rec->done_cv, lk, tp ? &until : nullptr, [&] { return rec->done; });
     return ok ? evt : kFalse;
   }
   throw_wrong_type(I, "sync/timeout", "evt?", evt);

@@ -575,7 +575,9 @@ Value open_input_file(Interp& I, const char* who, Value path_value, Value mode) 
     ::close(fd);
     filesystem_error(I, std::string(who) + ": cannot open input file", path, EISDIR);
   }
-  return make_port_object(I, new FdPort(path, fd, Port::kInput, true));
+  auto* port = new FdPort(path, fd, Port::kInput, true);
+  port->set_blocking(&I);  // a named pipe may block
+  return make_port_object(I, port);
 }
 
 Value open_output_file(Interp& I, const char* who, Value path_value, Value exists, Value mode) {

@@ -1,6 +1,8 @@
 // port.cpp — buffered byte and character I/O for file descriptors and strings.
 #include "runtime/port.hpp"
 
+#include "online/interrupts.hpp"
+
 #include <poll.h>
 #include <unistd.h>
 
@@ -65,9 +67,22 @@ std::string utf8_encode(std::u32string_view s) {
 // Port
 // ---------------------------------------------------------------------------
 
+std::unique_lock<std::mutex> Port::lock_output() {
+  std::unique_lock<std::mutex> lk(out_mutex_, std::try_to_lock);
+  if (!lk.owns_lock()) {
+    if (blocking_) {
+      BlockingRegion br(*blocking_);
+      lk.lock();
+    } else {
+      lk.lock();
+    }
+  }
+  return lk;
+}
+
 void Port::write(std::string_view utf8) {
   if (utf8.empty()) return;
-  std::lock_guard<std::mutex> hold(out_mutex_);
+  auto hold = lock_output();
   put(utf8);
   size_t nl = utf8.rfind('\n');
   if (nl == std::string_view::npos) {
@@ -200,6 +215,7 @@ FdPort::FdPort(std::string name, int fd, unsigned direction, bool owns_fd, bool 
     : Port(std::move(name), direction), fd_(fd), owns_fd_(owns_fd), unbuffered_(unbuffered) {}
 
 FdPort::~FdPort() {
+  blocking_ = nullptr;  // the collector may run this: never release the lock here
   if (!closed_) flush_output();
   if (owns_fd_ && fd_ >= 0) ::close(fd_);
 }
@@ -212,6 +228,7 @@ void FdPort::put(std::string_view bytes) {
 void FdPort::flush_output() {
   size_t off = 0;
   while (off < outbuf_.size()) {
+    if (blocking_ && fd_ >= 0) wait_fd(*blocking_, fd_, POLLOUT);
     ssize_t n = ::write(fd_, outbuf_.data() + off, outbuf_.size() - off);
     if (n < 0) {
       if (errno == EINTR) continue;
@@ -235,6 +252,7 @@ void FdPort::close() {
 size_t FdPort::get(char* buf, size_t n) {
   if (fd_ < 0) return 0;
   for (;;) {
+    if (blocking_) wait_fd(*blocking_, fd_, POLLIN);
     ssize_t got = ::read(fd_, buf, n);
     if (got < 0) {
       if (errno == EINTR) continue;

@@ -25,6 +25,12 @@ namespace ergo {
 // Output is serialized per port (a mutex around writing and flushing), so
 // several threads may write to one port; input is not synchronized: one
 // thread at a time reads a given port.
+//
+// A port on a device that can block (a terminal, a pipe, a socket) knows its
+// Interp (set_blocking): a read or write that would block releases the
+// interpreter lock while it waits (online/interrupts.hpp, wait_fd), so other
+// Scheme threads run, and the wait ends early on kill-thread or a break. A
+// thread never waits for a port's output mutex while it holds the lock.
 class Port {
  public:
   enum Direction : unsigned { kInput = 1, kOutput = 2 };
@@ -49,7 +55,7 @@ class Port {
   void write(std::string_view utf8);
   void write_char(char32_t c);
   void flush() {
-    std::lock_guard<std::mutex> hold(out_mutex_);
+    auto hold = lock_output();
     flush_output();
   }
   // Column of the next character written (for pretty-printing, fresh-line).
@@ -84,7 +90,14 @@ class Port {
   // the program waits for an answer). `out` must outlive this port.
   void set_flush_before_input(Port* out) { flush_before_input_ = out; }
 
+  // Blocking device I/O releases I's lock (see above); null: never released.
+  void set_blocking(Interp* I) { blocking_ = I; }
+
  protected:
+  // The output mutex, taken without holding the interpreter lock while
+  // another thread has it (that thread may be waiting for the device).
+  std::unique_lock<std::mutex> lock_output();
+  Interp* blocking_ = nullptr;
   // Deliver bytes to the device (called with the output lock held).
   virtual void put(std::string_view bytes) = 0;
   // Push buffered output to the device (called with the output lock held).
@@ -114,6 +127,7 @@ class Port {
 };
 
 // A port on a file descriptor. Output is buffered unless `unbuffered`.
+// Invariant: fd_ is -1 once the port is closed (when it owns the descriptor).
 class FdPort : public Port {
  public:
   FdPort(std::string name, int fd, unsigned direction, bool owns_fd, bool unbuffered = false);
@@ -131,7 +145,6 @@ class FdPort : public Port {
   void flush_output() override;
   size_t get(char* buf, size_t n) override;
 
- private:
   int fd_;
   bool owns_fd_;
   bool unbuffered_;
