@@ -62,6 +62,9 @@ enum class Type : uint8_t {
   ProgramNode,  // an ERGO program: see ergo/program.hpp
   Action,       // an ERGO action definition: see ergo/bat.hpp
   ErgoFrame,    // a success or failure continuation of the ERGO machine: see ergo/machine.cpp
+  StateSet,     // an immutable set of possible states: see ergo/states.hpp
+  StateColumn,  // the values of one fluent in every state of a StateSet: see ergo/states.hpp
+  StateScan,    // scratch object of a loop over states (accumulator, effects builder): ergo/states_forms.cpp
   Channel,
   Thread,
   Semaphore,

@@ -41,6 +41,7 @@ void ErgoState::register_fluent(Value sym) {
   if (is_fluent(sym)) bat_error(I, std::string(symbol_name(sym)) + " is already used");
   Value cell = I.symbols.global_cell(sym);
   cell.as_object()->set(kCellFluent);
+  fluent_index_[cell.bits()] = fluents.size();
   fluents.push_back(cell);
 }
 
@@ -95,15 +96,17 @@ Value ErgoState::action_definition(Value action) {
   return as_generic(name)->vals[1];
 }
 
-Value ErgoState::call_with_args(Value proc, Value action) {
-  if (!is_pair(action)) return I.call0(proc);
-  Value args[8];
+Value ErgoState::call_with_args(Value proc, Value action, std::initializer_list<Value> before) {
+  Value args[10];
   int n = 0;
+  for (Value b : before) args[n++] = b;
+  if (!is_pair(action)) return I.apply(proc, args, n);
   Value l = cdr(action);
-  for (; is_pair(l) && n < 8; l = cdr(l)) args[n++] = car(l);
+  for (; is_pair(l) && n < 10; l = cdr(l)) args[n++] = car(l);
   if (!is_pair(l)) return I.apply(proc, args, n);
-  // more than 8 arguments (rare)
+  // many arguments (rare)
   RootedValues many(I.heap);
+  for (Value b : before) many.push_back(b);
   for (Value x = cdr(action); is_pair(x); x = cdr(x)) many.push_back(car(x));
   return I.apply(proc, many.vec().data(), int(many.size()));
 }
@@ -131,6 +134,7 @@ void ErgoState::add_context(Value payload) {
 }
 
 Value ErgoState::legal(Value action) {
+  if (multi()) return legal_in(states, action);
   Value def = action_definition(action);
   if (def.is_false()) return kTrue;
   Value pre = as_generic(def)->vals[kActPrereq];
@@ -140,6 +144,10 @@ Value ErgoState::legal(Value action) {
 }
 
 Value ErgoState::sensing_value(Value action) {
+  if (multi()) {
+    Value col = sensing_column(states, action);
+    return states::distinct_values(I, col);
+  }
   Value def = action_definition(action);
   if (def.is_false()) return kFalse;
   Value sen = as_generic(def)->vals[kActSensing];
@@ -148,8 +156,88 @@ Value ErgoState::sensing_value(Value action) {
 }
 
 void ErgoState::change_state(Value action) {
+  if (multi()) {
+    Value next = effects_in(states, action);
+    if (next != states) set_states(next);
+    return;
+  }
   ActionScope scope(*this, action, "its effects");
   apply_effects(action);
+}
+
+// ---------------------------------------------------------------------------
+// Actions over several states: one call of the action's multi-state
+// procedure runs the loop over the states (see bat_forms.cpp).
+// ---------------------------------------------------------------------------
+
+Value ErgoState::legal_in(Value set, Value action) {
+  Value def = action_definition(action);
+  if (def.is_false()) return kTrue;
+  Value pre = as_generic(def)->vals[kActMultiPrereq];
+  if (pre.is_false()) return kTrue;
+  ActionScope scope(*this, action, "its prerequisite");
+  return call_with_args(pre, action, {set});
+}
+
+Value ErgoState::sensing_column(Value set, Value action) {
+  Value def = action_definition(action);
+  Value sen = def.is_false() ? kFalse : as_generic(def)->vals[kActMultiSensing];
+  if (sen.is_false()) {
+    Value c = states::make_const_column(I, kFalse);
+    return c;
+  }
+  ColumnBuilder b(I);
+  ScanPuts puts;
+  puts.builders.push_back(&b);
+  puts.cells.push_back(kFalse);
+  RootedValue bv(I.heap, make_scan_puts(I, &puts));
+  struct Close {
+    Value v;
+    ~Close() { close_scan_puts(v); }
+  } close{bv.get()};
+  ActionScope scope(*this, action, "its sensing");
+  call_with_args(sen, action, {set, bv.get()});
+  if (b.size() != states::count(set)) throw_exn(I, ExnKind::Fail, "sensing: the states changed while sensing");
+  return b.finish();
+}
+
+Value ErgoState::effects_in(Value set, Value action) {
+  Value def = action_definition(action);
+  if (def.is_false()) return set;
+  Value effects = as_generic(def)->vals[kActEffects];
+  size_t n = vector_length(effects) / 2;
+  if (n == 0) return set;
+  RootedValue result(I.heap, set);
+  // every effect fluent needs a column
+  size_t need = 0;
+  for (size_t j = 0; j < n; ++j) need = std::max(need, fluent_index(vector_data(effects)[2 * j]) + 1);
+  if (need > states::width(set)) result.set(states::widen(I, set, fluents.size()));
+  std::vector<std::unique_ptr<ColumnBuilder>> builders;
+  ScanPuts puts;
+  for (size_t j = 0; j < n; ++j) {
+    builders.push_back(std::make_unique<ColumnBuilder>(I));
+    puts.builders.push_back(builders.back().get());
+    puts.cells.push_back(vector_data(effects)[2 * j]);
+  }
+  RootedValue bv(I.heap, make_scan_puts(I, &puts));
+  {
+    struct Close {
+      Value v;
+      ~Close() { close_scan_puts(v); }
+    } close{bv.get()};
+    ActionScope scope(*this, action, "its effects");
+    call_with_args(as_generic(def)->vals[kActMultiEffects], action, {result.get(), bv.get()});
+  }
+  size_t count = states::count(result.get());
+  Value out = result.get();
+  for (size_t j = 0; j < n; ++j) {
+    if (builders[j]->size() != count) throw_exn(I, ExnKind::Fail, "change-state: the states changed during the change");
+    Value col = builders[j]->finish();
+    RootedValue keep(I.heap, col);
+    out = states::with_column(I, out, fluent_index(puts.cells[j]), col);
+    result.set(out);
+  }
+  return out;
 }
 
 void ErgoState::apply_effects(Value action) {
@@ -187,7 +275,8 @@ Value p_register_fluent(Interp& I, Value* a, int) {
   return kVoid;
 }
 
-// (%ergo-define-action 'name prereq sensing sequential? (vector cell proc ...))
+// (%ergo-define-action 'name prereq sensing sequential? (vector cell proc ...)
+//                      multi-prereq multi-sensing multi-effects)
 Value p_define_action(Interp& I, Value* a, int) {
   ErgoState& E = ergo_state(I);
   Generic* g = I.heap.make_generic(Type::Action, kActValCount, sizeof(ActionInfo));
@@ -195,6 +284,9 @@ Value p_define_action(Interp& I, Value* a, int) {
   g->vals[kActPrereq] = a[1];
   g->vals[kActSensing] = a[2];
   g->vals[kActEffects] = a[4];
+  g->vals[kActMultiPrereq] = a[5];
+  g->vals[kActMultiSensing] = a[6];
+  g->vals[kActMultiEffects] = a[7];
   reinterpret_cast<ActionInfo*>(g->raw())->sequential = a[3].is_true();
   E.actions[a[0].bits()] = Value::object(g);
   Generic* sym = as_generic(a[0]);
@@ -277,7 +369,7 @@ Value p_reset_states(Interp& I, Value*, int) {
 
 const PrimDef kBatPrims[] = {
     {"%ergo-register-fluent", p_register_fluent, 1, 1},
-    {"%ergo-define-action", p_define_action, 5, 5},
+    {"%ergo-define-action", p_define_action, 8, 8},
     {"%ergo-fluent-cell", p_fluent_cell, 1, 1},
     {"%ergo-reset-states", p_reset_states, 0, 0},
     {"legal-action?", p_legal_action, 1, 2},
@@ -299,6 +391,7 @@ void register_bat(Interp& I) {
   I.extensions.push_back(std::move(state));
   I.define_primitives(kBatPrims);
   register_bat_forms(I);
+  register_states(I);
 }
 
 }  // namespace ergo

@@ -1,11 +1,14 @@
 // bat.hpp — basic action theories: fluents, actions, the state, and the trail of fluent changes.
 #pragma once
 
+#include <initializer_list>
+#include <memory>
 #include <string>
 #include <unordered_map>
 #include <vector>
 
 #include "core/interp.hpp"
+#include "ergo/states.hpp"
 
 namespace ergo {
 
@@ -15,7 +18,21 @@ namespace ergo {
 //   raw  ActionInfo
 // Each procedure takes the action's parameters. Effects are simultaneous
 // (all new values computed in the old state) unless `sequential`.
-enum ActionVal : uint32_t { kActName = 0, kActPrereq, kActSensing, kActEffects, kActValCount };
+// With define-states, the same parts run once over all states, each as a
+// procedure whose first argument is the StateSet (see bat_forms.cpp):
+//   multi-prereq   (S a ...) -> the prerequisite known in every state
+//   multi-sensing  (S B a ...) -> puts the sensing result of each state in B
+//   multi-effects  (S B a ...) -> puts the new value of each effect fluent in B
+enum ActionVal : uint32_t {
+  kActName = 0,
+  kActPrereq,
+  kActSensing,
+  kActEffects,
+  kActMultiPrereq,
+  kActMultiSensing,
+  kActMultiEffects,
+  kActValCount
+};
 struct ActionInfo {
   bool sequential;
 };
@@ -24,8 +41,9 @@ struct ActionInfo {
 //
 // Fluents are ordinary global variables (cells flagged kCellFluent), read at
 // the speed of any global. The state is the values of all fluents; with
-// define-states there are many states (see states.hpp, issue 4), and then the
-// fluents hold the values of whichever state is being evaluated.
+// define-states there are many states (`states` is a StateSet, see
+// states.hpp), and then the fluent cells hold the values of whichever state
+// is being evaluated: they are a window on the set, loaded untrailed.
 //
 // The trail: while a search has a choice point to return to (trail_on),
 // every change of a fluent records (cell, old value); backtracking to a
@@ -61,11 +79,45 @@ class ErgoState : public Interp::Extension, public RootScanner {
   std::unordered_map<uint64_t, Value> actions;  // symbol bits -> Action object
   Value action_definition(Value action);        // #f when no define-action made it
   // legal-action?: the value of the prerequisite, #t when there is none.
+  // With several states: known in every state (the value in the last
+  // state, or #f).
   Value legal(Value action);
-  // change-state: apply the effects (trailed).
+  // change-state: apply the effects (trailed). With several states: in
+  // every state, replacing the set (set_states).
   void change_state(Value action);
-  // The sensing result of an action in the current state (#f if none defined).
+  // The sensing result of an action in the current state (#f if none
+  // defined); with several states, the list of its possible values.
   Value sensing_value(Value action);
+
+  // --- several states (states.hpp) ---
+  // True after define-states: `states` is a StateSet.
+  bool multi() const { return !states.is_false(); }
+  // Replace the set of states, recording the old one on the trail.
+  void set_states(Value s) {
+    trail_states();
+    states = s;
+  }
+  // The index in `fluents` of a fluent's cell (SIZE_MAX if it is none).
+  size_t fluent_index(Value cell) const {
+    auto it = fluent_index_.find(cell.bits());
+    return it == fluent_index_.end() ? SIZE_MAX : it->second;
+  }
+  // define-states in progress: one column per fluent (states_forms.cpp).
+  std::vector<std::unique_ptr<ColumnBuilder>> building;
+  bool building_on = false;
+  // Index in `fluents` of the fluent `weight` (SIZE_MAX until define-states
+  // makes it).
+  size_t weight_index = SIZE_MAX;
+  // Is action legal in every state of set (which is not installed)? The
+  // value of the prerequisite in the last state, or #f.
+  Value legal_in(Value set, Value action);
+  // The set after the effects of action in every state of set (set is not
+  // installed, the result neither): unchanged fluents share their columns.
+  Value effects_in(Value set, Value action);
+  // The sensing result of action in each state of set: a column
+  // (states.hpp), #f in every state when the action has no #:sensing.
+  // Evaluated before the effects, as the book says.
+  Value sensing_column(Value set, Value action);
 
   // --- trail ---
   // Entries are pairs (cell, old value); an empty cell slot stands for the
@@ -88,7 +140,7 @@ class ErgoState : public Interp::Extension, public RootScanner {
   // and ergo-do resets it (the book's ergo-begin-atomic!).
   bool begin_atomic = true;
 
-  // Multiple states (define-states): #f in single-state mode.
+  // The possible states (define-states): #f while there is one state.
   Value states = kFalse;
 
   void scan_roots(Heap& heap) override;
@@ -100,9 +152,10 @@ class ErgoState : public Interp::Extension, public RootScanner {
 
  private:
   AppendOnlyRoots trail_;
+  std::unordered_map<uint64_t, size_t> fluent_index_;  // cell bits -> index in fluents
   void apply_effects(Value action);
   // apply a definition's procedure to the action's arguments
-  Value call_with_args(Value proc, Value action);
+  Value call_with_args(Value proc, Value action, std::initializer_list<Value> before = {});
 };
 
 ErgoState& ergo_state(Interp& I);

@@ -76,16 +76,20 @@ Value m_define_action(Interp& I, Value* a, int) {
   }
   if ((parts.size() - 1) % 2 != 0) I.compiler().syntax_error(form, "bad syntax (a keyword or fluent without a value)");
   Value prereq = kFalse, sensing = kFalse;
+  Value prereq_expr = kFalse, sensing_expr = kFalse;
   bool sequential = false;
   std::vector<Value> effects{B.kw("vector")};
+  std::vector<Value> effect_exprs;
   for (size_t i = 1; i < parts.size(); i += 2) {
     Value key = parts[i], expr = parts[i + 1];
     if (is_keyword(key)) {
       std::string_view k = keyword_name(key);
       if (k == "prereq") {
         prereq = B.lambda(params, B.list({expr}));
+        prereq_expr = expr;
       } else if (k == "sensing") {
         sensing = B.lambda(params, B.list({expr}));
+        sensing_expr = expr;
       } else if (k == "sequential?") {
         // as in the book's implementation, giving the keyword at all selects
         // sequential effects
@@ -99,7 +103,23 @@ Value m_define_action(Interp& I, Value* a, int) {
     if (!E.is_fluent(fl)) bat_error(I, print_to_string(I, strip_aliases(I, key), PrintStyle::Display) + " is not defined as a fluent");
     effects.push_back(B.list({B.kw("%ergo-fluent-cell"), B.quote(fl)}));
     effects.push_back(B.lambda(params, B.list({expr})));
+    effect_exprs.push_back(expr);
   }
+  // The same parts over every state of a set S (bat.hpp): one procedure
+  // call runs the whole loop, the expressions inline in it.
+  Value S = B.keep(I.symbols.uninterned("states"));
+  Value P = B.keep(I.symbols.uninterned("puts"));
+  Value multi_prereq = kFalse, multi_sensing = kFalse;
+  if (!prereq_expr.is_false())
+    multi_prereq = B.lambda(B.cons(S, params), B.list({B.list({B.kw("%ergo-known-in"), S, prereq_expr})}));
+  if (!sensing_expr.is_false())
+    multi_sensing = B.lambda(B.cons(S, B.cons(P, params)),
+                             B.list({B.list({B.kw("%ergo-each-state"), S,
+                                             B.list({B.kw("%ergo-put!"), P, Value::fixnum(0), sensing_expr})})}));
+  std::vector<Value> loop{B.kw(sequential ? "%ergo-each-state-all" : "%ergo-each-state"), S};
+  for (size_t j = 0; j < effect_exprs.size(); ++j)
+    loop.push_back(B.list({B.kw(sequential ? "%ergo-put-seq!" : "%ergo-put!"), P, Value::fixnum(int64_t(j)), effect_exprs[j]}));
+  Value multi_effects = B.lambda(B.cons(S, B.cons(P, params)), B.list({B.list_from(loop)}));
   Value definer;
   if (is_identifier(pat)) {
     definer = B.list({B.kw("define"), name, B.quote(name)});
@@ -108,7 +128,7 @@ Value m_define_action(Interp& I, Value* a, int) {
     definer = B.list({B.kw("define"), B.cons(name, rest), B.list({B.kw("cons"), B.quote(name), rest})});
   }
   Value reg = B.list({B.kw("%ergo-define-action"), B.quote(name), prereq, sensing, Value::boolean(sequential),
-                      B.located(B.list_from(effects))});
+                      B.located(B.list_from(effects)), multi_prereq, multi_sensing, multi_effects});
   return B.located(B.list({B.kw("begin"), B.located(definer), B.located(reg)}));
 }
 

@@ -9,6 +9,8 @@
 
 namespace ergo {
 
+void register_sampling(Interp& I);
+
 void register_ergo(Interp& I) {
   register_bat(I);
   register_program_primitives(I);
@@ -16,6 +18,7 @@ void register_ergo(Interp& I) {
   register_machine(I);
   register_simplan(I);
   register_games(I);
+  register_sampling(I);
 }
 
 }  // namespace ergo

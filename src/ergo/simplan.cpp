@@ -3,6 +3,7 @@
 
 #include "ergo/bat.hpp"
 #include "ergo/simplan.hpp"
+#include "ergo/states.hpp"
 #include "runtime/equal.hpp"
 #include "runtime/port.hpp"
 #include "vm/vm.hpp"
@@ -49,15 +50,21 @@ class Planner {
   RootedValues keep_;    // action lists of the levels
   RootedValues path_;    // actions chosen so far
   RootedValues seen_;    // states on the current path (loop checking)
-  RootedValues others_;  // the other initial states (conformant planning)
+  RootedValues others_;  // [the set of states] when there are several (conformant planning)
 };
 
+// Conformant planning (the book's Section 12.1): the plan found in the
+// first state must also be legal and reach the goal from every other state.
 bool Planner::works_in_other_states() {
   if (others_.empty()) return true;
+  Value set = others_[0];
+  size_t n = states::count(set);
   RootedValues saved = E.snapshot();
+  bool on = E.trail_on;
+  E.trail_on = false;
   bool ok = true;
-  for (Value w : others_.vec()) {
-    E.restore_state_vector(w);
+  for (size_t i = 1; i < n && ok; ++i) {
+    states::load(I, set, i);
     for (Value a : path_.vec()) {
       if (E.legal(a).is_false()) {
         ok = false;
@@ -65,11 +72,9 @@ bool Planner::works_in_other_states() {
       }
       E.change_state(a);
     }
-    if (!ok || I.call0(goal_).is_false()) {
-      ok = false;
-      break;
-    }
+    if (ok && I.call0(goal_).is_false()) ok = false;
   }
+  E.trail_on = on;
   E.restore_snapshot(saved);
   return ok;
 }
@@ -138,9 +143,14 @@ Value Planner::plan() {
       E.trail_on = on;
     }
   } restore{E, saved, saved_on, base};
-  if (is_pair(E.states)) {
-    E.restore_state_vector(car(E.states));
-    for (Value l = cdr(E.states); is_pair(l); l = cdr(l)) others_.push_back(car(l));
+  if (E.multi()) {
+    // plan in the first state, as a single state; others_ holds the set
+    Value set = E.states;
+    if (states::count(set) > 0) {
+      states::load(I, set, 0);
+      others_.push_back(set);
+    }
+    E.states = kFalse;
   }
   E.trail_on = true;
   for (int64_t n = 0;; ++n) {

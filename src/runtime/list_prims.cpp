@@ -65,6 +65,7 @@ Value p_null_p(Interp&, Value* a, int) { return Value::boolean(a[0].is_null()); 
 Value p_pair_p(Interp&, Value* a, int) { return Value::boolean(is_pair(a[0])); }
 Value p_list_p(Interp&, Value* a, int) { return Value::boolean(is_list(a[0])); }
 Value p_not(Interp&, Value* a, int) { return Value::boolean(a[0].is_false()); }
+Value p_boolean_p(Interp&, Value* a, int) { return Value::boolean(a[0].is_bool()); }
 Value p_eq_p(Interp&, Value* a, int) { return Value::boolean(a[0] == a[1]); }
 Value p_eqv_p(Interp&, Value* a, int) { return Value::boolean(eqv(a[0], a[1])); }
 Value p_equal_p(Interp& I, Value* a, int) { return Value::boolean(equal(I, a[0], a[1])); }
@@ -642,6 +643,7 @@ const PrimDef kListPrims[] = {
     {"pair?", p_pair_p, 1, 1},
     {"list?", p_list_p, 1, 1},
     {"not", p_not, 1, 1},
+    {"boolean?", p_boolean_p, 1, 1},
     {"eq?", p_eq_p, 2, 2},
     {"eqv?", p_eqv_p, 2, 2},
     {"equal?", p_equal_p, 2, 2},

@@ -1,0 +1,326 @@
+// states_forms.cpp — define-states and the primitives of loops over states (scans, accumulators, puts).
+#include <cmath>
+#include <cstring>
+
+#include "compile/compiler.hpp"
+#include "ergo/bat.hpp"
+#include "ergo/states.hpp"
+#include "expand/macro_util.hpp"
+#include "read/printer.hpp"
+#include "runtime/numbers.hpp"
+
+namespace ergo {
+
+namespace {
+
+// ---------------------------------------------------------------------------
+// Scans: the loops of lib/ergo/states.scm and of the actions' multi-state
+// procedures (bat_forms.cpp).
+// ---------------------------------------------------------------------------
+
+ErgoState& E_of(Interp& I) { return ergo_state(I); }
+
+void check_set(Interp& I, const char* who, Value s) {
+  if (!s.is_false() && !states::is_set(s)) throw_wrong_type(I, who, "state set", s);
+}
+
+size_t check_index(Interp& I, const char* who, Value s, Value i) {
+  if (!i.is_fixnum() || i.as_fixnum() < 0 || (states::is_set(s) && size_t(i.as_fixnum()) >= states::count(s)))
+    throw_wrong_type(I, who, "state index", i);
+  return size_t(i.as_fixnum());
+}
+
+Value p_states(Interp& I, Value*, int) { return E_of(I).states; }
+
+// (%ergo-scan-start S): the number of states; loads the constant columns.
+Value p_scan_start(Interp& I, Value* a, int) {
+  Value s = a[0];
+  check_set(I, "%ergo-scan-start", s);
+  if (s.is_false()) return Value::fixnum(1);
+  states::load_constants(I, s);
+  return Value::fixnum(int64_t(states::count(s)));
+}
+
+// (%ergo-load-state! S i): load the varying columns of state i.
+Value p_load_state(Interp& I, Value* a, int) {
+  Value s = a[0];
+  if (s.is_false()) return kVoid;
+  check_set(I, "%ergo-load-state!", s);
+  states::load_varying(I, s, check_index(I, "%ergo-load-state!", s, a[1]));
+  return kVoid;
+}
+
+// (%ergo-load-state-all! S i): load every column of state i.
+Value p_load_state_all(Interp& I, Value* a, int) {
+  Value s = a[0];
+  if (s.is_false()) return kVoid;
+  check_set(I, "%ergo-load-state-all!", s);
+  states::load(I, s, check_index(I, "%ergo-load-state-all!", s, a[1]));
+  return kVoid;
+}
+
+// --- accumulators ----------------------------------------------------------
+// A StateScan object: vals [set, tag], raw 4 doubles.
+struct Acc {
+  double w;    // total weight
+  double wx;   // weighted sum (or weight where the condition holds)
+  double wxx;  // weighted sum of squares (or weight where both hold)
+  double rows;
+};
+
+Value p_acc(Interp& I, Value* a, int) {
+  check_set(I, "%ergo-acc", a[0]);
+  Generic* g = I.heap.make_generic(Type::StateScan, 2, sizeof(Acc));
+  g->vals[0] = a[0];
+  g->vals[1] = I.intern("accumulator");
+  return Value::object(g);
+}
+
+Acc& acc_of(Interp& I, Value v) {
+  if (!is_type(v, Type::StateScan) || as_generic(v)->vals[1] != I.intern("accumulator"))
+    throw_wrong_type(I, "%ergo-acc", "accumulator", v);
+  return *reinterpret_cast<Acc*>(as_generic(v)->raw());
+}
+
+inline double real_of(Interp& I, Value x, const char* who) {
+  if (x.is_fixnum()) return double(x.as_fixnum());
+  if (is_flonum(x)) return flonum_value(x);
+  if (!num::is_real(x)) throw_wrong_type(I, who, "real?", x);
+  return num::to_double(x);
+}
+
+Value p_acc_add(Interp& I, Value* a, int) {
+  Acc& acc = acc_of(I, a[0]);
+  Value s = as_generic(a[0])->vals[0];
+  size_t i = size_t(a[1].as_fixnum());
+  double w = states::weight(I, s, i);
+  double x = real_of(I, a[2], "sample-mean");
+  acc.w += w;
+  acc.wx += w * x;
+  acc.wxx += w * (x * x);
+  acc.rows += 1;
+  return kVoid;
+}
+
+Value p_acc_cond(Interp& I, Value* a, int) {
+  Acc& acc = acc_of(I, a[0]);
+  Value s = as_generic(a[0])->vals[0];
+  double w = states::weight(I, s, size_t(a[1].as_fixnum()));
+  bool e = a[2].is_true(), c = a[3].is_true();
+  acc.w += w;
+  if (c) acc.wx += w;
+  if (e && c) acc.wxx += w;
+  acc.rows += 1;
+  return kVoid;
+}
+
+std::string who_of(Value sym) { return is_symbol(sym) ? std::string(symbol_name(sym)) : "belief"; }
+
+void check_total(Interp& I, const Acc& acc, Value who) {
+  if (acc.rows == 0) throw_exn(I, ExnKind::Fail, who_of(who) + ": there are no possible states");
+  if (acc.w == 0) throw_exn(I, ExnKind::Fail, who_of(who) + ": the total weight of the states is 0");
+}
+
+Value p_acc_mean(Interp& I, Value* a, int) {
+  Acc& acc = acc_of(I, a[0]);
+  check_total(I, acc, a[1]);
+  return I.heap.flonum(acc.wx / acc.w);
+}
+
+// the mean of the squares minus the square of the mean
+Value p_acc_variance(Interp& I, Value* a, int) {
+  Acc& acc = acc_of(I, a[0]);
+  check_total(I, acc, a[1]);
+  double m = acc.wx / acc.w;
+  return I.heap.flonum(acc.wxx / acc.w - m * m);
+}
+
+// belief(e and c) / belief(c), each normalised by the total weight
+Value p_acc_conditional(Interp& I, Value* a, int) {
+  Acc& acc = acc_of(I, a[0]);
+  check_total(I, acc, a[1]);
+  double bc = acc.wx / acc.w, bec = acc.wxx / acc.w;
+  if (bc == 0) throw_exn(I, ExnKind::Fail, "belief: the condition has a degree of belief of 0");
+  return I.heap.flonum(bec / bc);
+}
+
+// --- puts: the multi-state procedures of actions ---------------------------
+
+Value p_put(Interp& I, Value* a, int) {
+  ScanPuts* p = scan_puts_of(I, a[0]);
+  if (!a[1].is_fixnum() || size_t(a[1].as_fixnum()) >= p->builders.size())
+    throw_wrong_type(I, "%ergo-put!", "effect index", a[1]);
+  p->builders[size_t(a[1].as_fixnum())]->put(a[2]);
+  return kVoid;
+}
+
+// sequential effects: later effects of the same state see the new value
+Value p_put_seq(Interp& I, Value* a, int) {
+  ScanPuts* p = scan_puts_of(I, a[0]);
+  if (!a[1].is_fixnum() || size_t(a[1].as_fixnum()) >= p->builders.size())
+    throw_wrong_type(I, "%ergo-put-seq!", "effect index", a[1]);
+  size_t j = size_t(a[1].as_fixnum());
+  p->builders[j]->put(a[2]);
+  Value cell = p->cells[j];
+  I.heap.store(cell.as_object(), &cell_value(cell), a[2]);
+  return kVoid;
+}
+
+// --- define-states -----------------------------------------------------------
+
+// (%ergo-states-begin): start collecting states, one column per fluent.
+Value p_states_begin(Interp& I, Value*, int) {
+  ErgoState& E = E_of(I);
+  E.building.clear();
+  for (size_t k = 0; k < E.fluents.size(); ++k) E.building.push_back(std::make_unique<ColumnBuilder>(I));
+  E.building_on = true;
+  return kVoid;
+}
+
+// (%ergo-states-push!): the fluent cells are one more state.
+Value p_states_push(Interp& I, Value*, int) {
+  ErgoState& E = E_of(I);
+  if (!E.building_on) throw_exn(I, ExnKind::Fail, "define-states: no states are being defined");
+  size_t n = E.building.size();
+  for (size_t k = 0; k < n; ++k) E.building[k]->put(cell_value(E.fluents[k]));
+  return kVoid;
+}
+
+// (%ergo-states-end): the states collected become the set of possible
+// states, last collected first; the fluents hold the first state.
+Value p_states_end(Interp& I, Value*, int) {
+  ErgoState& E = E_of(I);
+  if (!E.building_on) throw_exn(I, ExnKind::Fail, "define-states: no states are being defined");
+  size_t w = E.building.size();
+  size_t n = w == 0 ? 0 : E.building[0]->size();
+  RootedValues cols(I.heap);
+  for (size_t k = 0; k < w; ++k) cols.push_back(E.building[k]->finish(true));
+  E.building.clear();
+  E.building_on = false;
+  Value set = states::make_set(I, cols.vec().data(), w, n);
+  E.set_states(set);
+  if (n > 0) states::load(I, set, 0);
+  return kVoid;
+}
+
+const PrimDef kStatePrims[] = {
+    {"%ergo-states", p_states, 0, 0},
+    {"%ergo-scan-start", p_scan_start, 1, 1},
+    {"%ergo-load-state!", p_load_state, 2, 2},
+    {"%ergo-load-state-all!", p_load_state_all, 2, 2},
+    {"%ergo-acc", p_acc, 1, 1},
+    {"%ergo-acc-add!", p_acc_add, 3, 3},
+    {"%ergo-acc-cond!", p_acc_cond, 4, 4},
+    {"%ergo-acc-mean", p_acc_mean, 2, 2},
+    {"%ergo-acc-variance", p_acc_variance, 2, 2},
+    {"%ergo-acc-conditional", p_acc_conditional, 2, 2},
+    {"%ergo-put!", p_put, 3, 3},
+    {"%ergo-put-seq!", p_put_seq, 3, 3},
+    {"%ergo-states-begin", p_states_begin, 0, 0},
+    {"%ergo-states-push!", p_states_push, 0, 0},
+    {"%ergo-states-end", p_states_end, 0, 0},
+};
+
+// (define-states ((v d) ...) [#:known e0] f e ...)
+//   =>
+// (begin
+//   (define f #f) ...                    ; and weight, the first time
+//   (%ergo-states-begin)
+//   (%ergo-each-domain d1 (lambda (v1)
+//     ... (%ergo-each-domain dk (lambda (vk)
+//           (set! weight 1.0) (set! f e) ...
+//           (if e0 (%ergo-states-push!) (void))))))
+//   (%ergo-states-end))
+// Each e sees the fluents set before it; an inner domain is evaluated for
+// each value of the outer variables, as nested loops.
+Value m_define_states(Interp& I, Value* a, int) {
+  Value form = a[0];
+  FormBuilder B(I, form);
+  ErgoState& E = ergo_state(I);
+  std::vector<Value> parts = list_elements(I, cdr(form), form);
+  if (parts.empty()) I.compiler().syntax_error(form, "bad syntax (no variables)");
+  std::vector<Value> vars, doms;
+  for (Value b : list_elements(I, parts[0], form)) {
+    long len = proper_length(b);
+    if (len != 2 || !is_identifier(car(b)))
+      I.compiler().syntax_error(form, "bad syntax (a variable is not of the form (v d))");
+    vars.push_back(car(b));
+    doms.push_back(car(cdr(b)));
+  }
+  size_t i = 1;
+  Value known = kTrue;
+  if (i < parts.size() && is_keyword(parts[i]) && keyword_name(parts[i]) == "known") {
+    if (i + 1 >= parts.size()) I.compiler().syntax_error(form, "bad syntax (#:known without an expression)");
+    known = parts[i + 1];
+    i += 2;
+  }
+  if ((parts.size() - i) % 2 != 0) I.compiler().syntax_error(form, "bad syntax (a fluent without a value)");
+  std::vector<Value> out{B.kw("begin")};
+  std::vector<Value> body{B.kw("begin")};
+  Value weight = I.intern("weight");
+  bool weight_given = false;
+  for (size_t j = i; j < parts.size(); j += 2) {
+    if (is_keyword(parts[j]))
+      throw_exn(I, ExnKind::Fail, "BAT-ERROR: " + print_to_string(I, parts[j], PrintStyle::Display) + " is a reserved name");
+    if (!is_identifier(parts[j]))
+      throw_exn(I, ExnKind::Fail,
+                "BAT-ERROR: " + print_to_string(I, strip_aliases(I, parts[j]), PrintStyle::Display) + " is not a symbol");
+    if (identifier_symbol(parts[j]) == weight) weight_given = true;
+  }
+  // the fluents: weight first when define-states makes it
+  auto declare = [&](Value sym) {
+    if (!E.is_fluent(sym)) E.register_fluent(sym);
+    out.push_back(B.located(B.list({B.kw("define"), sym, kFalse})));
+  };
+  if (!E.is_fluent(weight)) declare(weight);
+  E.weight_index = E.fluent_index(I.symbols.global_cell(weight));
+  for (size_t j = i; j < parts.size(); j += 2) {
+    Value sym = identifier_symbol(parts[j]);
+    if (sym != weight) declare(sym);
+  }
+  if (!weight_given) body.push_back(B.list({B.kw("set!"), B.kw("weight"), I.heap.flonum(1.0)}));
+  for (size_t j = i; j < parts.size(); j += 2) body.push_back(B.list({B.kw("set!"), parts[j], parts[j + 1]}));
+  body.push_back(B.list({B.kw("if"), known, B.list({B.kw("%ergo-states-push!")}), B.list({B.kw("void")})}));
+  Value loop = B.located(B.list_from(body));
+  for (size_t k = vars.size(); k-- > 0;) {
+    Value fn = B.list({B.kw("lambda"), B.list({vars[k]}), loop});
+    loop = B.located(B.list({B.kw("%ergo-each-domain"), doms[k], fn}));
+  }
+  out.push_back(B.list({B.kw("%ergo-states-begin")}));
+  out.push_back(loop);
+  out.push_back(B.list({B.kw("%ergo-states-end")}));
+  return B.located(B.list_from(out));
+}
+
+}  // namespace
+
+// --- ScanPuts ------------------------------------------------------------------
+
+Value make_scan_puts(Interp& I, ScanPuts* p) {
+  Generic* g = I.heap.make_generic(Type::StateScan, 2, sizeof(ScanPuts*));
+  g->vals[0] = kFalse;
+  g->vals[1] = I.intern("puts");
+  std::memcpy(g->raw(), &p, sizeof p);
+  return Value::object(g);
+}
+
+void close_scan_puts(Value b) {
+  ScanPuts* none = nullptr;
+  std::memcpy(as_generic(b)->raw(), &none, sizeof none);
+}
+
+ScanPuts* scan_puts_of(Interp& I, Value b) {
+  if (!is_type(b, Type::StateScan) || as_generic(b)->vals[1] != I.intern("puts"))
+    throw_wrong_type(I, "%ergo-put!", "effects builder", b);
+  ScanPuts* p;
+  std::memcpy(&p, as_generic(b)->raw(), sizeof p);
+  if (!p) throw_exn(I, ExnKind::Fail, "%ergo-put!: the loop over states has ended");
+  return p;
+}
+
+void register_states(Interp& I) {
+  I.define_primitives(kStatePrims);
+  I.compiler().define_native_macro("define-states", m_define_states);
+}
+
+}  // namespace ergo
