@@ -1,13 +1,13 @@
 ;;; states.scm — known?, possible-values, belief, sample-mean, sample-variance: loops over the possible states.
 ;;;
 ;;; Each form runs one loop over the states of the current set (see
-;;; src/ergo/states.hpp): %ergo-scan-start loads the columns that are the
-;;; same in every state into the fluent cells and returns the number of
-;;; states (1 while there is a single state, whose fluents are already in
-;;; their cells); %ergo-load-state! loads the other columns of state i. The
-;;; expression is then evaluated inline, so a state costs no procedure call.
-;;; Sums are kept by an accumulator object in C++ (%ergo-acc), which reads
-;;; the weight of state i itself.
+;;; src/ergo/states.hpp and scan.cpp): (%ergo-scan s) starts a scan, loading
+;;; the fluents that are the same in every state; (%ergo-next! sc) loads the
+;;; next state into the fluent cells (#f when none is left). With a single
+;;; state (s is #f) a scan visits that state once. The expression is
+;;; evaluated inline in the loop, so a state costs no procedure call; the
+;;; weighted sums are kept by the scan itself ((%ergo-acc-next! sc x) adds
+;;; x for the state just visited, with its weight, and moves on).
 
 ;; (%ergo-each-domain d f): f on each element of the list d, or on 0..d-1
 ;; for a count d (the variables of define-states).
@@ -29,37 +29,22 @@
 (define-syntax %ergo-each-state
   (syntax-rules ()
     ((_ s body ...)
-     (let ((n (%ergo-scan-start s)))
-       (let loop ((i 0))
-         (when (< i n)
-           (%ergo-load-state! s i)
+     (let ((sc (%ergo-scan s)))
+       (let loop ()
+         (when (%ergo-next! sc)
            body ...
-           (loop (+ i 1))))))))
-
-;; The same, loading every fluent of each state (for bodies that change
-;; fluent cells: sequential effects).
-(define-syntax %ergo-each-state-all
-  (syntax-rules ()
-    ((_ s body ...)
-     (let ((n (%ergo-scan-start s)))
-       (let loop ((i 0))
-         (when (< i n)
-           (%ergo-load-state-all! s i)
-           body ...
-           (loop (+ i 1))))))))
+           (loop)))))))
 
 ;; (%ergo-known-in s e): e in every state of s; its value in the last
 ;; state, or #f.
 (define-syntax %ergo-known-in
   (syntax-rules ()
-    ((_ s0 e)
-     (let* ((s s0) (n (%ergo-scan-start s)))
-       (let loop ((i 0) (r #t))
-         (if (< i n)
-             (begin
-               (%ergo-load-state! s i)
-               (let ((v e))
-                 (if v (loop (+ i 1) v) #f)))
+    ((_ s e)
+     (let ((sc (%ergo-scan s)))
+       (let loop ((r #t))
+         (if (%ergo-next! sc)
+             (let ((v e))
+               (if v (loop v) #f))
              r))))))
 
 ;; (known? e): known to be true: e in every possible state.
@@ -72,50 +57,55 @@
 (define-syntax possible-values
   (syntax-rules ()
     ((_ e)
-     (let* ((s (%ergo-states)) (n (%ergo-scan-start s)) (seen (make-hash)))
-       (let loop ((i 0) (out '()))
-         (if (< i n)
-             (begin
-               (%ergo-load-state! s i)
-               (let ((v e))
-                 (if (hash-ref seen v #f)
-                     (loop (+ i 1) out)
-                     (begin
-                       (hash-set! seen v #t)
-                       (loop (+ i 1) (cons v out))))))
+     (let ((sc (%ergo-scan (%ergo-states))) (seen (make-hash)))
+       (let loop ((out '()))
+         (if (%ergo-next! sc)
+             (let ((v e))
+               (if (hash-ref seen v #f)
+                   (loop out)
+                   (begin
+                     (hash-set! seen v #t)
+                     (loop (cons v out)))))
              (reverse out)))))))
 
-;; The weighted statistics: (%ergo-acc-add! acc i x) adds the number x of
-;; state i; (%ergo-acc-cond! acc i e c) adds the truth of e and c.
+;; (%ergo-weighted what finish who x): the weighted statistic of the number
+;; x over the states. A bare fluent is read from its column directly.
 (define-syntax %ergo-weighted
   (syntax-rules ()
-    ((_ finish who e)
-     (let* ((s (%ergo-states)) (n (%ergo-scan-start s)) (acc (%ergo-acc s)))
-       (let loop ((i 0))
-         (when (< i n)
-           (%ergo-load-state! s i)
-           (%ergo-acc-add! acc i e)
-           (loop (+ i 1))))
-       (finish acc 'who)))))
+    ((_ what finish who x)
+     (let* ((s (%ergo-states)) (k (%ergo-fluent-of (lambda () x))))
+       (if k
+           (%ergo-column-stat s k 'what 'who)
+           (let ((sc (%ergo-scan s)))
+             (when (%ergo-next! sc)
+               (let loop ()
+                 (when (%ergo-acc-next! sc x) (loop))))
+             (finish sc 'who)))))))
 
 (define-syntax sample-mean
   (syntax-rules ()
-    ((_ e) (%ergo-weighted %ergo-acc-mean sample-mean e))))
+    ((_ e) (%ergo-weighted mean %ergo-scan-mean sample-mean e))))
 
 (define-syntax sample-variance
   (syntax-rules ()
-    ((_ e) (%ergo-weighted %ergo-acc-variance sample-variance e))))
+    ((_ e) (%ergo-weighted variance %ergo-scan-variance sample-variance e))))
 
 ;; (belief e): the weight of the states where e is true over the total;
 ;; (belief e c): the belief in (and e c) over the belief in c.
 (define-syntax belief
   (syntax-rules ()
-    ((_ e) (%ergo-weighted %ergo-acc-mean belief (if e 1 0)))
+    ((_ e)
+     (let* ((s (%ergo-states)) (k (%ergo-fluent-of (lambda () e))))
+       (if k
+           (%ergo-column-stat s k 'belief 'belief)
+           (let ((sc (%ergo-scan s)))
+             (when (%ergo-next! sc)
+               (let loop ()
+                 (when (%ergo-acc-next! sc (if e 1 0)) (loop))))
+             (%ergo-scan-mean sc 'belief)))))
     ((_ e c)
-     (let* ((s (%ergo-states)) (n (%ergo-scan-start s)) (acc (%ergo-acc s)))
-       (let loop ((i 0))
-         (when (< i n)
-           (%ergo-load-state! s i)
-           (%ergo-acc-cond! acc i (and e #t) (and c #t))
-           (loop (+ i 1))))
-       (%ergo-acc-conditional acc 'belief)))))
+     (let ((sc (%ergo-scan (%ergo-states))))
+       (when (%ergo-next! sc)
+         (let loop ()
+           (when (%ergo-cond-next! sc e c) (loop))))
+       (%ergo-scan-conditional sc 'belief)))))

@@ -286,6 +286,7 @@ class AppendOnlyRoots : public RootScanner {
   AppendOnlyRoots& operator=(const AppendOnlyRoots&) = delete;
 
   void push_back(Value v) { v_.push_back(v); }
+  void reserve(size_t n) { v_.reserve(n); }
   void truncate(size_t n) {
     if (n < v_.size()) v_.resize(n);
     if (scanned_ > n) scanned_ = n;

@@ -187,6 +187,7 @@ Value ErgoState::sensing_column(Value set, Value action) {
     return c;
   }
   ColumnBuilder b(I);
+  b.reserve(states::count(set));
   ScanPuts puts;
   puts.builders.push_back(&b);
   puts.cells.push_back(kFalse);
@@ -216,6 +217,7 @@ Value ErgoState::effects_in(Value set, Value action) {
   ScanPuts puts;
   for (size_t j = 0; j < n; ++j) {
     builders.push_back(std::make_unique<ColumnBuilder>(I));
+    builders.back()->reserve(states::count(result.get()));
     puts.builders.push_back(builders.back().get());
     puts.cells.push_back(vector_data(effects)[2 * j]);
   }

@@ -1,6 +1,7 @@
 // states.cpp — state sets and their columns: construction, selection, loading into fluent cells, grouping.
 #include "ergo/states.hpp"
 
+#include <algorithm>
 #include <cstring>
 #include <unordered_map>
 
@@ -50,17 +51,6 @@ bool same_value(Value a, Value b) {
 
 }  // namespace
 
-bool is_set(Value v) { return is_type(v, Type::StateSet); }
-bool is_column(Value v) { return is_type(v, Type::StateColumn); }
-
-size_t count(Value set) {
-  uint64_t n;
-  std::memcpy(&n, as_generic(set)->raw(), 8);
-  return size_t(n);
-}
-size_t width(Value set) { return as_generic(set)->nvals; }
-Value column(Value set, size_t k) { return as_generic(set)->vals[k]; }
-
 Value make_set(Interp& I, const Value* columns, size_t w, size_t n) {
   Generic* g = I.heap.make_generic(Type::StateSet, uint32_t(w), 8);
   for (size_t k = 0; k < w; ++k) g->vals[k] = columns[k];
@@ -88,6 +78,14 @@ Value widen(Interp& I, Value set, size_t w) {
 
 ColumnKind kind(Value c) { return ColumnKind(column_raw(c)->kind); }
 size_t column_count(Value c) { return size_t(column_raw(c)->rows); }
+
+const void* column_data(Value c) {
+  switch (kind(c)) {
+    case ColumnKind::kDoubles: return column_doubles(c);
+    case ColumnKind::kCodes: return column_codes(c);
+    default: return as_generic(c)->vals;
+  }
+}
 
 Value column_value(Interp& I, Value c, size_t i) {
   switch (kind(c)) {
@@ -348,16 +346,19 @@ void ColumnBuilder::put(Value v) {
 }
 
 void ColumnBuilder::to_doubles() {
+  doubles_.reserve(std::max(expect_, n_ + 1));
   doubles_.assign(n_, flonum_value(first_[0]));
   kind_ = ColumnKind::kDoubles;
 }
 
 void ColumnBuilder::to_codes() {
+  codes_.reserve(std::max(expect_, n_ + 1));
   codes_.assign(n_, 0);
   kind_ = ColumnKind::kCodes;
 }
 
 void ColumnBuilder::to_values() {
+  values_.reserve(std::max(expect_, n_ + 1));
   switch (kind_) {
     case ColumnKind::kConst:
       for (size_t i = 0; i < n_; ++i) values_.push_back(first_[0]);
@@ -425,6 +426,7 @@ Value ColumnBuilder::finish(bool reverse) {
   }
   kind_ = ColumnKind::kConst;
   n_ = 0;
+  expect_ = 0;
   first_.clear();
   doubles_.clear();
   doubles_.shrink_to_fit();

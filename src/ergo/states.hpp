@@ -67,13 +67,13 @@ namespace states {
 enum class ColumnKind : uint8_t { kConst = 0, kDoubles = 1, kCodes = 2, kValues = 3 };
 constexpr size_t kMaxCodes = 16;
 
-bool is_set(Value v);
-bool is_column(Value v);
+inline bool is_set(Value v) { return is_type(v, Type::StateSet); }
+inline bool is_column(Value v) { return is_type(v, Type::StateColumn); }
 
 // --- sets ---
-size_t count(Value set);
-size_t width(Value set);                  // number of columns
-Value column(Value set, size_t k);        // k < width(set)
+inline size_t count(Value set) { return size_t(*reinterpret_cast<const uint64_t*>(as_generic(set)->raw())); }
+inline size_t width(Value set) { return as_generic(set)->nvals; }     // number of columns
+inline Value column(Value set, size_t k) { return as_generic(set)->vals[k]; }  // k < width(set)
 // A new set of n states from columns (each of n rows, or kConst).
 Value make_set(Interp& I, const Value* columns, size_t width, size_t n);
 // A copy of set with column k replaced (k < width(set)).
@@ -90,6 +90,9 @@ Value set_value(Interp& I, Value set, size_t k, size_t i, Value v);
 // --- columns ---
 ColumnKind kind(Value column);
 size_t column_count(Value column);        // rows (1 for kConst)
+// The rows of a column that is not kConst: double[] (kDoubles), uint8_t[]
+// codes into the vals of the column (kCodes), Value[] (kValues).
+const void* column_data(Value column);
 Value column_value(Interp& I, Value column, size_t i);  // boxes kDoubles entries
 Value make_const_column(Interp& I, Value v);
 // A column holding vals[i] in state i (the most compact kind).
@@ -125,6 +128,8 @@ class ColumnBuilder {
   explicit ColumnBuilder(Interp& I);
   void put(Value v);
   size_t size() const { return n_; }
+  // Room for n values (when the number of states is known).
+  void reserve(size_t n) { expect_ = n; }
   // The finished column; reverse: rows in the opposite order of put.
   // The builder is empty afterwards.
   Value finish(bool reverse = false);
@@ -136,6 +141,7 @@ class ColumnBuilder {
   Interp& I;
   states::ColumnKind kind_ = states::ColumnKind::kConst;
   size_t n_ = 0;
+  size_t expect_ = 0;
   RootedValues first_;               // [the first value] (kConst), or the code table (kCodes)
   std::vector<double> doubles_;
   std::vector<uint8_t> codes_;
@@ -144,7 +150,7 @@ class ColumnBuilder {
 
 // The multi-state procedures of an action (bat_forms.cpp) put the value of
 // effect j in each state, in state order, through a StateScan object
-// (vals [#f, 'puts], raw: a ScanPuts*) made by make_scan_puts. The C++
+// (no vals, raw: a ScanPuts*) made by make_scan_puts. The C++
 // caller owns the ScanPuts and closes the object when the loop is over, so
 // a copy kept by Scheme code is inert (an error, never a dangling pointer).
 struct ScanPuts {

@@ -1,4 +1,4 @@
-// states_forms.cpp — define-states and the primitives of loops over states (scans, accumulators, puts).
+// states_forms.cpp — define-states, and the puts through which actions' loops over states build columns.
 #include <cmath>
 #include <cstring>
 
@@ -13,136 +13,9 @@ namespace ergo {
 
 namespace {
 
-// ---------------------------------------------------------------------------
-// Scans: the loops of lib/ergo/states.scm and of the actions' multi-state
-// procedures (bat_forms.cpp).
-// ---------------------------------------------------------------------------
-
 ErgoState& E_of(Interp& I) { return ergo_state(I); }
 
-void check_set(Interp& I, const char* who, Value s) {
-  if (!s.is_false() && !states::is_set(s)) throw_wrong_type(I, who, "state set", s);
-}
-
-size_t check_index(Interp& I, const char* who, Value s, Value i) {
-  if (!i.is_fixnum() || i.as_fixnum() < 0 || (states::is_set(s) && size_t(i.as_fixnum()) >= states::count(s)))
-    throw_wrong_type(I, who, "state index", i);
-  return size_t(i.as_fixnum());
-}
-
-Value p_states(Interp& I, Value*, int) { return E_of(I).states; }
-
-// (%ergo-scan-start S): the number of states; loads the constant columns.
-Value p_scan_start(Interp& I, Value* a, int) {
-  Value s = a[0];
-  check_set(I, "%ergo-scan-start", s);
-  if (s.is_false()) return Value::fixnum(1);
-  states::load_constants(I, s);
-  return Value::fixnum(int64_t(states::count(s)));
-}
-
-// (%ergo-load-state! S i): load the varying columns of state i.
-Value p_load_state(Interp& I, Value* a, int) {
-  Value s = a[0];
-  if (s.is_false()) return kVoid;
-  check_set(I, "%ergo-load-state!", s);
-  states::load_varying(I, s, check_index(I, "%ergo-load-state!", s, a[1]));
-  return kVoid;
-}
-
-// (%ergo-load-state-all! S i): load every column of state i.
-Value p_load_state_all(Interp& I, Value* a, int) {
-  Value s = a[0];
-  if (s.is_false()) return kVoid;
-  check_set(I, "%ergo-load-state-all!", s);
-  states::load(I, s, check_index(I, "%ergo-load-state-all!", s, a[1]));
-  return kVoid;
-}
-
-// --- accumulators ----------------------------------------------------------
-// A StateScan object: vals [set, tag], raw 4 doubles.
-struct Acc {
-  double w;    // total weight
-  double wx;   // weighted sum (or weight where the condition holds)
-  double wxx;  // weighted sum of squares (or weight where both hold)
-  double rows;
-};
-
-Value p_acc(Interp& I, Value* a, int) {
-  check_set(I, "%ergo-acc", a[0]);
-  Generic* g = I.heap.make_generic(Type::StateScan, 2, sizeof(Acc));
-  g->vals[0] = a[0];
-  g->vals[1] = I.intern("accumulator");
-  return Value::object(g);
-}
-
-Acc& acc_of(Interp& I, Value v) {
-  if (!is_type(v, Type::StateScan) || as_generic(v)->vals[1] != I.intern("accumulator"))
-    throw_wrong_type(I, "%ergo-acc", "accumulator", v);
-  return *reinterpret_cast<Acc*>(as_generic(v)->raw());
-}
-
-inline double real_of(Interp& I, Value x, const char* who) {
-  if (x.is_fixnum()) return double(x.as_fixnum());
-  if (is_flonum(x)) return flonum_value(x);
-  if (!num::is_real(x)) throw_wrong_type(I, who, "real?", x);
-  return num::to_double(x);
-}
-
-Value p_acc_add(Interp& I, Value* a, int) {
-  Acc& acc = acc_of(I, a[0]);
-  Value s = as_generic(a[0])->vals[0];
-  size_t i = size_t(a[1].as_fixnum());
-  double w = states::weight(I, s, i);
-  double x = real_of(I, a[2], "sample-mean");
-  acc.w += w;
-  acc.wx += w * x;
-  acc.wxx += w * (x * x);
-  acc.rows += 1;
-  return kVoid;
-}
-
-Value p_acc_cond(Interp& I, Value* a, int) {
-  Acc& acc = acc_of(I, a[0]);
-  Value s = as_generic(a[0])->vals[0];
-  double w = states::weight(I, s, size_t(a[1].as_fixnum()));
-  bool e = a[2].is_true(), c = a[3].is_true();
-  acc.w += w;
-  if (c) acc.wx += w;
-  if (e && c) acc.wxx += w;
-  acc.rows += 1;
-  return kVoid;
-}
-
-std::string who_of(Value sym) { return is_symbol(sym) ? std::string(symbol_name(sym)) : "belief"; }
-
-void check_total(Interp& I, const Acc& acc, Value who) {
-  if (acc.rows == 0) throw_exn(I, ExnKind::Fail, who_of(who) + ": there are no possible states");
-  if (acc.w == 0) throw_exn(I, ExnKind::Fail, who_of(who) + ": the total weight of the states is 0");
-}
-
-Value p_acc_mean(Interp& I, Value* a, int) {
-  Acc& acc = acc_of(I, a[0]);
-  check_total(I, acc, a[1]);
-  return I.heap.flonum(acc.wx / acc.w);
-}
-
-// the mean of the squares minus the square of the mean
-Value p_acc_variance(Interp& I, Value* a, int) {
-  Acc& acc = acc_of(I, a[0]);
-  check_total(I, acc, a[1]);
-  double m = acc.wx / acc.w;
-  return I.heap.flonum(acc.wxx / acc.w - m * m);
-}
-
-// belief(e and c) / belief(c), each normalised by the total weight
-Value p_acc_conditional(Interp& I, Value* a, int) {
-  Acc& acc = acc_of(I, a[0]);
-  check_total(I, acc, a[1]);
-  double bc = acc.wx / acc.w, bec = acc.wxx / acc.w;
-  if (bc == 0) throw_exn(I, ExnKind::Fail, "belief: the condition has a degree of belief of 0");
-  return I.heap.flonum(bec / bc);
-}
+constexpr uint64_t kScanPuts = kFlagB;  // StateScan flag (scan.cpp uses kFlagA)
 
 // --- puts: the multi-state procedures of actions ---------------------------
 
@@ -204,16 +77,6 @@ Value p_states_end(Interp& I, Value*, int) {
 }
 
 const PrimDef kStatePrims[] = {
-    {"%ergo-states", p_states, 0, 0},
-    {"%ergo-scan-start", p_scan_start, 1, 1},
-    {"%ergo-load-state!", p_load_state, 2, 2},
-    {"%ergo-load-state-all!", p_load_state_all, 2, 2},
-    {"%ergo-acc", p_acc, 1, 1},
-    {"%ergo-acc-add!", p_acc_add, 3, 3},
-    {"%ergo-acc-cond!", p_acc_cond, 4, 4},
-    {"%ergo-acc-mean", p_acc_mean, 2, 2},
-    {"%ergo-acc-variance", p_acc_variance, 2, 2},
-    {"%ergo-acc-conditional", p_acc_conditional, 2, 2},
     {"%ergo-put!", p_put, 3, 3},
     {"%ergo-put-seq!", p_put_seq, 3, 3},
     {"%ergo-states-begin", p_states_begin, 0, 0},
@@ -297,9 +160,8 @@ Value m_define_states(Interp& I, Value* a, int) {
 // --- ScanPuts ------------------------------------------------------------------
 
 Value make_scan_puts(Interp& I, ScanPuts* p) {
-  Generic* g = I.heap.make_generic(Type::StateScan, 2, sizeof(ScanPuts*));
-  g->vals[0] = kFalse;
-  g->vals[1] = I.intern("puts");
+  Generic* g = I.heap.make_generic(Type::StateScan, 0, sizeof(ScanPuts*));
+  g->set(kScanPuts);
   std::memcpy(g->raw(), &p, sizeof p);
   return Value::object(g);
 }
@@ -310,7 +172,7 @@ void close_scan_puts(Value b) {
 }
 
 ScanPuts* scan_puts_of(Interp& I, Value b) {
-  if (!is_type(b, Type::StateScan) || as_generic(b)->vals[1] != I.intern("puts"))
+  if (!is_type(b, Type::StateScan) || !b.as_object()->has(kScanPuts))
     throw_wrong_type(I, "%ergo-put!", "effects builder", b);
   ScanPuts* p;
   std::memcpy(&p, as_generic(b)->raw(), sizeof p);
@@ -318,8 +180,11 @@ ScanPuts* scan_puts_of(Interp& I, Value b) {
   return p;
 }
 
+void register_scan_primitives(Interp& I);
+
 void register_states(Interp& I) {
   I.define_primitives(kStatePrims);
+  register_scan_primitives(I);
   I.compiler().define_native_macro("define-states", m_define_states);
 }
 

@@ -17,14 +17,22 @@ constexpr int64_t kM1 = 4294967087;  // 2^32 - 209
 constexpr int64_t kM2 = 4294944443;  // 2^32 - 22853
 constexpr double kNorm = 2.328306549295728e-10;  // 1 / (m1 + 1)
 
+// p mod m in [0, m) for |p| < 2^53, without an integer division: p is
+// exact as a double, so the quotient estimate is off by at most one.
+inline int64_t mod_m(int64_t p, int64_t m, double inv_m) {
+  int64_t k = int64_t(double(p) * inv_m);
+  p -= k * m;
+  if (p < 0) p += m;
+  if (p >= m) p -= m;
+  return p;
+}
+
 int64_t next_output(RandomState& s) {
-  int64_t p1 = (1403580 * s.x1[1] - 810728 * s.x1[2]) % kM1;
-  if (p1 < 0) p1 += kM1;
+  int64_t p1 = mod_m(1403580 * s.x1[1] - 810728 * s.x1[2], kM1, 1.0 / double(kM1));
   s.x1[2] = s.x1[1];
   s.x1[1] = s.x1[0];
   s.x1[0] = p1;
-  int64_t p2 = (527612 * s.x2[0] - 1370589 * s.x2[2]) % kM2;
-  if (p2 < 0) p2 += kM2;
+  int64_t p2 = mod_m(527612 * s.x2[0] - 1370589 * s.x2[2], kM2, 1.0 / double(kM2));
   s.x2[2] = s.x2[1];
   s.x2[1] = s.x2[0];
   s.x2[0] = p2;

@@ -134,6 +134,15 @@ bool Vm::trivial_thunk_value(Value thunk, Value* out) {
   }
 }
 
+Value Vm::thunk_global_cell(Value thunk) {
+  if (!is_closure(thunk)) return Value();
+  const CodeInfo* ci = code_info(closure_code(thunk));
+  if (ci->ninsns != 2 || !ci->simple || ci->nreq != 0 || insn_op(ci->insns[1]) != OP_RETURN) return Value();
+  uint32_t w = ci->insns[0];
+  if (insn_op(w) != OP_GREF) return Value();
+  return ci->consts[insn_ua(w)];
+}
+
 void Vm::throw_not_procedure(Value f, Value* args, int argc) {
   (void)args;
   (void)argc;

@@ -57,6 +57,9 @@ class Vm : public RootScanner {
   // When calling the thunk would only read a global variable or a constant,
   // store that value in *out and return true (callers skip the VM entry).
   static bool trivial_thunk_value(Value thunk, Value* out);
+  // When calling the thunk would only read one global variable, its cell;
+  // otherwise an empty Value.
+  static Value thunk_global_cell(Value thunk);
 
   // Dynamic state of the thread.
   Value handlers = kNull;  // exception handler procedures, innermost first
