@@ -60,3 +60,6 @@ if(ERGO_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# --- the robot managers of servers/ (separate programs, in build/servers/) ------
+add_subdirectory(servers)

@@ -1,0 +1,50 @@
+# servers/CMakeLists.txt — the robot managers (generic action server, elevator, sonar robot).
+# They are separate programs: they speak to ERGO only through pipes and TCP and
+# do not link the interpreter. Built into build/servers/.
+find_package(fmt REQUIRED)
+
+add_library(servers_common STATIC
+  common/action.cpp
+  common/action_server.cpp
+  common/datum.cpp
+  common/datum_reader.cpp
+  common/line_splitter.cpp
+  common/options.cpp)
+target_include_directories(servers_common PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/common")
+target_link_libraries(servers_common PUBLIC fmt::fmt Boost::boost Threads::Threads)
+target_compile_options(servers_common PRIVATE -Wall -Wextra)
+
+add_library(elevator_logic STATIC
+  elevator-server/elevator.cpp
+  elevator-server/elevator_input.cpp
+  elevator-server/render.cpp)
+target_include_directories(elevator_logic PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/elevator-server")
+target_link_libraries(elevator_logic PUBLIC servers_common)
+target_compile_options(elevator_logic PRIVATE -Wall -Wextra)
+
+add_library(sonar_logic STATIC
+  sonar-robot-server/noise.cpp
+  sonar-robot-server/sonar_robot.cpp
+  sonar-robot-server/sonar_manager.cpp)
+target_include_directories(sonar_logic PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/sonar-robot-server")
+target_link_libraries(sonar_logic PUBLIC servers_common)
+target_compile_options(sonar_logic PRIVATE -Wall -Wextra)
+
+add_executable(generic-action-server generic-action-server/main.cpp)
+target_link_libraries(generic-action-server PRIVATE servers_common)
+
+add_executable(elevator-server elevator-server/main.cpp elevator-server/terminal.cpp)
+target_link_libraries(elevator-server PRIVATE elevator_logic)
+
+add_executable(sonar-robot-server sonar-robot-server/main.cpp)
+target_link_libraries(sonar-robot-server PRIVATE sonar_logic)
+
+foreach(server generic-action-server elevator-server sonar-robot-server)
+  target_compile_options(${server} PRIVATE -Wall -Wextra)
+  set_target_properties(${server} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/servers")
+endforeach()
+install(TARGETS generic-action-server elevator-server sonar-robot-server RUNTIME DESTINATION bin)
+
+if(ERGO_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()

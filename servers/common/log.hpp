@@ -1,0 +1,44 @@
+// log.hpp — the servers' log: one line per event on standard error.
+#pragma once
+
+#include <cstdio>
+#include <string>
+
+#include <fmt/format.h>
+
+namespace servers {
+
+// Writes "PROGRAM: message" lines to stderr, flushed at once so that a log
+// read by another process (a test, a terminal) is always up to date.
+// Warnings and errors are always written; info lines unless quiet.
+class Logger {
+ public:
+  explicit Logger(std::string program) : program_(std::move(program)) {}
+
+  void set_quiet(bool quiet) { quiet_ = quiet; }
+  const std::string& program() const { return program_; }
+
+  template <class... Args>
+  void info(fmt::format_string<Args...> f, Args&&... args) {
+    if (!quiet_) write("", fmt::format(f, std::forward<Args>(args)...));
+  }
+  template <class... Args>
+  void warn(fmt::format_string<Args...> f, Args&&... args) {
+    write("warning: ", fmt::format(f, std::forward<Args>(args)...));
+  }
+  template <class... Args>
+  void error(fmt::format_string<Args...> f, Args&&... args) {
+    write("error: ", fmt::format(f, std::forward<Args>(args)...));
+  }
+
+ private:
+  void write(const char* level, const std::string& message) {
+    fmt::print(stderr, "{}: {}{}\n", program_, level, message);
+    std::fflush(stderr);
+  }
+
+  std::string program_;
+  bool quiet_ = false;
+};
+
+}  // namespace servers
