@@ -14,8 +14,8 @@ namespace servers {
 namespace {
 
 bool is_delimiter(char c) {
-  return c == '(' || c == ')' || c == '[' || c == ']' || c == '"' || c == ';' || c == ' ' ||
-         c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v';
+  return c == '(' || c == ')' || c == '[' || c == ']' || c == '"' || c == ';' || c == '\'' ||
+         c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v';
 }
 
 bool is_space(char c) {
@@ -116,6 +116,15 @@ std::string DatumReader::error() const {
 }
 
 void DatumReader::complete(Datum d, std::vector<Datum>& out) {
+  // A quote mark waiting for its datum wraps it: 'x is (quote x).
+  while (!stack_.empty() && stack_.back().close == '\'') {
+    Open q = std::move(stack_.back());
+    stack_.pop_back();
+    Datum quoted = Datum::list({Datum::symbol("quote"), std::move(d)});
+    quoted.line = q.line;
+    quoted.column = q.column;
+    d = std::move(quoted);
+  }
   if (stack_.empty()) {
     out.push_back(std::move(d));
     pending_ = 0;
@@ -146,7 +155,7 @@ void DatumReader::finish_atom(std::vector<Datum>& out) {
     return;
   }
   for (char c : token) {
-    if (c == '\'' || c == '`' || c == ',' || c == '|' || c == '{' || c == '}') {
+    if (c == '`' || c == ',' || c == '|' || c == '{' || c == '}') {
       fail(token_line_, token_column_,
            fmt::format("unsupported character '{}' in {} (actions are plain data)", c, token));
       return;
@@ -233,17 +242,21 @@ bool DatumReader::feed(std::string_view text, std::vector<Datum>& out) {
       state_ = State::Comment;
       continue;
     }
-    if (c == '(' || c == '[') {
+    if (c == '(' || c == '[' || c == '\'') {
       if (static_cast<int>(stack_.size()) >= kMaxDepth) {
-        fail(line, column, fmt::format("lists nested more than {} deep", kMaxDepth));
+        fail(line, column, fmt::format("data nested more than {} deep", kMaxDepth));
         return false;
       }
-      stack_.push_back(Open{c == '(' ? ')' : ']', line, column, {}});
+      stack_.push_back(Open{c == '(' ? ')' : c == '[' ? ']' : '\'', line, column, {}});
       continue;
     }
     if (c == ')' || c == ']') {
       if (stack_.empty()) {
         fail(line, column, fmt::format("unexpected '{}' with no list open", c));
+        return false;
+      }
+      if (stack_.back().close == '\'') {
+        fail(line, column, fmt::format("a quote mark followed by '{}'", c));
         return false;
       }
       if (stack_.back().close != c) {
@@ -283,6 +296,10 @@ bool DatumReader::finish(std::vector<Datum>& out) {
   if (state_ == State::Comment) state_ = State::Between;
   if (state_ == State::String || state_ == State::StringEscape) {
     fail(token_line_, token_column_, "a string that is never closed");
+    return false;
+  }
+  if (!stack_.empty() && stack_.back().close == '\'') {
+    fail(stack_.back().line, stack_.back().column, "a quote mark followed by nothing");
     return false;
   }
   if (!stack_.empty()) {

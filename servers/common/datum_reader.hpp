@@ -13,10 +13,10 @@ namespace servers {
 
 // Reads a stream of data fed in arbitrary chunks. Accepts symbols, numbers
 // (integers, decimals, exponents, n/d, +inf.0 -inf.0 +nan.0), strings with
-// escapes, #t #f #true #false, lists in ( ) or [ ], and ; comments. Anything
-// else (quote marks, #-syntax, |symbols|, control characters) is an error.
-// The reader never recurses: open lists live on an explicit stack, whose
-// depth is limited to kMaxDepth. Invariant: after the first error, the reader
+// escapes, #t #f #true #false, lists in ( ) or [ ], 'x for (quote x), and
+// ; comments. Anything else (` and , marks, #-syntax, |symbols|, control
+// characters) is an error. The reader never recurses: open lists and quote
+// marks live on an explicit stack, whose depth is limited to kMaxDepth. Invariant: after the first error, the reader
 // ignores further input and error() stays set.
 class DatumReader {
  public:
@@ -47,7 +47,7 @@ class DatumReader {
  private:
   enum class State { Between, Atom, String, StringEscape, Comment };
   struct Open {
-    char close;          // ')' or ']'
+    char close;          // ')' or ']'; '\'' for a quote mark awaiting its datum
     int line, column;    // of the opening bracket
     std::vector<Datum> items;
   };

@@ -32,8 +32,11 @@ bool ElevatorInput::accept(const Datum& d, std::vector<ElevatorAction>& out) {
 }
 
 bool ElevatorInput::take(std::vector<Datum>& data, std::vector<ElevatorAction>& out) {
-  for (const Datum& d : data) {
+  for (const Datum& datum : data) {
     if (complete_) break;  // the list is read; the rest is not for us
+    // '((up 9) (down 4)), as ergo's -e and REPL print a plan, is the plan.
+    const bool quoted = datum.is_list() && datum.items.size() == 2 && datum.items[0].is_symbol("quote");
+    const Datum& d = quoted ? datum.items[1] : datum;
     if (d.kind == Datum::Kind::Boolean && !d.boolean) {
       fail(d.line, d.column,
            "#f is not a list of actions (did the ERGO program find no execution?)");

@@ -14,7 +14,8 @@ namespace servers {
 // The input is either one list of actions, ((down 3) (turnoff 3) ...), as
 // ERGO prints a plan, read up to its closing parenthesis (what follows is not
 // read), or actions one after another, (up 10) (down 2), until the end of the
-// input. Each action is checked when it is read, against the state the
+// input. A quoted list, '((up 10) (down 2)), as ergo's REPL prints it, is the
+// same list. Each action is checked when it is read, against the state the
 // elevator will be in after the actions before it, so a bad plan is refused
 // before the car moves for it. Invariant: after an error, nothing more is
 // accepted and error() says what and where ("stdin:LINE:COL: ...").

@@ -1,1 +1,22 @@
 # servers/tests/CMakeLists.txt — unit and end-to-end tests of the servers.
+find_package(Catch2 REQUIRED)
+file(GLOB SERVERS_UNIT_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp")
+add_executable(servers_unit_tests ${SERVERS_UNIT_SOURCES})
+target_link_libraries(servers_unit_tests PRIVATE elevator_logic sonar_logic Catch2::Catch2)
+add_test(NAME servers-unit COMMAND servers_unit_tests)
+
+# End-to-end tests: the servers as programs, on pipes, terminals and loopback sockets.
+set(SERVERS_CLI "${CMAKE_CURRENT_SOURCE_DIR}/cli")
+add_test(NAME servers-elevator-pipe
+         COMMAND bash ${SERVERS_CLI}/elevator-pipe.sh $<TARGET_FILE:ergo> $<TARGET_FILE:elevator-server> ${CMAKE_SOURCE_DIR})
+add_test(NAME servers-elevator-errors
+         COMMAND bash ${SERVERS_CLI}/elevator-errors.sh $<TARGET_FILE:elevator-server>)
+add_test(NAME servers-elevator-tty
+         COMMAND bash ${SERVERS_CLI}/elevator-tty.sh $<TARGET_FILE:ergo> $<TARGET_FILE:elevator-server> ${CMAKE_SOURCE_DIR})
+add_test(NAME servers-generic-tcp
+         COMMAND bash ${SERVERS_CLI}/generic-server.sh $<TARGET_FILE:generic-action-server>)
+add_test(NAME servers-sonar-tcp
+         COMMAND bash ${SERVERS_CLI}/sonar-server.sh $<TARGET_FILE:sonar-robot-server>)
+set_tests_properties(servers-elevator-pipe servers-elevator-errors servers-elevator-tty
+                     servers-generic-tcp servers-sonar-tcp PROPERTIES TIMEOUT 120)
+set_tests_properties(servers-elevator-tty PROPERTIES SKIP_RETURN_CODE 77)
