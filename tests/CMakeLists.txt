@@ -23,3 +23,5 @@ endforeach()
 add_test(NAME conformance
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/conformance/run-conformance.sh $<TARGET_FILE:ergo>
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+# Some cases listen on port 8123, as do the servers' end-to-end tests.
+set_tests_properties(conformance PROPERTIES RESOURCE_LOCK tcp-port-8123)

@@ -20,3 +20,13 @@ add_test(NAME servers-sonar-tcp
 set_tests_properties(servers-elevator-pipe servers-elevator-errors servers-elevator-tty
                      servers-generic-tcp servers-sonar-tcp PROPERTIES TIMEOUT 120)
 set_tests_properties(servers-elevator-tty PROPERTIES SKIP_RETURN_CODE 77)
+
+# The book's online programs against these servers, through ergo. They use the
+# book's port 8123, as conformance cases do, hence the lock; they skip until
+# ergo has what the programs need.
+add_test(NAME servers-ergo-sonar
+         COMMAND bash ${SERVERS_CLI}/ergo-sonar.sh $<TARGET_FILE:ergo> $<TARGET_FILE:sonar-robot-server> ${CMAKE_SOURCE_DIR})
+add_test(NAME servers-ergo-ack
+         COMMAND bash ${SERVERS_CLI}/ergo-ack.sh $<TARGET_FILE:ergo> $<TARGET_FILE:generic-action-server> ${CMAKE_SOURCE_DIR})
+set_tests_properties(servers-ergo-sonar servers-ergo-ack PROPERTIES
+                     TIMEOUT 400 SKIP_RETURN_CODE 77 RESOURCE_LOCK tcp-port-8123)

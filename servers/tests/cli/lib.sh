@@ -75,3 +75,26 @@ read_reply() {
   REPLY=
   IFS= read -r -t 10 -u "$1" REPLY
 }
+
+# corpus_dir SOURCE-DIR: where the book's programs are (the conformance corpus
+# next to the checkout, or $ERGO_CONFORMANCE); prints nothing when absent.
+corpus_dir() {
+  local c=${ERGO_CONFORMANCE:-$1/../shared/conformance}
+  [ -d "$c/book/Examples" ] && (cd "$c" && pwd)
+}
+
+# skip MESSAGE: ends the test as skipped (ctest SKIP_RETURN_CODE 77).
+skip() { echo "skipped: $1"; exit 77; }
+
+# port_free PORT: nothing listens on 127.0.0.1:PORT (read from /proc/net/tcp).
+port_free() {
+  local hex sl loc rem st rest f
+  printf -v hex '%04X' "$1"
+  for f in /proc/net/tcp /proc/net/tcp6; do
+    [ -r "$f" ] || continue
+    while read -r sl loc rem st rest; do
+      [[ $loc == *:"$hex" && $st == 0A ]] && return 1
+    done <"$f"
+  done
+  return 0
+}

@@ -1,0 +1,41 @@
+#!/bin/bash
+# ergo-sonar.sh ERGO SONAR-ROBOT-SERVER SOURCE-DIR — end to end: the book's sonar robot
+# program (Figure 11.4), unchanged, run online by ergo against sonar-robot-server on
+# port 8123, ends close to 5 units from the wall. Skipped (77) while ergo lacks what
+# the program needs (TCP ports, define-interface, online ergo-do, define-states), or
+# when the book's programs are not next to the checkout.
+ERGO=$1 SERVER=$2 SRC=$3
+. "$(dirname "$0")/lib.sh"
+CORPUS=$(corpus_dir "$SRC")
+[ -n "$CORPUS" ] || skip "the book's programs (the conformance corpus) are not there"
+PROGRAM="$CORPUS/book/Examples/sonar-robot.scm"
+probe=$("$ERGO" -e "(and (procedure? open-tcp-client) (procedure? tcp-listen) 'tcp)" 2>&1)
+[ "$probe" = "'tcp" ] || skip "ergo has no TCP ports yet ($probe)"
+probe=$("$ERGO" -e "(begin (define-states ((i 4)) h 2.0) (define-interface 'in (lambda () 'x)) (sample-mean h))" 2>&1)
+[ "$probe" = "2.0" ] || skip "ergo lacks define-states or define-interface yet ($probe)"
+port_free 8123 || skip "port 8123, which the program uses, is taken by another process"
+
+start_server sonar "$SERVER" 8123 --once --delay 0.1 --seed 11 || exit 1
+server=$PID
+(cd "$TMP" && timeout 300 "$ERGO" -f "$PROGRAM" -m >"$TMP/ergo.out" 2>"$TMP/ergo.err")
+status=$?
+check "the program ends normally" [ "$status" = 0 ]
+check "ergo starts and stops its interface monitors" \
+  bash -c "grep -q 'Starting monitors for 1 exogenous and 1 endogenous interfaces.' '$TMP/ergo.err' &&
+           grep -q 'Stopping all interface monitors.' '$TMP/ergo.err'"
+wait_exit "$server"
+check "the server ends with the session (--once)" [ "$STATUS" = 0 ]
+summary=$(grep -E 'client 1: [0-9]+ sonar requests?, [0-9]+ moves?; final distance' "$TMP/sonar.log")
+echo "server: ${summary#*: }"
+read -r sonars moves final < <(sed -E 's/.*client 1: ([0-9]+) sonar requests?, ([0-9]+) moves?; final distance (.*)$/\1 \2 \3/' <<<"$summary")
+check "the program asked for sonar readings ($sonars)" [ "${sonars:-0}" -ge 5 ]
+check "the program moved the robot ($moves moves)" [ "${moves:-0}" -ge 1 ]
+# The program stops when it believes, within 0.05, that the robot is 5 from the
+# wall; its belief rests on readings with an error of about 0.05/sqrt(n), so the
+# true distance is within 0.1 of 5 far beyond any run-to-run chance.
+check "the robot really ends close to 5 from the wall (final distance $final)" \
+  awk -v d="${final:-0}" 'BEGIN { x = d - 5; if (x < 0) x = -x; exit !(x < 0.1) }'
+check "no warnings in the server's log (every action was well formed)" \
+  bash -c "! grep -q 'warning' '$TMP/sonar.log'"
+if [ "$FAILS" -gt 0 ]; then echo "--- ergo's stderr"; tail -20 "$TMP/ergo.err"; echo "--- the server's log"; tail -20 "$TMP/sonar.log"; fi
+finish
