@@ -61,7 +61,7 @@ class Session : public std::enable_shared_from_this<Session> {
 class Server {
  public:
   Server(const ServerConfig& config, ActionHandler& handler, Logger& log)
-      : config_(config), handler_(handler), log_(log), acceptor_(io_), signals_(io_) {}
+      : config_(config), handler_(handler), log_(log), acceptor_(io_), signals_(io_), retry_(io_) {}
 
   int run();
   void session_ended(const Session& s);
@@ -77,6 +77,7 @@ class Server {
   asio::io_context io_;
   tcp::acceptor acceptor_;
   asio::signal_set signals_;
+  asio::steady_timer retry_;
   std::shared_ptr<Session> active_;
   int sessions_ = 0;
   bool stopping_ = false;
@@ -237,8 +238,12 @@ void Server::accept() {
     if (stopping_) return;
     if (ec) {
       if (ec == asio::error::operation_aborted) return;
+      // Out of descriptors, say: try again a little later rather than spin.
       log_.warn("accepting a connection failed: {}", ec.message());
-      accept();
+      retry_.expires_after(std::chrono::milliseconds(100));
+      retry_.async_wait([this](error_code e) {
+        if (!e && !stopping_) accept();
+      });
       return;
     }
     error_code e;
@@ -273,6 +278,7 @@ void Server::shutdown() {
   error_code ignored;
   acceptor_.close(ignored);
   signals_.cancel(ignored);
+  retry_.cancel();
   if (active_) {
     std::shared_ptr<Session> s = active_;
     s->stop("the server is stopping");

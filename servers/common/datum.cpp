@@ -64,7 +64,11 @@ std::string string_literal(std::string_view s) {
       case '\n': out += "\\n"; break;
       case '\t': out += "\\t"; break;
       case '\r': out += "\\r"; break;
-      default: out += c;
+      default:
+        if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
+          out += fmt::format("\\x{:02x};", static_cast<unsigned char>(c));
+        else
+          out += c;
     }
   }
   out += '"';

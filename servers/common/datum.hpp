@@ -45,7 +45,8 @@ std::string to_text(const Datum& d);
 // decimal point or an exponent so Scheme reads it as inexact: 7.0, 0.1, 1e-05.
 std::string format_real(double value);
 
-// A Scheme string literal for s: quotes, and \" \\ \n \t escapes.
+// A Scheme string literal for s: quotes, \" \\ \n \t \r escapes, and \xHH; for
+// other control characters (so a log line never carries terminal controls).
 std::string string_literal(std::string_view s);
 
 }  // namespace servers

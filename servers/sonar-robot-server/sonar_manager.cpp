@@ -33,6 +33,11 @@ Response SonarManager::service(const Action& a, const SessionInfo& s) {
                 abbreviate(a.text()));
       return r;
     }
+    if (std::abs(a.args[0].number) > kMaxMove) {
+      log->warn("client {}: ignoring {}: a move is at most {} units", s.number,
+                abbreviate(a.text()), format_real(kMaxMove));
+      return r;
+    }
     ++moves_;
     double asked = a.args[0].number;
     double moved = robot_.move(asked);

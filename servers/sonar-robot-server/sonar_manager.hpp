@@ -15,6 +15,8 @@ namespace servers {
 // from one session to the next, as a real robot would.
 class SonarManager : public ActionHandler {
  public:
+  static constexpr double kMaxMove = 1e6;   // longer moves are refused (the robot is on a line)
+
   SonarManager(SonarRobot& robot, std::chrono::milliseconds action_time)
       : robot_(robot), action_time_(action_time) {}
 

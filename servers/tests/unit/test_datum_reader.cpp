@@ -140,6 +140,10 @@ TEST_CASE("an unfinished datum may span at most max_pending bytes", "[datum]") {
   CHECK(out.size() == 1);
 }
 
+TEST_CASE("string literals escape control characters", "[datum]") {
+  CHECK(string_literal("a\x1b[2Jb\n") == "\"a\\x1b;[2Jb\\n\"");
+}
+
 TEST_CASE("reals print so that Scheme reads them back as inexact", "[datum]") {
   CHECK(format_real(7.0) == "7.0");
   CHECK(format_real(7.26) == "7.26");

@@ -129,6 +129,7 @@ TEST_CASE("the manager answers sonar requests after the action's time, and moves
   CHECK(m.service(action("(move!)"), s).replies.empty());
   CHECK(m.service(action("(move! far)"), s).replies.empty());
   CHECK(m.service(action("(move! +inf.0)"), s).replies.empty());
+  CHECK(m.service(action("(move! -1e308)"), s).delay.count() == 0);
   CHECK(m.service(action("(fly!)"), s).delay.count() == 0);
   CHECK(m.service(action("(sonar-request! 3)"), s).replies.empty());
   CHECK(m.sonar_requests() == 1);
