@@ -840,34 +840,21 @@ Value Vm::run(Value* entry_slot, int entry_argc) {
       TOP() = cdr(x);
       NEXT();
     }
-    L_P_CADR: {
-      GUARD(OP_P_CADR);
-      Value x = TOP();
-      if (__builtin_expect(!is_pair(x) || !is_pair(cdr(x)), 0)) INLINE_FAIL(1, "cadr", "(cons/c any/c pair?)", x);
-      TOP() = car(cdr(x));
-      NEXT();
-    }
-    L_P_CDDR: {
-      GUARD(OP_P_CDDR);
-      Value x = TOP();
-      if (__builtin_expect(!is_pair(x) || !is_pair(cdr(x)), 0)) INLINE_FAIL(1, "cddr", "(cons/c any/c pair?)", x);
-      TOP() = cdr(cdr(x));
-      NEXT();
-    }
-    L_P_CAAR: {
-      GUARD(OP_P_CAAR);
-      Value x = TOP();
-      if (__builtin_expect(!is_pair(x) || !is_pair(car(x)), 0)) INLINE_FAIL(1, "caar", "(cons/c pair? any/c)", x);
-      TOP() = car(car(x));
-      NEXT();
-    }
-    L_P_CDAR: {
-      GUARD(OP_P_CDAR);
-      Value x = TOP();
-      if (__builtin_expect(!is_pair(x) || !is_pair(car(x)), 0)) INLINE_FAIL(1, "cdar", "(cons/c pair? any/c)", x);
-      TOP() = cdr(car(x));
-      NEXT();
-    }
+    // Two-level accessors: inner is applied first, then outer; the contract
+    // names the shape the argument must have, as Racket words it.
+#define CXR2(OPC, NAME, CONTRACT, INNER, OUTER)                                        \
+  {                                                                                    \
+    GUARD(OPC);                                                                        \
+    Value x = TOP();                                                                   \
+    if (__builtin_expect(!is_pair(x) || !is_pair(INNER(x)), 0)) INLINE_FAIL(1, NAME, CONTRACT, x); \
+    TOP() = OUTER(INNER(x));                                                           \
+    NEXT();                                                                            \
+  }
+    L_P_CADR: CXR2(OP_P_CADR, "cadr", "(cons/c any/c pair?)", cdr, car)
+    L_P_CDDR: CXR2(OP_P_CDDR, "cddr", "(cons/c any/c pair?)", cdr, cdr)
+    L_P_CAAR: CXR2(OP_P_CAAR, "caar", "(cons/c pair? any/c)", car, car)
+    L_P_CDAR: CXR2(OP_P_CDAR, "cdar", "(cons/c pair? any/c)", car, cdr)
+#undef CXR2
     L_P_CONS: {
       GUARD(OP_P_CONS);
       SYNC();
