@@ -35,6 +35,17 @@
            body ...
            (loop)))))))
 
+;; The same, loading every fluent of each state (for bodies that change
+;; fluent cells: sequential effects).
+(define-syntax %ergo-each-state-all
+  (syntax-rules ()
+    ((_ s body ...)
+     (let ((sc (%ergo-scan s)))
+       (let loop ()
+         (when (%ergo-next-all! sc)
+           body ...
+           (loop)))))))
+
 ;; (%ergo-known-in s e): e in every state of s; its value in the last
 ;; state, or #f.
 (define-syntax %ergo-known-in

@@ -84,7 +84,7 @@ Value p_scan(Interp& I, Value* a, int) {
   r.wconst = 1.0;
   size_t wk = E.weight_index;
   Value wcol;
-  if (wk != SIZE_MAX) {
+  if (wk != SIZE_MAX && r.n > 0) {
     if (!s.is_false() && wk < states::width(s)) {
       wcol = states::column(s, wk);
     } else {
@@ -148,6 +148,15 @@ inline double current_weight(Interp& I, Value sc) {
 }
 
 Value p_next(Interp& I, Value* a, int) { return Value::boolean(next_state(I, scan_of(I, a[0], "%ergo-next!"))); }
+
+// (%ergo-next-all! sc): as %ergo-next!, loading the constant fluents too
+// (for loops whose body changes fluent cells: sequential effects).
+Value p_next_all(Interp& I, Value* a, int) {
+  Value sc = scan_of(I, a[0], "%ergo-next-all!");
+  Value s = as_generic(sc)->vals[0];
+  if (!s.is_false() && raw_of(sc).next < raw_of(sc).n) states::load_constants(I, s);
+  return Value::boolean(next_state(I, sc));
+}
 
 // (%ergo-acc-next! sc x): add the number x of the state just visited, then next.
 Value p_acc_next(Interp& I, Value* a, int) {
@@ -287,6 +296,7 @@ const PrimDef kScanPrims[] = {
     {"%ergo-states", p_states, 0, 0},
     {"%ergo-scan", p_scan, 1, 1},
     {"%ergo-next!", p_next, 1, 1},
+    {"%ergo-next-all!", p_next_all, 1, 1},
     {"%ergo-acc-next!", p_acc_next, 2, 2},
     {"%ergo-cond-next!", p_cond_next, 3, 3},
     {"%ergo-scan-mean", p_mean, 2, 2},
