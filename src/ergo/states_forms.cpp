@@ -41,6 +41,14 @@ Value p_put_seq(Interp& I, Value* a, int) {
 
 // --- define-states -----------------------------------------------------------
 
+// (%ergo-init-fluent! 'f): give the global f a value (#f) unless it has
+// one, so define-states works inside a body too (its fluents are globals).
+Value p_init_fluent(Interp& I, Value* a, int) {
+  Value cell = I.symbols.global_cell(a[0]);
+  if (cell_value(cell).is_undefined()) I.define_global_cell(cell, kFalse);
+  return kVoid;
+}
+
 // (%ergo-states-begin): start collecting states, one column per fluent.
 Value p_states_begin(Interp& I, Value*, int) {
   ErgoState& E = E_of(I);
@@ -79,6 +87,7 @@ Value p_states_end(Interp& I, Value*, int) {
 const PrimDef kStatePrims[] = {
     {"%ergo-put!", p_put, 3, 3},
     {"%ergo-put-seq!", p_put_seq, 3, 3},
+    {"%ergo-init-fluent!", p_init_fluent, 1, 1},
     {"%ergo-states-begin", p_states_begin, 0, 0},
     {"%ergo-states-push!", p_states_push, 0, 0},
     {"%ergo-states-end", p_states_end, 0, 0},
@@ -87,7 +96,7 @@ const PrimDef kStatePrims[] = {
 // (define-states ((v d) ...) [#:known e0] f e ...)
 //   =>
 // (begin
-//   (define f #f) ...                    ; and weight, the first time
+//   (%ergo-init-fluent! 'f) ...          ; and weight, the first time
 //   (%ergo-states-begin)
 //   (%ergo-each-domain d1 (lambda (v1)
 //     ... (%ergo-each-domain dk (lambda (vk)
@@ -133,7 +142,7 @@ Value m_define_states(Interp& I, Value* a, int) {
   // the fluents: weight first when define-states makes it
   auto declare = [&](Value sym) {
     if (!E.is_fluent(sym)) E.register_fluent(sym);
-    out.push_back(B.located(B.list({B.kw("define"), sym, kFalse})));
+    out.push_back(B.located(B.list({B.kw("%ergo-init-fluent!"), B.quote(sym)})));
   };
   if (!E.is_fluent(weight)) declare(weight);
   E.weight_index = E.fluent_index(I.symbols.global_cell(weight));
