@@ -23,3 +23,14 @@ endforeach()
 add_test(NAME conformance
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/conformance/run-conformance.sh $<TARGET_FILE:ergo>
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+
+# The examples of examples/ whose output is checked (tests/examples/NAME.out).
+foreach(ex hanoi-fsa striped odd-bar)
+  add_test(NAME example-${ex}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/examples/run-example.sh $<TARGET_FILE:ergo> ${ex})
+endforeach()
+
+# ergo-genplan's tmp.dot, rendered to SVG where Graphviz is installed (skipped otherwise).
+add_test(NAME plan-dot-render
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/examples/dot-render.sh $<TARGET_FILE:ergo>)
+set_tests_properties(plan-dot-render PROPERTIES SKIP_RETURN_CODE 77)

@@ -4,6 +4,7 @@
 #include "ergo/bat.hpp"
 #include "ergo/game.hpp"
 #include "ergo/machine.hpp"
+#include "ergo/planners.hpp"
 #include "ergo/program.hpp"
 #include "ergo/simplan.hpp"
 
@@ -17,6 +18,7 @@ void register_ergo(Interp& I) {
   register_program_forms(I);
   register_machine(I);
   register_simplan(I);
+  register_planners(I);
   register_games(I);
   register_sampling(I);
 }

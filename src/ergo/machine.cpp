@@ -42,6 +42,11 @@ enum FrameKind : int {
   kFailConc,    // [b1, b2, succ, next, mark, hist]: let b2 take the first step instead
   kFailForSome, // [elements, body, succ, next, mark, hist]: the next element
   kFailStar,    // [body, count, succ, next, mark, hist]: one more repetition
+  // history entries of branching execution (not continuations):
+  kSplit,       // [groups, index, succ, fail, mark]: the action split the
+                // states into groups (a vector of (result . states)); this
+                // history holds group `index`; succ and fail are the
+                // continuations at the action, mark the trail before it
 };
 
 // How kSuccPlus composes the remaining program c with its p.
@@ -57,8 +62,9 @@ inline bool has_choice(Value fail) { return as_generic(fail)->vals[1].is_true();
 
 class Machine {
  public:
-  Machine(Interp& I, DoMode mode, OnlineHooks* online, size_t trail_base)
-      : I(I), E(ergo_state(I)), mode_(mode), online_(online), trail_base_(trail_base), hist_(I.heap) {}
+  Machine(Interp& I, DoMode mode, OnlineHooks* online, BranchHooks* branch, size_t trail_base)
+      : I(I), E(ergo_state(I)), mode_(mode), online_(online), branch_(branch), trail_base_(trail_base), hist_(I.heap),
+        splits_(I.heap), chains_(I.heap) {}
 
   Value run(Value program);
 
@@ -73,14 +79,22 @@ class Machine {
   }
   void set_fail(Value f) {
     fail_ = f;
-    E.trail_on = has_choice(f);
+    // a branching run goes back to its splits through the trail
+    E.trail_on = has_choice(f) || branch_;
   }
   Value mark() const { return Value::fixnum(int64_t(E.trail_mark())); }
-  Value hist_len() const { return Value::fixnum(int64_t(hist_.size())); }
+  // The history length a choice point restores; in a branching run, with
+  // the number of chains completed in the high bits.
+  Value hist_len() const { return Value::fixnum(int64_t(hist_.size()) | int64_t(chains_.size()) << 32); }
   // Back to a choice point: undo the fluents and the history.
   void restore_to(Value mark, Value hlen) {
     E.undo_to(size_t(mark.as_fixnum()));
-    hist_.truncate(size_t(hlen.as_fixnum()));
+    int64_t h = hlen.as_fixnum();
+    hist_.truncate(size_t(h & 0xffffffff));
+    if (branch_) {
+      splits_.truncate(size_t(h & 0xffffffff));
+      chains_.truncate(size_t(h >> 32));
+    }
   }
 
   Value call0(Value thunk) {
@@ -100,15 +114,22 @@ class Machine {
   enum class Next { Run, Succ, Fail, Done };
   Next step(Value action);
   Next final();
+  // Branching runs: enter group `index` of a split made at history position
+  // pos (the history is cut back there), with the continuations of the split.
+  void enter_group(size_t pos, Value action, Value groups, int64_t index, Value succ, Value fail);
+  Next branch_final();
 
   Interp& I;
   ErgoState& E;
   DoMode mode_;
   OnlineHooks* online_;
+  BranchHooks* branch_;
   size_t trail_base_;  // trail entries below belong to an enclosing search
 
   Value prog_, succ_, fail_, c_;
-  AppendOnlyRoots hist_;  // actions performed, oldest first
+  AppendOnlyRoots hist_;    // actions performed, oldest first
+  AppendOnlyRoots splits_;  // branching: the kSplit entry of each action of hist_
+  AppendOnlyRoots chains_;  // branching: the chains of the groups completed
   Value result_ = kFalse;
   int64_t count_ = 0;
 };
@@ -144,7 +165,12 @@ Machine::Next Machine::step(Value a) {
     c_ = kFalse;
     return Next::Succ;
   }
-  if (E.legal(a).is_false()) return Next::Fail;
+  if (branch_ ? !branch_->legal(a) : E.legal(a).is_false()) return Next::Fail;
+  if (branch_) {
+    Value groups = branch_->split(a);
+    enter_group(hist_.size(), a, groups, 0, succ_, fail_);
+    return Next::Succ;
+  }
   if (online_) {
     online_->send_endogenous(a);
     E.change_state(a);
@@ -159,8 +185,51 @@ Machine::Next Machine::step(Value a) {
   return Next::Succ;
 }
 
+void Machine::enter_group(size_t pos, Value a, Value groups, int64_t index, Value succ, Value fail) {
+  hist_.truncate(pos);
+  splits_.truncate(pos);
+  Value entry = frame(kSplit, kFalse, {groups, Value::fixnum(index), succ, fail, mark()});
+  hist_.push_back(a);
+  splits_.push_back(entry);
+  E.set_states(cdr(vector_data(groups)[index]));
+  c_ = kFalse;
+}
+
+// A group has completed the program: record its chain, then go on with the
+// next group of the latest split that has one left. The next group runs
+// from the split with the continuations it had there, so a failure of it
+// backtracks to before the split: the groups are independent, and what the
+// earlier ones chose cannot help a later one.
+Machine::Next Machine::branch_final() {
+  size_t n = hist_.size();
+  Value chain = kNull;
+  for (size_t i = n; i-- > 0;) {
+    Value entry = splits_[i];
+    Value groups = fop(entry, 0);
+    Value r = car(vector_data(groups)[fop(entry, 1).as_fixnum()]);
+    chain = I.heap.cons(r, chain);
+    chain = I.heap.cons(hist_[i], chain);
+  }
+  chains_.push_back(chain);
+  for (size_t i = n; i-- > 0;) {
+    Value entry = splits_[i];
+    Value groups = fop(entry, 0);
+    int64_t index = fop(entry, 1).as_fixnum() + 1;
+    if (size_t(index) >= vector_length(groups)) continue;
+    E.undo_to(size_t(fop(entry, 4).as_fixnum()));
+    succ_ = fop(entry, 2);
+    set_fail(fop(entry, 3));
+    enter_group(i, hist_[i], groups, index, succ_, fail_);
+    return Next::Succ;
+  }
+  result_ = I.list_from(chains_.data(), chains_.size());
+  return Next::Done;
+}
+
 Machine::Next Machine::final() {
   switch (mode_) {
+    case DoMode::Branching:
+      return branch_final();
     case DoMode::First:
       result_ = I.list_from(hist_.data(), hist_.size());
       return Next::Done;
@@ -545,7 +614,7 @@ Value p_ergo_do(Interp& I, Value* a, int n) {
 
 }  // namespace
 
-Value run_program(Interp& I, Value program, DoMode mode, OnlineHooks* online) {
+Value run_program(Interp& I, Value program, DoMode mode, OnlineHooks* online, BranchHooks* branch) {
   ErgoState& E = ergo_state(I);
   RootedValues saved = E.snapshot();
   size_t trail_base = E.trail_mark();
@@ -562,7 +631,8 @@ Value run_program(Interp& I, Value program, DoMode mode, OnlineHooks* online) {
     }
   } restore{E, saved, trail_base, saved_trail_on};
   E.begin_atomic = true;
-  Machine m(I, mode, online, trail_base);
+  if ((mode == DoMode::Branching) != (branch != nullptr)) throw_exn(I, ExnKind::Fail, "ergo-do: bad branching run");
+  Machine m(I, mode, online, branch, trail_base);
   return m.run(program);
 }
 
