@@ -31,3 +31,8 @@ add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/run-cli-tests.sh $<TAR
 
 # Every program of examples/ against its expected output.
 add_test(NAME examples COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/examples/run-example-tests.sh $<TARGET_FILE:ergo>)
+
+# ergo-genplan's tmp.dot, rendered to SVG where Graphviz is installed (skipped otherwise).
+add_test(NAME plan-dot-render
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/examples/dot-render.sh $<TARGET_FILE:ergo>)
+set_tests_properties(plan-dot-render PROPERTIES SKIP_RETURN_CODE 77)
