@@ -43,6 +43,12 @@ foreach(server generic-action-server elevator-server sonar-robot-server)
   target_compile_options(${server} PRIVATE -Wall -Wextra)
   set_target_properties(${server} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/servers")
 endforeach()
+# A measurement tool (not installed): round trips to a server on loopback.
+add_executable(servers-roundtrip bench/roundtrip.cpp)
+target_link_libraries(servers-roundtrip PRIVATE servers_common)
+target_compile_options(servers-roundtrip PRIVATE -Wall -Wextra)
+set_target_properties(servers-roundtrip PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/servers")
+
 install(TARGETS generic-action-server elevator-server sonar-robot-server RUNTIME DESTINATION bin)
 
 if(ERGO_BUILD_TESTS)

@@ -219,7 +219,7 @@ int Server::run() {
     log_.error("cannot listen on {}: {}", place, why);
     return 1;
   }
-  log_.info("listening on {}", endpoint_text(acceptor_.local_endpoint(ec)));
+  log_.notice("listening on {}", endpoint_text(acceptor_.local_endpoint(ec)));
 
   signals_.add(SIGINT);
   signals_.add(SIGTERM);

@@ -10,7 +10,8 @@ namespace servers {
 
 // Writes "PROGRAM: message" lines to stderr, flushed at once so that a log
 // read by another process (a test, a terminal) is always up to date.
-// Warnings and errors are always written; info lines unless quiet.
+// Warnings, errors and notices (facts another program may wait for, such as
+// the port listened on) are always written; info lines unless quiet.
 class Logger {
  public:
   explicit Logger(std::string program) : program_(std::move(program)) {}
@@ -21,6 +22,10 @@ class Logger {
   template <class... Args>
   void info(fmt::format_string<Args...> f, Args&&... args) {
     if (!quiet_) write("", fmt::format(f, std::forward<Args>(args)...));
+  }
+  template <class... Args>
+  void notice(fmt::format_string<Args...> f, Args&&... args) {
+    write("", fmt::format(f, std::forward<Args>(args)...));
   }
   template <class... Args>
   void warn(fmt::format_string<Args...> f, Args&&... args) {
