@@ -97,7 +97,8 @@ wait_exit "$PID"
 check "--once: exit 0 when the client leaves" [ "$STATUS" = 0 ]
 
 # The port is taken.
-start_server holder "$SERVER" 0 --delay 0 || exit 1
+start_server holder "$SERVER" 0 --delay 0 --quiet || exit 1
+check "--quiet still names the port, and nothing else" [ "$(wc -l <"$TMP/holder.log")" = 1 ]
 "$SERVER" "$PORT" >"$TMP/out" 2>"$TMP/err" &
 pid=$!; PIDS+=("$pid")
 wait_exit "$pid"
