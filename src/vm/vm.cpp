@@ -37,8 +37,13 @@ Vm::Vm(Interp& interp, size_t stack_bytes) : I(interp) {
     std::abort();
   }
   stack_base_ = static_cast<Value*>(p);
-  // Keep a margin so that primitives spreading arguments have room.
-  stack_limit_ = stack_base_ + stack_bytes_ / sizeof(Value) - 4096;
+  // Keep a margin so that primitives spreading arguments have room, and an
+  // overflow reserve (see check_stack) above the ordinary limit.
+  size_t slots = stack_bytes_ / sizeof(Value);
+  size_t reserve = slots / 16;
+  stack_hard_limit_ = stack_base_ + slots - 4096;
+  stack_normal_limit_ = stack_hard_limit_ - reserve;
+  stack_limit_ = stack_normal_limit_;
   sp_ = stack_base_;
   level_base_ = stack_base_;
   raise_proc = kFalse;
@@ -134,6 +139,15 @@ bool Vm::trivial_thunk_value(Value thunk, Value* out) {
   }
 }
 
+Value Vm::thunk_global_cell(Value thunk) {
+  if (!is_closure(thunk)) return Value();
+  const CodeInfo* ci = code_info(closure_code(thunk));
+  if (ci->ninsns != 2 || !ci->simple || ci->nreq != 0 || insn_op(ci->insns[1]) != OP_RETURN) return Value();
+  uint32_t w = ci->insns[0];
+  if (insn_op(w) != OP_GREF) return Value();
+  return ci->consts[insn_ua(w)];
+}
+
 void Vm::throw_not_procedure(Value f, Value* args, int argc) {
   (void)args;
   (void)argc;
@@ -196,7 +210,10 @@ void Vm::adapt_arguments(Value callee, Value code, Value* a, int argc) {
 
 Value Vm::apply(Value proc, const Value* args, int argc) {
   Value* base = sp_;
-  if (base + argc + 1 + 64 > stack_limit_) throw_exn(I, ExnKind::OutOfMemory, "out of memory: the Scheme stack is full");
+  if (__builtin_expect(stack_limit_ != stack_normal_limit_, 0) && base < stack_normal_limit_ - (stack_hard_limit_ - stack_normal_limit_)) {
+    stack_limit_ = stack_normal_limit_;  // the overflow has been handled: re-arm the reserve
+  }
+  if (base + argc + 1 + 64 > stack_limit_) check_stack(base + argc + 1 + 64);
   base[0] = proc;
   for (int i = 0; i < argc; ++i) base[1 + i] = args[i];
   sp_ = base + 1 + argc;
@@ -222,8 +239,20 @@ Value Vm::apply(Value proc, const Value* args, int argc) {
   return run(base, argc);
 }
 
+// A stack overflow raises a Scheme exception, and the handlers of that
+// exception run on top of the full stack: so the first overflow opens the
+// reserve for them. The reserve is re-armed once the stack is back well
+// below the ordinary limit (checked in apply, which the REPL and the loader
+// go through for every form). Overflowing the reserve too means the handlers
+// themselves recurse without end: that is reported and the process exits.
 void Vm::check_stack(Value* top) {
   if (top > stack_limit_) {
+    if (stack_limit_ == stack_hard_limit_) {
+      std::fprintf(stderr, "ergo: out of memory: the Scheme stack is exhausted while handling a stack overflow\n");
+      std::fflush(stderr);
+      std::_Exit(70);
+    }
+    stack_limit_ = stack_hard_limit_;
     throw_exn(I, ExnKind::OutOfMemory,
               "out of memory: Scheme recursion too deep (the stack limit of " +
                   std::to_string(stack_bytes_ >> 20) + " MB is reached)");
@@ -811,34 +840,21 @@ Value Vm::run(Value* entry_slot, int entry_argc) {
       TOP() = cdr(x);
       NEXT();
     }
-    L_P_CADR: {
-      GUARD(OP_P_CADR);
-      Value x = TOP();
-      if (__builtin_expect(!is_pair(x) || !is_pair(cdr(x)), 0)) INLINE_FAIL(1, "cadr", "(cons/c any/c pair?)", x);
-      TOP() = car(cdr(x));
-      NEXT();
-    }
-    L_P_CDDR: {
-      GUARD(OP_P_CDDR);
-      Value x = TOP();
-      if (__builtin_expect(!is_pair(x) || !is_pair(cdr(x)), 0)) INLINE_FAIL(1, "cddr", "(cons/c any/c pair?)", x);
-      TOP() = cdr(cdr(x));
-      NEXT();
-    }
-    L_P_CAAR: {
-      GUARD(OP_P_CAAR);
-      Value x = TOP();
-      if (__builtin_expect(!is_pair(x) || !is_pair(car(x)), 0)) INLINE_FAIL(1, "caar", "(cons/c pair? any/c)", x);
-      TOP() = car(car(x));
-      NEXT();
-    }
-    L_P_CDAR: {
-      GUARD(OP_P_CDAR);
-      Value x = TOP();
-      if (__builtin_expect(!is_pair(x) || !is_pair(car(x)), 0)) INLINE_FAIL(1, "cdar", "(cons/c pair? any/c)", x);
-      TOP() = cdr(car(x));
-      NEXT();
-    }
+    // Two-level accessors: inner is applied first, then outer; the contract
+    // names the shape the argument must have, as Racket words it.
+#define CXR2(OPC, NAME, CONTRACT, INNER, OUTER)                                        \
+  {                                                                                    \
+    GUARD(OPC);                                                                        \
+    Value x = TOP();                                                                   \
+    if (__builtin_expect(!is_pair(x) || !is_pair(INNER(x)), 0)) INLINE_FAIL(1, NAME, CONTRACT, x); \
+    TOP() = OUTER(INNER(x));                                                           \
+    NEXT();                                                                            \
+  }
+    L_P_CADR: CXR2(OP_P_CADR, "cadr", "(cons/c any/c pair?)", cdr, car)
+    L_P_CDDR: CXR2(OP_P_CDDR, "cddr", "(cons/c any/c pair?)", cdr, cdr)
+    L_P_CAAR: CXR2(OP_P_CAAR, "caar", "(cons/c pair? any/c)", car, car)
+    L_P_CDAR: CXR2(OP_P_CDAR, "cdar", "(cons/c pair? any/c)", car, cdr)
+#undef CXR2
     L_P_CONS: {
       GUARD(OP_P_CONS);
       SYNC();

@@ -57,6 +57,9 @@ class Vm : public RootScanner {
   // When calling the thunk would only read a global variable or a constant,
   // store that value in *out and return true (callers skip the VM entry).
   static bool trivial_thunk_value(Value thunk, Value* out);
+  // When calling the thunk would only read one global variable, its cell;
+  // otherwise an empty Value.
+  static Value thunk_global_cell(Value thunk);
 
   // Dynamic state of the thread.
   Value handlers = kNull;  // exception handler procedures, innermost first
@@ -84,7 +87,9 @@ class Vm : public RootScanner {
 
   Interp& I;
   Value* stack_base_ = nullptr;
-  Value* stack_limit_ = nullptr;
+  Value* stack_limit_ = nullptr;         // the limit checked: normal, or hard while an overflow is handled
+  Value* stack_normal_limit_ = nullptr;  // below it, ordinary execution
+  Value* stack_hard_limit_ = nullptr;    // the end of the usable stack (normal + the overflow reserve)
   size_t stack_bytes_ = 0;
 
   // Synchronised state (see the class comment).
