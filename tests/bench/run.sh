@@ -46,17 +46,22 @@ best_process() {  # best_process CMD... : "seconds KB" of the run with least cpu
   echo "$best $mem"
 }
 
+scratch=$(mktemp -d)
+trap 'rm -rf "$scratch"' EXIT
+
 # The original ERGO on Racket CS, in-process ms, as given with the targets.
 declare -A reference=([deterministic]=544 [while-loop]=913 [choose-first]=1711
   [backtrack]=578 [star]=377 [count]=232 [grocery]=121 [lift]=121
-  [sonar]=2280 [bayes]=300 ["jealous husbands (main)"]=124)
+  [sonar]=2280 [bayes]=300 ["jealous husbands (main)"]=124
+  ["striped tower, ergo-genplan"]=92300 ["12 bars, ergo-gendo"]=760
+  ["pousse, first move at depth 6"]=2040)
 
 row() {  # row NAME DIR FILE EXPR : one table row
   local name=$1 dir=$2 file=$3 expr=$4
   local ref=${reference[$name]:-}
-  ( cd "$dir" || exit 1
-    ms=$(best_inproc "$ergo" -f "$file" -e "(time $expr)")
-    read -r secs kb <<<"$(best_process "$ergo" -f "$file" -e "$expr")"
+  ( cd "$scratch" || exit 1   # plans write tmp.dot into the current directory
+    ms=$(best_inproc "$ergo" -f "$dir/$file" -e "(time $expr)")
+    read -r secs kb <<<"$(best_process "$ergo" -f "$dir/$file" -e "$expr")"
     mb=$([ "$kb" = "-" ] && echo "-" || awk "BEGIN{printf \"%.0f\", $kb/1024}")
     ratio="-"
     if [ -n "$ref" ] && [ "$ms" != "-" ]; then
@@ -75,6 +80,10 @@ done
 if [ -n "$book" ]; then
   row "jealous husbands (main)" "$book/Examples/PlanningExamples" jealous-main.scm "(main)"
   row "fox, hen, grain (main)" "$book/Examples/PlanningExamples" farmer.scm "(main)"
+  row "striped tower, ergo-genplan" "$book/Examples/PlanningExamples" striped.scm "(void (main))"
+  row "12 bars, ergo-gendo" "$book/Examples/PlanningExamples" prog-12bars.scm "(void (main))"
+  row "pousse, first move at depth 6" "$book/Examples/GameExamples" pousse-main.scm \
+    "((ergo-generate-move winner all-moves #t #:static static #:depth 6 #:infinity 512))"
 fi
 echo
 startup=$(for _ in $(seq 20); do
