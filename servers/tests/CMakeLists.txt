@@ -17,8 +17,12 @@ add_test(NAME servers-generic-tcp
          COMMAND bash ${SERVERS_CLI}/generic-server.sh $<TARGET_FILE:generic-action-server>)
 add_test(NAME servers-sonar-tcp
          COMMAND bash ${SERVERS_CLI}/sonar-server.sh $<TARGET_FILE:sonar-robot-server>)
+add_test(NAME servers-sonar-scheme-client
+         COMMAND bash ${SERVERS_CLI}/ergo-sonar-client.sh $<TARGET_FILE:ergo> $<TARGET_FILE:sonar-robot-server>)
 set_tests_properties(servers-elevator-pipe servers-elevator-errors servers-elevator-tty
-                     servers-generic-tcp servers-sonar-tcp PROPERTIES TIMEOUT 120)
+                     servers-generic-tcp servers-sonar-tcp servers-sonar-scheme-client
+                     PROPERTIES TIMEOUT 120)
+set_tests_properties(servers-sonar-scheme-client PROPERTIES SKIP_RETURN_CODE 77)
 set_tests_properties(servers-elevator-tty PROPERTIES SKIP_RETURN_CODE 77)
 
 # The book's online programs against these servers, through ergo. They use the
