@@ -20,6 +20,7 @@ server=$PID
 # Standard input: the exogenous action, then held open (no end of file) until
 # ergo is done, as an online reader must not see the end of its input.
 mkfifo "$TMP/stdin"
+trap "" PIPE   # if ergo dies early, writing its input must not kill this script
 (cd "$CORPUS/book/Examples" && timeout 120 "$ERGO" -f reactive-elevator-tcp2.scm -m \
    <"$TMP/stdin" >"$TMP/ergo.out" 2>"$TMP/ergo.err") &
 ergo=$!
