@@ -9,7 +9,8 @@ add_library(servers_common STATIC
   common/datum.cpp
   common/datum_reader.cpp
   common/line_splitter.cpp
-  common/options.cpp)
+  common/options.cpp
+  common/server_options.cpp)
 target_include_directories(servers_common PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/common")
 target_link_libraries(servers_common PUBLIC fmt::fmt Boost::boost Threads::Threads)
 target_compile_options(servers_common PRIVATE -Wall -Wextra)

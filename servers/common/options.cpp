@@ -1,12 +1,12 @@
-// options.cpp — OptionSpec, parse_options, and the value checkers.
+// options.cpp — OptionSpec, parse_options, usage errors, and the value checkers.
 #include "options.hpp"
 
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cctype>
+#include <cstdio>
 #include <cstdlib>
-#include <optional>
 
 #include <fmt/format.h>
 
@@ -106,6 +106,24 @@ Result<ParsedOptions> parse_options(const OptionSpec& spec, int argc, const char
   if (n > spec.max_positional())
     return R::failure(fmt::format("unexpected argument '{}'", p.positionals[spec.max_positional()]));
   return p;
+}
+
+int usage_error(const OptionSpec& spec, const std::string& message) {
+  fmt::print(stderr, "{}: {}\n{} (--help lists the options)\n", spec.program(), message,
+             spec.usage_line());
+  return 2;
+}
+
+std::optional<int> read_command_line(const OptionSpec& spec, int argc, const char* const* argv,
+                                     ParsedOptions& out) {
+  Result<ParsedOptions> parsed = parse_options(spec, argc, argv);
+  if (!parsed) return usage_error(spec, parsed.error());
+  if (parsed->help) {
+    fmt::print("{}", spec.usage());
+    return 0;
+  }
+  out = *parsed;
+  return std::nullopt;
 }
 
 Result<long long> parse_integer(const std::string& text, const std::string& what, long long min,

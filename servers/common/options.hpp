@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -55,6 +56,17 @@ struct ParsedOptions {
 
 // Parses argv[1..argc-1]. Errors name the offending argument.
 Result<ParsedOptions> parse_options(const OptionSpec& spec, int argc, const char* const* argv);
+
+// Prints "PROGRAM: message" and the usage line on stderr; returns 2, the exit
+// status of a usage error.
+int usage_error(const OptionSpec& spec, const std::string& message);
+
+// The first step of a program's main: parses argv against spec. Returns the
+// exit status when the program is to end at once (0 after printing the help
+// for --help, 2 after reporting a usage error); otherwise std::nullopt, with
+// the options in `out`.
+std::optional<int> read_command_line(const OptionSpec& spec, int argc, const char* const* argv,
+                                     ParsedOptions& out);
 
 // Checkers for option values; `what` names the option in the message.
 Result<std::uint16_t> parse_port(const std::string& text, const std::string& what);

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstring>
 #include <deque>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -287,23 +288,12 @@ OptionSpec spec() {
   return s;
 }
 
-int usage_error(const OptionSpec& s, const std::string& message) {
-  fmt::print(stderr, "{}: {}\n{} (--help lists the options)\n", s.program(), message,
-             s.usage_line());
-  return 2;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
   OptionSpec s = spec();
-  Result<ParsedOptions> parsed = parse_options(s, argc, argv);
-  if (!parsed) return usage_error(s, parsed.error());
-  const ParsedOptions& o = *parsed;
-  if (o.help) {
-    fmt::print("{}", s.usage());
-    return 0;
-  }
+  ParsedOptions o;
+  if (std::optional<int> status = read_command_line(s, argc, argv, o)) return *status;
   Settings st;
   if (o.has("--floors")) {
     Result<long long> n = parse_integer(o.get("--floors", ""), "--floors", 2, 99);

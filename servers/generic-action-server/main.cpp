@@ -8,11 +8,13 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <string>
 
 #include "action_server.hpp"
 #include "datum_reader.hpp"
 #include "options.hpp"
+#include "server_options.hpp"
 
 using namespace servers;
 
@@ -63,52 +65,27 @@ class AckHandler : public ActionHandler {
 };
 
 OptionSpec spec() {
-  OptionSpec s("generic-action-server",
-               "Accepts one client at a time on a TCP port and acknowledges every action\n"
-               "it sends (one action per line, read as data, never evaluated).");
-  s.positional("[PORT]", 0, 1, "the TCP port to listen on (default 8123; 0: any free port)")
-      .value("--host", "ADDRESS", "the address to bind (default 127.0.0.1)")
-      .value("--reply", "DATUM", "the answer to each action (default ok)")
-      .flag("--no-reply", "answer nothing")
-      .value("--delay", "SECONDS", "how long each action takes (default 0)")
-      .flag("--print", "also print each action on standard output")
-      .flag("--once", "exit when the first client leaves")
-      .value("--max-line", "BYTES", "the longest line accepted (default 65536)")
-      .flag("--quiet", "log only warnings and errors");
-  return s;
-}
-
-int usage_error(const OptionSpec& s, const std::string& message) {
-  fmt::print(stderr, "{}: {}\n{} (--help lists the options)\n", s.program(), message,
-             s.usage_line());
-  return 2;
+  return server_option_spec(
+      "generic-action-server",
+      "Accepts one client at a time on a TCP port and acknowledges every action\n"
+      "it sends (one action per line, read as data, never evaluated).",
+      [](OptionSpec& s) {
+        s.value("--reply", "DATUM", "the answer to each action (default ok)")
+            .flag("--no-reply", "answer nothing")
+            .value("--delay", "SECONDS", "how long each action takes (default 0)")
+            .flag("--print", "also print each action on standard output");
+      });
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   OptionSpec s = spec();
-  Result<ParsedOptions> parsed = parse_options(s, argc, argv);
-  if (!parsed) return usage_error(s, parsed.error());
-  const ParsedOptions& o = *parsed;
-  if (o.help) {
-    fmt::print("{}", s.usage());
-    return 0;
-  }
-  ServerConfig config;
+  ParsedOptions o;
+  if (std::optional<int> status = read_command_line(s, argc, argv, o)) return *status;
   AckHandler handler;
-  if (!o.positionals.empty()) {
-    Result<std::uint16_t> port = parse_port(o.positionals[0], "PORT");
-    if (!port) return usage_error(s, port.error());
-    config.port = *port;
-  }
-  config.host = o.get("--host", config.host);
-  config.once = o.has("--once");
-  if (o.has("--max-line")) {
-    Result<long long> n = parse_integer(o.get("--max-line", ""), "--max-line", 16, 1 << 30);
-    if (!n) return usage_error(s, n.error());
-    config.max_line = static_cast<std::size_t>(*n);
-  }
+  Result<ServerConfig> config = server_config(o);
+  if (!config) return usage_error(s, config.error());
   if (o.has("--delay")) {
     Result<double> d = parse_real(o.get("--delay", ""), "--delay", 0, 3600);
     if (!d) return usage_error(s, d.error());
@@ -128,5 +105,5 @@ int main(int argc, char** argv) {
   handler.print = o.has("--print");
   Logger log(s.program());
   log.set_quiet(o.has("--quiet"));
-  return run_action_server(config, handler, log);
+  return run_action_server(*config, handler, log);
 }

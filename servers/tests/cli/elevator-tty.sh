@@ -9,21 +9,30 @@ SOCK="$TMP/tmux.sock"
 tm() { tmux -S "$SOCK" "$@"; }
 trap 'tm kill-server 2>/dev/null; cleanup' EXIT
 
+# shows TEXT: the terminal shows TEXT now (the screen is kept in $TMP/screen).
+shows() { tm capture-pane -p -t 0 >"$TMP/screen" 2>/dev/null && grep -qF -- "$1" "$TMP/screen"; }
+
 # screen_has TEXT: waits (at most 15 s) until the terminal shows TEXT.
 screen_has() {
-  local i
-  for ((i = 0; i < 750; i++)); do
-    tm capture-pane -p -t 0 >"$TMP/screen" 2>/dev/null && grep -qF -- "$1" "$TMP/screen" && return 0
-    sleep 0.02
-  done
+  wait_until 15 shows "$1" && return 0
   echo "the screen never showed '$1'; it shows:"; cat "$TMP/screen"
   return 1
 }
 
+# start_in_terminal ROWS COMMAND: runs the shell command in a new terminal of
+# 80 columns and ROWS rows, its stderr in $TMP/err; when it ends, its exit
+# status is written to $TMP/status as EXIT=N.
+start_in_terminal() {
+  rm -f "$TMP/status"
+  tm new-session -d -x 80 -y "$1" "$2 2>'$TMP/err'; echo EXIT=\$? >'$TMP/status'; sleep 60"
+}
+
+# wait_status SECONDS: waits (at most SECONDS) for $TMP/status to be written.
+wait_status() { wait_until "$1" test -s "$TMP/status"; }
+
 # The actions come through a pipe held open, so the first screen is stable.
 mkfifo "$TMP/actions"
-tm new-session -d -x 80 -y 30 \
-  "'$ELEV' --speed 20 <'$TMP/actions' 2>'$TMP/err'; echo EXIT=\$? >'$TMP/status'; sleep 60"
+start_in_terminal 30 "'$ELEV' --speed 20 <'$TMP/actions'"
 exec 3>"$TMP/actions"
 check "the first screen waits for actions" screen_has "waiting for actions on standard input"
 check "the car is on floor 7" grep -qE '^ +7 +\|\[ 7 \]\|$' "$TMP/screen"
@@ -38,7 +47,7 @@ check "the car is on floor 3" grep -qE '^ +3 +\|\[ 3 \]\|$' "$TMP/screen"
 check "button 3 is off, button 5 on" \
   bash -c "grep -qE '^ +3 +\\|' '$TMP/screen' && grep -qE '^ +5 +o \\|' '$TMP/screen'"
 tm send-keys -t 0 q
-for ((i = 0; i < 500; i++)); do [ -s "$TMP/status" ] && break; sleep 0.02; done
+wait_status 10
 check "q quits with status 0" grep -qx "EXIT=0" "$TMP/status"
 check "the terminal is given back, with a last word on stderr" \
   grep -q "quit after 2 actions; the car is at floor 3; buttons on: 5" "$TMP/err"
@@ -46,26 +55,21 @@ exec 3>&-
 tm kill-server 2>/dev/null
 
 # The command of the README: ergo's plan piped into the animation.
-rm -f "$TMP/status"
-tm new-session -d -x 80 -y 30 \
-  "cd '$SRC' && '$ERGO' -f examples/basic-elevator.scm -m | '$ELEV' --speed 20 --exit-when-done 2>'$TMP/err'; echo EXIT=\$? >'$TMP/status'; sleep 60"
-for ((i = 0; i < 1000; i++)); do [ -s "$TMP/status" ] && break; sleep 0.02; done
+start_in_terminal 30 \
+  "cd '$SRC' && '$ERGO' -f examples/basic-elevator.scm -m | '$ELEV' --speed 20 --exit-when-done"
+wait_status 20
 check "ergo | elevator-server --exit-when-done ends by itself, status 0" grep -qx "EXIT=0" "$TMP/status"
 check "... after the five actions, at floor 1" grep -q "5 actions done; the car is at floor 1; buttons on: none" "$TMP/err"
 
 # A malformed plan: the terminal is restored and the error printed.
-rm -f "$TMP/status"
-tm new-session -d -x 80 -y 30 \
-  "echo '((down 3) (up 2))' | '$ELEV' --speed 20 2>'$TMP/err'; echo EXIT=\$? >'$TMP/status'; sleep 60"
-for ((i = 0; i < 500; i++)); do [ -s "$TMP/status" ] && break; sleep 0.02; done
+start_in_terminal 30 "echo '((down 3) (up 2))' | '$ELEV' --speed 20"
+wait_status 10
 check "an illegal plan in a terminal: status 1" grep -qx "EXIT=1" "$TMP/status"
 check "... and the error on stderr" grep -q "action 2, (up 2): the car is then at floor 3" "$TMP/err"
 
 # A terminal too small for the shaft falls back to lines.
-rm -f "$TMP/status"
-tm new-session -d -x 80 -y 8 \
-  "echo '((up 8))' | '$ELEV' 2>'$TMP/err'; echo EXIT=\$? >'$TMP/status'; sleep 60"
-for ((i = 0; i < 500; i++)); do [ -s "$TMP/status" ] && break; sleep 0.02; done
+start_in_terminal 8 "echo '((up 8))' | '$ELEV'"
+wait_status 10
 check "a small terminal: status 0" grep -qx "EXIT=0" "$TMP/status"
 check "... lines instead of the animation" screen_has "(up 8): the car is at floor 8; buttons on: 3 5"
 check "... and a warning that says why" grep -q "the terminal (8 rows) is too small for 10 floors" "$TMP/err"

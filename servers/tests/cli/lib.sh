@@ -23,48 +23,55 @@ finish() {
   echo "all passed"
 }
 
+# wait_until SECONDS COMMAND...: runs the command every 0.02 s until it
+# succeeds (then succeeds) or SECONDS have passed (then fails).
+wait_until() {
+  local i tries=$(($1 * 50))
+  shift
+  for ((i = 0; i < tries; i++)); do
+    "$@" && return 0
+    sleep 0.02
+  done
+  return 1
+}
+
+# gone PID: the process has ended.
+gone() { ! kill -0 "$1" 2>/dev/null; }
+
+# listening_or_gone LOG PID: the log says "listening on", or the process has ended.
+listening_or_gone() { grep -q 'listening on' "$1" || gone "$2"; }
+
 # start_server NAME COMMAND...: runs the command in the background with its
-# stderr in $TMP/NAME.log and stdout in $TMP/NAME.out, waits until it logs
-# "listening on HOST:PORT", and sets PORT and PID.
+# stderr in $TMP/NAME.log and stdout in $TMP/NAME.out, waits (at most 10 s,
+# less if it ends) until it logs "listening on HOST:PORT", and sets PORT and PID.
 start_server() {
   local name=$1; shift
   "$@" >"$TMP/$name.out" 2>"$TMP/$name.log" &
   PID=$!
   PIDS+=("$PID")
-  local i
-  for ((i = 0; i < 500; i++)); do
-    if grep -q 'listening on' "$TMP/$name.log"; then
-      PORT=$(sed -n 's/.*listening on [0-9.]*:\([0-9]*\)$/\1/p' "$TMP/$name.log" | head -1)
-      return 0
-    fi
-    kill -0 "$PID" 2>/dev/null || break
-    sleep 0.02
-  done
-  echo "server $name did not start:"; cat "$TMP/$name.log"
+  local log="$TMP/$name.log"
+  wait_until 10 listening_or_gone "$log" "$PID"
+  if grep -q 'listening on' "$log"; then
+    PORT=$(sed -n 's/.*listening on [0-9.]*:\([0-9]*\)$/\1/p' "$log" | head -1)
+    return 0
+  fi
+  echo "server $name did not start:"; cat "$log"
   return 1
 }
 
-# wait_log NAME REGEX: waits until the server's log has a line matching REGEX.
+# wait_log NAME REGEX: waits (at most 10 s) until the server's log has a line matching REGEX.
 wait_log() {
-  local i
-  for ((i = 0; i < 500; i++)); do
-    grep -q -E "$2" "$TMP/$1.log" && return 0
-    sleep 0.02
-  done
+  wait_until 10 grep -q -E "$2" "$TMP/$1.log" && return 0
   echo "no line matching '$2' in the log of $1:"; cat "$TMP/$1.log"
   return 1
 }
 
 # wait_exit PID: waits for a background process to end (at most 10 s); sets STATUS.
 wait_exit() {
-  local i
-  for ((i = 0; i < 500; i++)); do
-    if ! kill -0 "$1" 2>/dev/null; then
-      wait "$1"; STATUS=$?
-      return 0
-    fi
-    sleep 0.02
-  done
+  if wait_until 10 gone "$1"; then
+    wait "$1"; STATUS=$?
+    return 0
+  fi
   STATUS=timeout
   return 1
 }

@@ -1,0 +1,23 @@
+// server_options.hpp — the command-line options every TCP robot manager shares.
+#pragma once
+
+#include <functional>
+#include <string>
+
+#include "action_server.hpp"
+#include "options.hpp"
+#include "result.hpp"
+
+namespace servers {
+
+// The option spec of a TCP robot manager: [PORT] and --host, then the
+// server's own options (added by `own`), then --once, --max-line and --quiet.
+OptionSpec server_option_spec(std::string program, std::string summary,
+                              const std::function<void(OptionSpec&)>& own);
+
+// The ServerConfig given by the shared options (PORT, --host, --once,
+// --max-line); unset ones keep ServerConfig's defaults. An error names the
+// offending option.
+Result<ServerConfig> server_config(const ParsedOptions& o);
+
+}  // namespace servers
