@@ -14,6 +14,7 @@ ergo=${1:-$here/../../build/ergo}
 shared=${2:-$here/../../../shared/bench}
 rounds=${3:-3}
 ergo=$(cd "$(dirname "$ergo")" && pwd)/$(basename "$ergo")
+shared=$(cd "$shared" && pwd)
 book=$(cd "$shared/../conformance/book" 2>/dev/null && pwd)
 
 best_inproc() {   # best_inproc CMD... : best cpu time printed by (time ...)
