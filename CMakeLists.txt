@@ -29,6 +29,7 @@ set(ERGO_SCHEME_LIBS
   ergo/arrays.scm
   ergo/structs.scm
   ergo/ports.scm
+  ergo/online.scm
 )
 list(TRANSFORM ERGO_SCHEME_LIBS PREPEND "${CMAKE_SOURCE_DIR}/lib/" OUTPUT_VARIABLE ERGO_SCHEME_LIB_PATHS)
 set(ERGO_EMBEDDED_CPP "${CMAKE_BINARY_DIR}/generated/embedded_libraries.cpp")

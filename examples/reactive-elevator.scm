@@ -1,34 +1,67 @@
-;;; reactive-elevator.scm — an elevator that keeps serving calls while reacting to a fire alarm.
-;;; Offline, the calls and the alarm are actions the program itself simulates.
-;;; Run: build/ergo -f examples/reactive-elevator.scm -m
+;;; reactive-elevator.scm — the reactive elevator of the book (Figures 5.3-5.4) run online (Figures 6.5, 6.6).
+;;;
+;;;   build/ergo -f examples/reactive-elevator.scm -m tcp1 8234
+;;;       Figure 6.5: actions are printed; exogenous actions arrive over TCP:
+;;;       connect to port 8234 (telnet localhost 8234) and type smoke!,
+;;;       reset!, (turnon! 8), heat!, cold! ... and finally stop!
+;;;   build/ergo -f examples/reactive-elevator.scm -m tcp2 8123
+;;;       Figure 6.6: exogenous actions are typed here (read-exogenous); the
+;;;       actions go to an action server on port 8123 that answers ok.
+;;; Online, the elevator keeps waiting for exogenous actions once it has
+;;; nothing to do (Section 6.2.3), until stop! arrives.
 
 (define-fluents
-  floor 3
-  calls '(5 1)
-  alarm #f
-  door-open #f)
+  floor 7                ; the floor the elevator is on
+  temp  0                ; the temperature inside the elevator
+  fan?  #f               ; is the fan on?
+  alarm? #f              ; is the smoke alarm on?
+  on-buttons '(3 5)      ; the floors that are being called
+  stopped? #f)           ; has the elevator been told to stop?
 
-(define-action go-up!   #:prereq (and (not alarm) (not door-open)) floor (+ floor 1))
-(define-action go-down! #:prereq (not door-open) floor (- floor 1))
-(define-action (answer! n) #:prereq (= floor n)
-  calls (remove n calls))
-(define-action sound-alarm! alarm #t)
-(define-action open-door! #:prereq (= floor 1) door-open #t)
+;; the normal actions
+(define-action up!       #:prereq (< floor 10) floor (+ floor 1))
+(define-action down!     #:prereq (> floor 1) floor (- floor 1))
+(define-action toggle-fan! fan? (not fan?))
+(define-action turnoff!  on-buttons (remove floor on-buttons))
+(define-action ring!)
 
-;; reaction: with the alarm on, go down to the ground floor and open the door
-(define (evacuate)
-  (:when alarm
-    (:while (> floor 1) (:act go-down!))
-    (:unless door-open (:act open-door!))))
+;; the exogenous actions
+(define-action (turnon! n)
+  on-buttons (if (memq n on-buttons) on-buttons (cons n on-buttons)))
+(define-action heat! temp (+ temp 1))
+(define-action cold! temp (- temp 1))
+(define-action smoke! alarm? #t)
+(define-action reset! alarm? #f)
+(define-action stop! stopped? #t)
 
-;; normal service: visit the first call
-(define (serve)
-  (:while (and (pair? calls) (not alarm))
-    (:let ((n (car calls)))
-      (:while (< floor n) (:act go-up!))
-      (:while (> floor n) (:act go-down!))
-      (:act (answer! n)))
-    ;; the alarm goes off after the first call is answered
-    (:when (= (length calls) 1) (:act sound-alarm!))))
+(define (go_floor n)
+  (:until (= floor n) (:if (< floor n) (:act up!) (:act down!))))
 
-(define (main) (ergo-do (:monitor (evacuate) (serve))))
+(define control
+  (:monitor
+    (:when (and (< temp -2) fan?) (:act toggle-fan!))
+    (:when (and (> temp 2) (not fan?)) (:act toggle-fan!))
+    (:while alarm? (:act ring!))
+    (:until (null? on-buttons)
+      (:for-some n on-buttons (go_floor n) (:act turnoff!)))
+    (go_floor 1)
+    (:until stopped? (:wait))))
+
+(define (main how port)
+  (define portnum (string->number port))
+  (cond
+    ((equal? how "tcp1")
+     (define-interface 'out displayln)
+     (define-interface 'in
+       (let ((ports (open-tcp-server portnum "127.0.0.1")))
+         (displayln "Ready to receive exogenous actions!" (cadr ports))
+         (lambda () (display "Act: " (cadr ports)) (read (car ports))))))
+    ((equal? how "tcp2")
+     (define-interface 'in read-exogenous)
+     (define-interface 'out
+       (let ((ports (open-tcp-client portnum "127.0.0.1")))
+         (lambda (act)
+           (displayln act (cadr ports))
+           (or (eq? (read (car ports)) 'ok) (error "bad read from server"))))))
+    (else (error 'main "expected tcp1 or tcp2, given: ~a" how)))
+  (ergo-do #:mode 'online control))

@@ -14,6 +14,7 @@
 #include "ergo/bat.hpp"
 #include "ergo/ergo.hpp"
 #include "expand/macros.hpp"
+#include "online/online_run.hpp"
 #include "online/tcp.hpp"
 #include "online/threads.hpp"
 #include "core/embedded.hpp"
@@ -102,6 +103,7 @@ Interp::Interp() : symbols(heap), roots(heap), inflight(heap, kFalse) {
   register_ergo(*this);
   register_thread_primitives(*this);
   register_tcp_primitives(*this);
+  register_online_run(*this);
   for (auto& ip : kInlinePrims) {
     Value p = builtin(ip.name);
     inline_originals_[ip.op] = p;

@@ -17,6 +17,29 @@ void Gil::reserve(ThreadContext& t) {
   waiting_.fetch_add(1, std::memory_order_relaxed);
 }
 
+void Gil::cancel_reservation(ThreadContext& t) {
+  if (t.reserved_ticket < 0) return;
+  // the place is skipped: a holder that releases serves the next one
+  skipped_.push_back(uint64_t(t.reserved_ticket));
+  t.reserved_ticket = -1;
+  waiting_.fetch_sub(1, std::memory_order_relaxed);
+  advance_past_skipped();
+}
+
+void Gil::advance_past_skipped() {
+  for (bool moved = true; moved;) {
+    moved = false;
+    for (auto it = skipped_.begin(); it != skipped_.end(); ++it)
+      if (*it == serving_) {
+        skipped_.erase(it);
+        ++serving_;
+        moved = true;
+        break;
+      }
+  }
+  cv_.notify_all();
+}
+
 void Gil::acquire_locked(Interp& I, ThreadContext& t, std::unique_lock<std::mutex>& lk) {
   uint64_t ticket;
   if (t.reserved_ticket >= 0) {
@@ -30,6 +53,7 @@ void Gil::acquire_locked(Interp& I, ThreadContext& t, std::unique_lock<std::mute
   waiting_.fetch_sub(1, std::memory_order_relaxed);
   held_ = true;
   ++serving_;
+  advance_past_skipped();
   acquired_at_ = std::chrono::steady_clock::now();
   make_current(I, t);
 }

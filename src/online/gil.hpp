@@ -5,6 +5,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <mutex>
+#include <vector>
 
 #include "core/heap.hpp"
 
@@ -81,10 +82,14 @@ class Gil {
   // With mutex() held: reserve t's place in the queue now (t is blocked and
   // has just been woken; its next acquire uses the place). Idempotent.
   void reserve(ThreadContext& t);
+  // With mutex() held: give up t's reserved place (t will not acquire).
+  void cancel_reservation(ThreadContext& t);
 
  private:
   void make_current(Interp& I, ThreadContext& t);
+  void advance_past_skipped();
   std::mutex m_;
+  std::vector<uint64_t> skipped_;  // cancelled places not yet reached
   std::condition_variable cv_;
   bool held_ = false;
   uint64_t next_ticket_ = 0;   // FIFO order of waiters

@@ -217,9 +217,18 @@ Value p_thread(Interp& I, Value* a, int) {
   pthread_attr_setdetachstate(&attr, PTHREAD_CREATE_DETACHED);
   pthread_t tid;
   auto* arg = new ThreadHandle{rec};
+  {
+    // threads get the lock in the order they were created
+    std::lock_guard<std::mutex> lk(I.gil.mutex());
+    I.gil.reserve(rec->ctx);
+  }
   int rc = pthread_create(&tid, &attr, thread_main, arg);
   pthread_attr_destroy(&attr);
   if (rc != 0) {
+    {
+      std::lock_guard<std::mutex> lk(I.gil.mutex());
+      I.gil.cancel_reservation(rec->ctx);
+    }
     delete arg;
     online_state(I).forget(rec.get());
     throw_exn(I, ExnKind::Fail, "thread: cannot create a thread");
