@@ -23,3 +23,11 @@ endforeach()
 add_test(NAME conformance
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/conformance/run-conformance.sh $<TARGET_FILE:ergo>
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+
+# Online execution end to end (tests/online/*.sh): the reactive elevator over
+# TCP (Figures 6.5, 6.6) and misbehaving peers; each run is bounded by timeout.
+file(GLOB ERGO_ONLINE_TESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/online/test-*.sh")
+foreach(t ${ERGO_ONLINE_TESTS})
+  get_filename_component(name ${t} NAME_WE)
+  add_test(NAME online-${name} COMMAND bash ${t} $<TARGET_FILE:ergo>)
+endforeach()

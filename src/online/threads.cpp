@@ -74,6 +74,7 @@ void* thread_main(void* arg) {
   I.gil.acquire(I, rec->ctx);
   I.heap.add_thread_stack(&rec->ctx.stack);
   rec->vm = std::make_unique<Vm>(I, kThreadSchemeStack);
+  rec->vm->raise_proc = I.main_thread().vm->raise_proc;  // C++ errors raise through Scheme handlers
   rec->ctx.vm = rec->vm.get();
   try {
     I.call0(rec->thunk);
