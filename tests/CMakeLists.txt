@@ -36,3 +36,11 @@ add_test(NAME examples COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/examples/run-example-
 add_test(NAME plan-dot-render
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/examples/dot-render.sh $<TARGET_FILE:ergo>)
 set_tests_properties(plan-dot-render PROPERTIES SKIP_RETURN_CODE 77)
+
+# Online execution end to end (tests/online/*.sh): the reactive elevator over
+# TCP (Figures 6.5, 6.6) and misbehaving peers; each run is bounded by timeout.
+file(GLOB ERGO_ONLINE_TESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/online/test-*.sh")
+foreach(t ${ERGO_ONLINE_TESTS})
+  get_filename_component(name ${t} NAME_WE)
+  add_test(NAME online-${name} COMMAND bash ${t} $<TARGET_FILE:ergo>)
+endforeach()

@@ -74,6 +74,7 @@ void* thread_main(void* arg) {
   I.gil.acquire(I, rec->ctx);
   I.heap.add_thread_stack(&rec->ctx.stack);
   rec->vm = std::make_unique<Vm>(I, kThreadSchemeStack);
+  rec->vm->raise_proc = I.main_thread().vm->raise_proc;  // C++ errors raise through Scheme handlers
   rec->ctx.vm = rec->vm.get();
   try {
     I.call0(rec->thunk);
@@ -217,9 +218,18 @@ Value p_thread(Interp& I, Value* a, int) {
   pthread_attr_setdetachstate(&attr, PTHREAD_CREATE_DETACHED);
   pthread_t tid;
   auto* arg = new ThreadHandle{rec};
+  {
+    // threads get the lock in the order they were created
+    std::lock_guard<std::mutex> lk(I.gil.mutex());
+    I.gil.reserve(rec->ctx);
+  }
   int rc = pthread_create(&tid, &attr, thread_main, arg);
   pthread_attr_destroy(&attr);
   if (rc != 0) {
+    {
+      std::lock_guard<std::mutex> lk(I.gil.mutex());
+      I.gil.cancel_reservation(rec->ctx);
+    }
     delete arg;
     online_state(I).forget(rec.get());
     throw_exn(I, ExnKind::Fail, "thread: cannot create a thread");
