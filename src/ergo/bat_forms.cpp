@@ -116,10 +116,29 @@ Value m_define_action(Interp& I, Value* a, int) {
     multi_sensing = B.lambda(B.cons(S, B.cons(P, params)),
                              B.list({B.list({B.kw("%ergo-each-state"), S,
                                              B.list({B.kw("%ergo-put!"), P, Value::fixnum(0), sensing_expr})})}));
-  std::vector<Value> loop{B.kw(sequential ? "%ergo-each-state-all" : "%ergo-each-state"), S};
-  for (size_t j = 0; j < effect_exprs.size(); ++j)
-    loop.push_back(B.list({B.kw(sequential ? "%ergo-put-seq!" : "%ergo-put!"), P, Value::fixnum(int64_t(j)), effect_exprs[j]}));
-  Value multi_effects = B.lambda(B.cons(S, B.cons(P, params)), B.list({B.list_from(loop)}));
+  Value multi_body;
+  if (sequential || effect_exprs.empty()) {
+    std::vector<Value> loop{B.kw(sequential ? "%ergo-each-state-all" : "%ergo-each-state"), S};
+    for (size_t j = 0; j < effect_exprs.size(); ++j)
+      loop.push_back(B.list({B.kw(sequential ? "%ergo-put-seq!" : "%ergo-put!"), P, Value::fixnum(int64_t(j)), effect_exprs[j]}));
+    multi_body = B.list_from(loop);
+  } else {
+    // (let ((sc (%ergo-scan S)))
+    //   (when (%ergo-next! sc)
+    //     (let loop () (%ergo-put! P 0 e0) ... (when (%ergo-put-next! P k ek sc) (loop)))))
+    Value sc = B.keep(I.symbols.uninterned("scan"));
+    Value loop = B.keep(I.symbols.uninterned("loop"));
+    size_t k = effect_exprs.size() - 1;
+    std::vector<Value> body{B.kw("let"), loop, kNull};
+    for (size_t j = 0; j < k; ++j)
+      body.push_back(B.list({B.kw("%ergo-put!"), P, Value::fixnum(int64_t(j)), effect_exprs[j]}));
+    body.push_back(B.list({B.kw("when"),
+                           B.list({B.kw("%ergo-put-next!"), P, Value::fixnum(int64_t(k)), effect_exprs[k], sc}),
+                           B.list({loop})}));
+    multi_body = B.list({B.kw("let"), B.list({B.list({sc, B.list({B.kw("%ergo-scan"), S})})}),
+                         B.list({B.kw("when"), B.list({B.kw("%ergo-next!"), sc}), B.list_from(body)})});
+  }
+  Value multi_effects = B.lambda(B.cons(S, B.cons(P, params)), B.list({multi_body}));
   Value definer;
   if (is_identifier(pat)) {
     definer = B.list({B.kw("define"), name, B.quote(name)});

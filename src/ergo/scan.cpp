@@ -187,6 +187,16 @@ Value p_cond_next(Interp& I, Value* a, int) {
   return Value::boolean(next_state(I, sc));
 }
 
+// (%ergo-put-next! P j v sc): put v as effect j of the state just visited,
+// then next (the last effect of an action's loop over states).
+Value p_put_next(Interp& I, Value* a, int) {
+  ScanPuts* p = scan_puts_of(I, a[0]);
+  if (!a[1].is_fixnum() || size_t(a[1].as_fixnum()) >= p->builders.size())
+    throw_wrong_type(I, "%ergo-put-next!", "effect index", a[1]);
+  p->builders[size_t(a[1].as_fixnum())]->put(a[2]);
+  return Value::boolean(next_state(I, scan_of(I, a[3], "%ergo-put-next!")));
+}
+
 std::string who_of(Value sym) { return is_symbol(sym) ? std::string(symbol_name(sym)) : "belief"; }
 
 void check_total(Interp& I, const ScanRaw& r, Value who) {
@@ -297,6 +307,7 @@ const PrimDef kScanPrims[] = {
     {"%ergo-scan", p_scan, 1, 1},
     {"%ergo-next!", p_next, 1, 1},
     {"%ergo-next-all!", p_next_all, 1, 1},
+    {"%ergo-put-next!", p_put_next, 4, 4},
     {"%ergo-acc-next!", p_acc_next, 2, 2},
     {"%ergo-cond-next!", p_cond_next, 3, 3},
     {"%ergo-scan-mean", p_mean, 2, 2},
