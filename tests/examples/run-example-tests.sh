@@ -4,25 +4,29 @@
 #
 #   tests/examples/run-example-tests.sh path/to/ergo
 #
-# The command line of an example is its ";;; Run:" comment (relative to the
-# project root). Elapsed times ("after 12 ms") are masked before comparing.
+# The command line of an example is its first ";;; Run:" comment (paths
+# relative to the project root; two spaces end it). Each runs in a scratch
+# directory (plans may write tmp.dot); its standard output is compared, with
+# elapsed times ("after 12 ms") masked.
 set -u
 ergo=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
-cd "$root" || exit 1
+scratch=$(mktemp -d)
+trap 'rm -rf "$scratch"' EXIT
+cd "$scratch" || exit 1
 failures=0 count=0
 mask() { sed -E 's/[0-9]+ ms/N ms/g'; }
 for expected in "$here"/*.out; do
   name=$(basename "$expected" .out)
-  file=examples/$name.scm
+  file=$root/examples/$name.scm
   count=$((count + 1))
-  run=$(sed -n 's/^;;; Run: build\/ergo \(.*\)$/\1/p' "$file" | head -1)
+  run=$(sed -n 's/^;;; Run: build\/ergo \(.*\)$/\1/p' "$file" | head -1 | sed 's/  .*//; s#examples/#'"$root"'/examples/#g')
   if [ -z "$run" ]; then
     echo "FAIL $name: no ';;; Run:' line in $file"; failures=$((failures + 1)); continue
   fi
   # shellcheck disable=SC2086
-  actual=$(timeout 120 "$ergo" $run 2>&1 </dev/null | mask)
+  actual=$(timeout 120 "$ergo" $run 2>/dev/null </dev/null | mask)
   if [ "$actual" == "$(mask <"$expected")" ]; then
     echo "ok   $name"
   else
