@@ -48,7 +48,8 @@ namespace ergo {
 // stores state i into the fluent cells (untrailed, since the cells are only
 // a window on the set while it is being scanned), then runs the expression.
 // Scheme-level loops over states (known?, belief, the effects of actions)
-// use the primitives %ergo-state-count and %ergo-load-state! the same way.
+// do the same through scans (scan.cpp): (%ergo-scan S), then
+// (%ergo-next! sc) loads each state in turn.
 //
 // Iterating in C++:
 //     size_t n = states::count(set);
@@ -58,6 +59,12 @@ namespace ergo {
 //       ... evaluate in state i ...
 //     }
 // (states::load(I, set, i) does both, for a single state.)
+//
+// Actions on a set (bat.hpp): ErgoState::legal_in(set, a), effects_in(set,
+// a) (the new set, not installed), sensing_column(set, a) (the sensing
+// result in each state, evaluated before the effects); partition(set, col)
+// then splits a set by those results. ErgoState::set_states installs a set
+// (trailed); change-state and legal-action? use the installed one.
 //
 // Weights: the fluent `weight` (ErgoState::weight_index) is a column like
 // any other; states::weight(I, set, i) reads it as a double (1.0 when the
