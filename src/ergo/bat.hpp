@@ -105,6 +105,7 @@ class ErgoState : public Interp::Extension, public RootScanner {
   // define-states in progress: one column per fluent (states_forms.cpp).
   std::vector<std::unique_ptr<ColumnBuilder>> building;
   bool building_on = false;
+  size_t building_weight = SIZE_MAX;  // the weight fluent when it is not collected (1.0 everywhere)
   // Index in `fluents` of the fluent `weight` (SIZE_MAX until define-states
   // makes it).
   size_t weight_index = SIZE_MAX;

@@ -49,12 +49,19 @@ Value p_init_fluent(Interp& I, Value* a, int) {
   return kVoid;
 }
 
-// (%ergo-states-begin): start collecting states, one column per fluent.
-Value p_states_begin(Interp& I, Value*, int) {
+// (%ergo-states-begin default-weight?): start collecting states, one
+// column per fluent. With default-weight?, weight is 1.0 in every state
+// (its column is made at the end, not collected).
+Value p_states_begin(Interp& I, Value* a, int) {
   ErgoState& E = E_of(I);
   E.building.clear();
   for (size_t k = 0; k < E.fluents.size(); ++k) E.building.push_back(std::make_unique<ColumnBuilder>(I));
   E.building_on = true;
+  E.building_weight = a[0].is_true() ? E.weight_index : SIZE_MAX;
+  if (E.building_weight != SIZE_MAX) {
+    Value cell = E.fluents[E.building_weight];
+    I.heap.store(cell.as_object(), &cell_value(cell), I.heap.flonum(1.0));
+  }
   return kVoid;
 }
 
@@ -62,8 +69,9 @@ Value p_states_begin(Interp& I, Value*, int) {
 Value p_states_push(Interp& I, Value*, int) {
   ErgoState& E = E_of(I);
   if (!E.building_on) throw_exn(I, ExnKind::Fail, "define-states: no states are being defined");
-  size_t n = E.building.size();
-  for (size_t k = 0; k < n; ++k) E.building[k]->put(cell_value(E.fluents[k]));
+  size_t n = E.building.size(), skip = E.building_weight;
+  for (size_t k = 0; k < n; ++k)
+    if (k != skip) E.building[k]->put(cell_value(E.fluents[k]));
   return kVoid;
 }
 
@@ -72,10 +80,13 @@ Value p_states_push(Interp& I, Value*, int) {
 Value p_states_end(Interp& I, Value*, int) {
   ErgoState& E = E_of(I);
   if (!E.building_on) throw_exn(I, ExnKind::Fail, "define-states: no states are being defined");
-  size_t w = E.building.size();
-  size_t n = w == 0 ? 0 : E.building[0]->size();
+  size_t w = E.building.size(), skip = E.building_weight;
+  size_t n = 0;
+  for (size_t k = 0; k < w; ++k)
+    if (k != skip) n = E.building[k]->size();
   RootedValues cols(I.heap);
-  for (size_t k = 0; k < w; ++k) cols.push_back(E.building[k]->finish(true));
+  for (size_t k = 0; k < w; ++k)
+    cols.push_back(k == skip ? states::make_const_column(I, I.heap.flonum(1.0)) : E.building[k]->finish(true));
   E.building.clear();
   E.building_on = false;
   Value set = states::make_set(I, cols.vec().data(), w, n);
@@ -88,7 +99,7 @@ const PrimDef kStatePrims[] = {
     {"%ergo-put!", p_put, 3, 3},
     {"%ergo-put-seq!", p_put_seq, 3, 3},
     {"%ergo-init-fluent!", p_init_fluent, 1, 1},
-    {"%ergo-states-begin", p_states_begin, 0, 0},
+    {"%ergo-states-begin", p_states_begin, 1, 1},
     {"%ergo-states-push!", p_states_push, 0, 0},
     {"%ergo-states-end", p_states_end, 0, 0},
 };
@@ -97,10 +108,10 @@ const PrimDef kStatePrims[] = {
 //   =>
 // (begin
 //   (%ergo-init-fluent! 'f) ...          ; and weight, the first time
-//   (%ergo-states-begin)
+//   (%ergo-states-begin weight-not-given?)   ; then weight is 1.0 in every state
 //   (%ergo-each-domain d1 (lambda (v1)
 //     ... (%ergo-each-domain dk (lambda (vk)
-//           (set! weight 1.0) (set! f e) ...
+//           (set! f e) ...
 //           (if e0 (%ergo-states-push!) (void))))))
 //   (%ergo-states-end))
 // Each e sees the fluents set before it; an inner domain is evaluated for
@@ -150,7 +161,6 @@ Value m_define_states(Interp& I, Value* a, int) {
     Value sym = identifier_symbol(parts[j]);
     if (sym != weight) declare(sym);
   }
-  if (!weight_given) body.push_back(B.list({B.kw("set!"), B.kw("weight"), I.heap.flonum(1.0)}));
   for (size_t j = i; j < parts.size(); j += 2) body.push_back(B.list({B.kw("set!"), parts[j], parts[j + 1]}));
   body.push_back(B.list({B.kw("if"), known, B.list({B.kw("%ergo-states-push!")}), B.list({B.kw("void")})}));
   Value loop = B.located(B.list_from(body));
@@ -158,7 +168,7 @@ Value m_define_states(Interp& I, Value* a, int) {
     Value fn = B.list({B.kw("lambda"), B.list({vars[k]}), loop});
     loop = B.located(B.list({B.kw("%ergo-each-domain"), doms[k], fn}));
   }
-  out.push_back(B.list({B.kw("%ergo-states-begin")}));
+  out.push_back(B.list({B.kw("%ergo-states-begin"), Value::boolean(!weight_given)}));
   out.push_back(loop);
   out.push_back(B.list({B.kw("%ergo-states-end")}));
   return B.located(B.list_from(out));

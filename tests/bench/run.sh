@@ -77,6 +77,18 @@ if [ -n "$book" ]; then
   row "fox, hen, grain (main)" "$book/Examples/PlanningExamples" farmer.scm "(main)"
 fi
 echo
+echo "Loading the 10^6 states of sonar.scm and bayes.scm (define-states; whole process cpu s, peak memory MB;"
+echo "Racket ERGO: sonar 0.87 s, bayes 1.48 s):"
+echo
+echo "| program | load cpu s | peak memory MB |"
+echo "|---|---:|---:|"
+for b in sonar bayes; do
+  [ -f "$shared/$b.scm" ] || continue
+  read -r secs kb <<<"$(cd "$shared" && best_process "$ergo" -f "$b.scm")"
+  mb=$([ "$kb" = "-" ] && echo "-" || awk "BEGIN{printf \"%.0f\", $kb/1024}")
+  echo "| $b | $secs | $mb |"
+done
+echo
 startup=$(for _ in $(seq 20); do
   /usr/bin/time -f '%e' "$ergo" -e '(void)' 2>&1 >/dev/null | tail -1; done | sort -n | head -1)
 echo "Start-up, an empty program (best elapsed of 20 processes): $startup s"
