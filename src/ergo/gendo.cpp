@@ -34,7 +34,7 @@ namespace {
 class GendoBranches : public BranchHooks {
  public:
   explicit GendoBranches(Interp& I)
-      : I(I), E(ergo_state(I)), wt_(I, WorldTable::Order::Loose), sets_(I, wt_) {}
+      : I(I), E(ergo_state(I)), wt_(I, WorldTable::Order::Loose, false), sets_(I, wt_) {}
 
   bool legal(Value a) override { return wt_.legal(sets_.belief_of(E.states), wt_.intern_action(a)); }
 

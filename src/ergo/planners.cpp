@@ -48,8 +48,13 @@ void PlannerScope::restore() {
 BeliefSets::BeliefSets(Interp& interp, WorldTable& wt) : I(interp), wt_(wt), kept_(interp.heap) {}
 
 int32_t BeliefSets::belief_of(Value set) {
+  if (set.bits() == last_set_ && last_belief_ >= 0) return last_belief_;
   auto it = belief_.find(set.bits());
-  if (it != belief_.end()) return it->second;
+  if (it != belief_.end()) {
+    last_set_ = set.bits();
+    last_belief_ = it->second;
+    return it->second;
+  }
   ErgoState& E = ergo_state(I);
   size_t n = states::count(set), width = states::width(set), all = wt_.width();
   std::vector<Value> row(all);
@@ -64,6 +69,8 @@ int32_t BeliefSets::belief_of(Value set) {
   belief_.emplace(set.bits(), b);
   if (set_.size() <= size_t(b)) set_.resize(size_t(b) + 1, kFalse);
   if (set_[size_t(b)].is_false()) set_[size_t(b)] = set;
+  last_set_ = set.bits();
+  last_belief_ = b;
   return b;
 }
 

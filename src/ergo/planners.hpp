@@ -61,6 +61,8 @@ class BeliefSets {
   AppendOnlyRoots kept_;
   std::unordered_map<uint64_t, int32_t> belief_;  // set bits -> belief
   std::vector<Value> set_;                        // belief -> set, or #f
+  uint64_t last_set_ = 0;                         // the set of the latest belief_of
+  int32_t last_belief_ = -1;
 };
 
 // ergo-genplan and ergo-gendo

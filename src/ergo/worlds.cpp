@@ -32,8 +32,8 @@ struct OneWorld {
 };
 }  // namespace
 
-WorldTable::WorldTable(Interp& interp, Order order)
-    : I(interp), E(ergo_state(interp)), order_(order), width_(E.fluents.size()), rows_roots_(interp.heap),
+WorldTable::WorldTable(Interp& interp, Order order, bool belief_legal)
+    : I(interp), E(ergo_state(interp)), order_(order), belief_legal_(belief_legal), width_(E.fluents.size()), rows_roots_(interp.heap),
       actions_roots_(interp.heap), results_roots_(interp.heap) {
   bstart_.push_back(0);
 }
@@ -87,27 +87,84 @@ void WorldTable::load(int32_t w) {
 
 // --- actions and results --------------------------------------------------------
 
+namespace {
+// A hash code consistent with equal? for actions: a walk of the list
+// structure without allocation, atoms by identity (symbols are interned,
+// fixnums and characters immediate), anything else by equal_hash.
+uint64_t action_hash(Value a) {
+  Value stack[32];
+  int top = 0;
+  stack[top++] = a;
+  uint64_t h = 0x51ed27;
+  int budget = 256;
+  while (top > 0 && budget-- > 0) {
+    Value x = stack[--top];
+    if (is_pair(x)) {
+      h = mix(h, 0x0cabd122);
+      if (top + 2 > 32) return mix(h, equal_hash(x));
+      stack[top++] = cdr(x);
+      stack[top++] = car(x);
+    } else if (!x.is_object() || is_symbol(x)) {
+      h = mix(h, x.bits());
+    } else {
+      h = mix(h, equal_hash(x));
+    }
+  }
+  return h == ~uint64_t(0) ? 0 : h;
+}
+}  // namespace
+
 int32_t WorldTable::intern_action(Value a) {
-  uint64_t h = equal_hash(a);
-  auto range = action_index_.equal_range(h);
-  for (auto it = range.first; it != range.second; ++it)
-    if (equal(I, actions_[size_t(it->second)], a)) return it->second;
-  int32_t id = int32_t(actions_.size());
-  actions_.push_back(a);
+  // the same object again (actions_roots_ keeps every object seen alive, so
+  // its address cannot be taken by another)
+  SeenSlot& slot = seen_cache_[(a.bits() >> 4) & 1023];
+  if (slot.bits == a.bits()) return slot.id;
+  if (const int32_t* seen = action_seen_.find(a.bits())) {
+    slot = SeenSlot{a.bits(), *seen};
+    return *seen;
+  }
+  uint64_t h = action_hash(a);
+  int32_t id = -1;
+  const int32_t* head = action_index_.find(h);
+  for (int32_t i = head ? *head : -1; i >= 0 && id < 0; i = action_chain_[size_t(i)])
+    if (equal(I, actions_[size_t(i)], a)) id = i;
+  if (id < 0) {
+    id = int32_t(actions_.size());
+    actions_.push_back(a);
+    action_chain_.push_back(head ? *head : -1);
+    action_index_.slot(h, id) = id;
+    world_acts_.emplace_back();
+  }
   actions_roots_.push_back(a);
-  action_index_.emplace(h, id);
-  world_acts_.emplace_back();
-  if (actions_.size() > astride_) grow_action_stride();
+  action_seen_.slot(a.bits(), id);
+  slot = SeenSlot{a.bits(), id};
   return id;
 }
 
-void WorldTable::grow_action_stride() {
-  size_t stride = astride_ * 2;
-  std::vector<int32_t> fresh(belief_count() * stride, -2);
-  for (size_t b = 0; b < belief_count(); ++b)
-    for (size_t a = 0; a < astride_; ++a) fresh[b * stride + a] = bact_[b * astride_ + a];
-  bact_.swap(fresh);
-  astride_ = stride;
+int32_t& KeyMap::slot(uint64_t key, int32_t fresh) {
+  if (2 * (count_ + 1) > slots_.size()) {
+    std::vector<Slot> old;
+    old.swap(slots_);
+    slots_.resize(std::max<size_t>(64, old.size() * 2));
+    mask_ = slots_.size() - 1;
+    for (const Slot& x : old) {
+      if (x.key == kEmpty) continue;
+      size_t j = home(x.key);
+      while (slots_[j].key != kEmpty) j = (j + 1) & mask_;
+      slots_[j] = x;
+    }
+  }
+  size_t j = home(key);
+  while (slots_[j].key != key) {
+    if (slots_[j].key == kEmpty) {
+      slots_[j].key = key;
+      slots_[j].val = fresh;
+      ++count_;
+      break;
+    }
+    j = (j + 1) & mask_;
+  }
+  return slots_[j].val;
 }
 
 int32_t WorldTable::intern_result(Value r) {
@@ -168,7 +225,6 @@ int32_t WorldTable::intern_belief(const int32_t* ws, size_t n) {
   bstart_.push_back(int32_t(bworlds_.size()));
   belief_index_.emplace(h, b);
   belief_goal_.push_back(-1);
-  bact_.resize(bact_.size() + astride_, -2);
   return b;
 }
 
@@ -190,17 +246,23 @@ bool WorldTable::goal_known(int32_t b, Value goal) {
 }
 
 bool WorldTable::legal(int32_t b, int32_t a) {
-  int32_t e = bact_[size_t(b) * astride_ + size_t(a)];
+  if (!belief_legal_) {
+    size_t n = belief_size(b);
+    for (size_t i = 0; i < n; ++i)
+      if (!world_legal(belief(b)[i], a)) return false;
+    return true;
+  }
+  int32_t e = bact(b, a);
   if (e != -2) return e != -1;
   bool all = true;
   size_t n = belief_size(b);
   for (size_t i = 0; i < n && all; ++i) all = world_legal(belief(b)[i], a);
-  bact_[size_t(b) * astride_ + size_t(a)] = all ? -3 : -1;
+  bact(b, a) = all ? -3 : -1;
   return all;
 }
 
 int32_t WorldTable::partition(int32_t b, int32_t a) {
-  int32_t e = bact_[size_t(b) * astride_ + size_t(a)];
+  int32_t e = bact(b, a);
   if (e >= 0) return e;
   size_t n = belief_size(b);
   Value def = E.action_definition(action(a));
@@ -249,8 +311,7 @@ int32_t WorldTable::partition(int32_t b, int32_t a) {
     groups_.push_back(rs[size_t(g)]);
     groups_.push_back(gbelief[size_t(g)]);
   }
-  // (intern_belief may have grown bact_)
-  bact_[size_t(b) * astride_ + size_t(a)] = off;
+  bact(b, a) = off;
   return off;
 }
 

@@ -11,6 +11,37 @@ namespace ergo {
 
 class ErgoState;
 
+// A map from 64-bit keys (all but ~0) to int32 values, by open addressing
+// with linear probing, kept at most half full.
+class KeyMap {
+ public:
+  // The value of key, or nullptr.
+  const int32_t* find(uint64_t key) const {
+    if (slots_.empty()) return nullptr;
+    for (size_t j = home(key);; j = (j + 1) & mask_) {
+      if (slots_[j].key == key) return &slots_[j].val;
+      if (slots_[j].key == kEmpty) return nullptr;
+    }
+  }
+  // The value of key, made `fresh` if missing. The reference stays valid
+  // until the next call of slot().
+  int32_t& slot(uint64_t key, int32_t fresh);
+  size_t size() const { return count_; }
+
+ private:
+  static constexpr uint64_t kEmpty = ~uint64_t(0);
+  struct Slot {
+    uint64_t key = kEmpty;
+    int32_t val = 0;
+  };
+  size_t home(uint64_t key) const {
+    uint64_t x = key * 0x9e3779b97f4a7c15ULL;
+    return size_t(x ^ (x >> 29) ^ (x >> 47)) & mask_;
+  }
+  std::vector<Slot> slots_;
+  size_t mask_ = 0, count_ = 0;
+};
+
 // The planners of Chapter 12 search over belief states: ordered lists of
 // possible world states. A WorldTable gives every distinct world state (a row
 // of fluent values, compared with equal?) a small integer, and every distinct
@@ -43,7 +74,9 @@ class WorldTable {
   // the order in which their results first appear.
   enum class Order { Loose, Tight };
 
-  WorldTable(Interp& I, Order order);
+  // belief_legal: whether legal() remembers its answer per belief (worth it
+  // when the same belief is asked about the same action again and again)
+  WorldTable(Interp& I, Order order, bool belief_legal = true);
   WorldTable(const WorldTable&) = delete;
   WorldTable& operator=(const WorldTable&) = delete;
 
@@ -92,11 +125,13 @@ class WorldTable {
   bool world_legal(int32_t w, int32_t a);
   void world_effects(int32_t w, int32_t a);
   int32_t intern_result(Value r);
-  void grow_action_stride();
+  // The entry of (belief, action) in bact_, made (as -2) if missing.
+  int32_t& bact(int32_t b, int32_t a) { return bact_.slot(uint64_t(uint32_t(b)) << 32 | uint32_t(a), -2); }
 
   Interp& I;
   ErgoState& E;
   Order order_;
+  bool belief_legal_;
   size_t width_;
   int32_t loaded_ = -1;  // the world the fluent cells hold, or -1
 
@@ -106,7 +141,8 @@ class WorldTable {
 
   AppendOnlyRoots actions_roots_;
   std::vector<Value> actions_;
-  std::unordered_multimap<uint64_t, int32_t> action_index_;
+  KeyMap action_index_;               // hash -> the latest action with it
+  std::vector<int32_t> action_chain_;  // action -> an earlier one with its hash, or -1
   std::vector<std::vector<WorldAct>> world_acts_;  // per action, per world
   std::vector<int8_t> world_goal_;                 // -1 unknown
 
@@ -118,11 +154,18 @@ class WorldTable {
   std::vector<int32_t> bstart_;  // belief b is bworlds_[bstart_[b] .. bstart_[b+1])
   std::unordered_multimap<uint64_t, int32_t> belief_index_;
   std::vector<int8_t> belief_goal_;
-  // Per belief and action (stride astride_): -2 not computed, -1 not legal,
-  // -3 legal with the partition not computed, else the offset in groups_ of
-  // [count, then count Groups].
-  size_t astride_ = 8;
-  std::vector<int32_t> bact_;
+  // Per (belief, action), an open-addressing table keyed by b << 32 | a:
+  // -2 not computed, -1 not legal, -3 legal with the partition not
+  // computed, else the offset in groups_ of [count, then count Groups].
+  KeyMap bact_;
+  // actions by identity (each kept in actions_roots_), before equal?; a
+  // direct-mapped cache in front
+  KeyMap action_seen_;
+  struct SeenSlot {
+    uint64_t bits = 0;
+    int32_t id = -1;
+  };
+  std::vector<SeenSlot> seen_cache_ = std::vector<SeenSlot>(1024);
   std::vector<int32_t> groups_;
 
   // scratch for partitions
