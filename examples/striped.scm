@@ -1,6 +1,7 @@
 ;;; striped.scm — build a striped tower (blue on top, then red, ...) from a stack of unknown colours.
-;;; Run: build/ergo -f examples/striped.scm -m            (a knowledge-based program, ergo-gendo)
-;;;      build/ergo -f examples/striped.scm -m search     (blind search, ergo-genplan: seconds)
+;;; Run: build/ergo -f examples/striped.scm -m
+;;; (a knowledge-based program, with ergo-gendo; `-m search` searches blindly
+;;; with ergo-genplan instead, which takes a few seconds)
 ;;;
 ;;; Stack A holds as many red blocks as blue ones, in an unknown order. The
 ;;; robot can try to take the top block of A or B (told its colour, or fail

@@ -14,6 +14,7 @@
 #include "ergo/bat.hpp"
 #include "ergo/ergo.hpp"
 #include "expand/macros.hpp"
+#include "online/tcp.hpp"
 #include "online/threads.hpp"
 #include "core/embedded.hpp"
 #include "read/printer.hpp"
@@ -22,6 +23,7 @@
 #include "runtime/port.hpp"
 #include "runtime/structs.hpp"
 #include "vm/opcodes.hpp"
+#include <cstdlib>
 #include "vm/vm.hpp"
 
 namespace ergo {
@@ -29,13 +31,16 @@ namespace ergo {
 namespace {
 
 size_t default_stack_bytes() {
-  // The Scheme stack may use a quarter of physical memory (at most 8 GB).
-  long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
-  size_t phys = pages > 0 && page > 0 ? size_t(pages) * size_t(page) : (size_t(4) << 30);
-  size_t want = phys / 4;
-  if (want > (size_t(8) << 30)) want = size_t(8) << 30;
-  if (want < (size_t(256) << 20)) want = size_t(256) << 20;
-  return want;
+  // 512 MB of address space (committed only as it is used): room for some
+  // ten million nested non-tail calls, while a runaway recursion stops with
+  // an error in seconds rather than exhausting the machine. ERGO_STACK_MB
+  // overrides it.
+  size_t mb = 512;
+  if (const char* env = std::getenv("ERGO_STACK_MB")) {
+    long v = std::strtol(env, nullptr, 10);
+    if (v >= 16) mb = size_t(v);
+  }
+  return mb << 20;
 }
 
 std::string dirname_of(const std::string& path) {
@@ -61,6 +66,7 @@ Interp::Interp() : symbols(heap), roots(heap), inflight(heap, kFalse) {
       pthread_attr_destroy(&attr);
     }
   }
+  main_thread_.is_main = true;
   heap.add_thread_stack(&main_thread_.stack);
   gil.acquire(*this, main_thread_);
 
@@ -85,6 +91,7 @@ Interp::Interp() : symbols(heap), roots(heap), inflight(heap, kFalse) {
   stdout_port = make_port_object(*this, new FdPort("stdout", 1, Port::kOutput, false));
   stderr_port = make_port_object(*this, new FdPort("stderr", 2, Port::kOutput, false, true));
   stdin_port = make_port_object(*this, new FdPort("stdin", 0, Port::kInput, false));
+  for (Value p : {stdout_port, stderr_port, stdin_port}) port_of(p)->set_blocking(this);
   auto make_param = [&](Value v) {
     Generic* g = heap.make_generic(Type::Parameter, 2, 0);
     g->vals[0] = v;
@@ -98,6 +105,7 @@ Interp::Interp() : symbols(heap), roots(heap), inflight(heap, kFalse) {
   register_core_primitives(*this);
   register_ergo(*this);
   register_thread_primitives(*this);
+  register_tcp_primitives(*this);
   for (auto& ip : kInlinePrims) {
     Value p = builtin(ip.name);
     inline_originals_[ip.op] = p;
@@ -214,11 +222,8 @@ uint8_t Interp::inline_op_for(Value cell, int argc) const {
 Value Interp::apply(Value proc, const Value* args, int argc) { return current_->vm->apply(proc, args, argc); }
 
 void Interp::safe_point() {
-  if (break_requested.exchange(0)) throw_exn(*this, ExnKind::Break, "user break");
-  if (current_->kill_requested && attention.load() > 0) {
-    attention.fetch_sub(1);
-    throw ThreadKilled{};
-  }
+  if (current_ == &main_thread_ && break_requested.exchange(0)) throw_exn(*this, ExnKind::Break, "user break");
+  if (current_->kill_requested) throw ThreadKilled{};
   if (gil.waiting() > 0) gil.maybe_yield(*this, *current_);
 }
 
