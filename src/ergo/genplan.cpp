@@ -153,6 +153,9 @@ void GenPlanner::node_actions(int32_t b, int32_t* from, int32_t* to) {
   // a procedure: called with the worlds of b as the possible states
   Value l = sets_.call_with(b, acts_);
   wt_.forget_loaded();
+  Value t = l;
+  while (is_pair(t)) t = cdr(t);
+  if (!t.is_null()) throw_wrong_type(I, "ergo-genplan", "list?", l);
   *from = int32_t(acts_arena_.size());
   for (; is_pair(l); l = cdr(l)) acts_arena_.push_back(wt_.intern_action(car(l)));
   *to = int32_t(acts_arena_.size());

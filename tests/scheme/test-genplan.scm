@@ -89,6 +89,7 @@
       (message (lambda () (ergo-genplan (lambda (x) x) acts))))
 (test "the actions must be a list or a thunk" "ergo-genplan: actions must be a function of no arguments"
       (message (lambda () (ergo-genplan towers? 'pick!))))
+(test-error "actions from a procedure must be a list" (ergo-genplan towers? (lambda () 'pick!) #:draw? #f))
 (test-error "#:states must be positive" (ergo-genplan towers? acts #:states 0))
 (test-error "an unknown keyword" (ergo-genplan towers? acts #:size 3))
 
