@@ -40,9 +40,37 @@ WorldTable::WorldTable(Interp& interp, Order order, bool belief_legal)
 
 // --- worlds ---------------------------------------------------------------------
 
+namespace {
+// A hash code consistent with equal? for fluent values and actions: a walk of the list
+// structure without allocation, atoms by identity (symbols are interned,
+// fixnums and characters immediate), anything else by equal_hash.
+uint64_t value_hash(Value a) {
+  Value stack[32];
+  int top = 0;
+  stack[top++] = a;
+  uint64_t h = 0x51ed27;
+  int budget = 256;
+  while (top > 0 && budget-- > 0) {
+    Value x = stack[--top];
+    if (is_pair(x)) {
+      h = mix(h, 0x0cabd122);
+      if (top + 2 > 32) return mix(h, equal_hash(x));
+      stack[top++] = cdr(x);
+      stack[top++] = car(x);
+    } else if (!x.is_object() || is_symbol(x)) {
+      h = mix(h, x.bits());
+    } else {
+      h = mix(h, equal_hash(x));
+    }
+  }
+  return h == ~uint64_t(0) ? 0 : h;
+}
+}  // namespace
+
+
 int32_t WorldTable::intern_row(const Value* row) {
   uint64_t h = 0;
-  for (size_t i = 0; i < width_; ++i) h = mix(h, equal_hash(row[i]));
+  for (size_t i = 0; i < width_; ++i) h = mix(h, value_hash(row[i]));
   auto range = row_index_.equal_range(h);
   for (auto it = range.first; it != range.second; ++it) {
     const Value* other = this->row(it->second);
@@ -87,32 +115,6 @@ void WorldTable::load(int32_t w) {
 
 // --- actions and results --------------------------------------------------------
 
-namespace {
-// A hash code consistent with equal? for actions: a walk of the list
-// structure without allocation, atoms by identity (symbols are interned,
-// fixnums and characters immediate), anything else by equal_hash.
-uint64_t action_hash(Value a) {
-  Value stack[32];
-  int top = 0;
-  stack[top++] = a;
-  uint64_t h = 0x51ed27;
-  int budget = 256;
-  while (top > 0 && budget-- > 0) {
-    Value x = stack[--top];
-    if (is_pair(x)) {
-      h = mix(h, 0x0cabd122);
-      if (top + 2 > 32) return mix(h, equal_hash(x));
-      stack[top++] = cdr(x);
-      stack[top++] = car(x);
-    } else if (!x.is_object() || is_symbol(x)) {
-      h = mix(h, x.bits());
-    } else {
-      h = mix(h, equal_hash(x));
-    }
-  }
-  return h == ~uint64_t(0) ? 0 : h;
-}
-}  // namespace
 
 int32_t WorldTable::intern_action(Value a) {
   // the same object again (actions_roots_ keeps every object seen alive, so
@@ -123,7 +125,7 @@ int32_t WorldTable::intern_action(Value a) {
     slot = SeenSlot{a.bits(), *seen};
     return *seen;
   }
-  uint64_t h = action_hash(a);
+  uint64_t h = value_hash(a);
   int32_t id = -1;
   const int32_t* head = action_index_.find(h);
   for (int32_t i = head ? *head : -1; i >= 0 && id < 0; i = action_chain_[size_t(i)])
@@ -278,14 +280,17 @@ int32_t WorldTable::partition(int32_t b, int32_t a) {
     scratch_w_.push_back(wa.next);
   }
   // the distinct results in order of first appearance
-  std::vector<int32_t> rs;
+  std::vector<int32_t>& rs = scratch_rs_;
+  rs.clear();
   for (int32_t r : scratch_r_)
     if (std::find(rs.begin(), rs.end(), r) == rs.end()) rs.push_back(r);
   // each group's worlds: in order without sensing; with sensing the book's
   // implementation conses each world onto its group, so they come reversed
-  std::vector<int32_t> gbelief(rs.size());
-  std::vector<int32_t> gsize(rs.size());
-  std::vector<int32_t> ws;
+  std::vector<int32_t>& gbelief = scratch_gb_;
+  std::vector<int32_t>& gsize = scratch_gs_;
+  std::vector<int32_t>& ws = scratch_ws_;
+  gbelief.resize(rs.size());
+  gsize.resize(rs.size());
   for (size_t g = 0; g < rs.size(); ++g) {
     ws.clear();
     if (senses) {

@@ -169,7 +169,7 @@ class WorldTable {
   std::vector<int32_t> groups_;
 
   // scratch for partitions
-  std::vector<int32_t> scratch_r_, scratch_w_, order_idx_;
+  std::vector<int32_t> scratch_r_, scratch_w_, order_idx_, scratch_rs_, scratch_gb_, scratch_gs_, scratch_ws_;
 };
 
 }  // namespace ergo
