@@ -44,3 +44,7 @@ foreach(t ${ERGO_ONLINE_TESTS})
   get_filename_component(name ${t} NAME_WE)
   add_test(NAME online-${name} COMMAND bash ${t} $<TARGET_FILE:ergo>)
 endforeach()
+
+# The REPL in a real terminal (needs tmux; skipped otherwise).
+add_test(NAME repl-tty COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/repl-tty.sh $<TARGET_FILE:ergo>)
+set_tests_properties(repl-tty PROPERTIES SKIP_RETURN_CODE 77)
