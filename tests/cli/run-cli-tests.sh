@@ -74,6 +74,13 @@ contains "unknown action named" "frob!" "$(cat "$tmp/stderr")"
 # deep non-tail recursion does not crash; a runaway one stops with an error
 check "10^6-deep recursion" "1000000" \
   "$("$ergo" -e '(define (f n) (if (= n 0) 0 (+ 1 (f (- n 1)))))' -e '(f 1000000)')"
+"$ergo" -e '(define (f n) (if (= n 0) (car 0) (+ 1 (f (- n 1)))))' -e '(f 1000000)' 2>"$tmp/stderr"; rc=$?
+check "error at the bottom of a deep recursion: status" "1" "$rc"
+check "error at the bottom of a deep recursion: message" "car: contract violation" "$(head -1 "$tmp/stderr")"
+check "10^8-round tail loop" "100000000" \
+  "$("$ergo" -e '(let loop ((i 0)) (if (< i 100000000) (loop (+ i 1)) i))')"
+"$ergo" -e '(let loop ((i 0)) (if (< i 100000000) (loop (+ i 1)) (car i)))' 2>"$tmp/stderr"; rc=$?
+check "error at the end of a tail loop" "1 car: contract violation" "$rc $(head -1 "$tmp/stderr")"
 ERGO_STACK_MB=64 "$ergo" -e '(define (g n) (+ 1 (g n)))' -e '(g 1)' 2>"$tmp/stderr"; rc=$?
 check "runaway recursion status" "1" "$rc"
 contains "runaway recursion message" "out of memory" "$(cat "$tmp/stderr")"
