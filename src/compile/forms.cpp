@@ -380,18 +380,19 @@ Node* f_or(Analyzer& A, Value form, Scope* s) {
   return acc;
 }
 
-// (when test body ...+) / (unless test body ...+)
+// (when test body ...+) / (unless test body ...+). As in Racket, the bodies of
+// when, unless and the clauses of cond and case are internal-definition contexts.
 Node* f_when(Analyzer& A, Value form, Scope* s) {
   if (nargs(A, form) < 2) A.bad_syntax(form);
   Node* c = A.analyze(arg(A, form, 0), s);
-  Node* b = A.analyze_seq(cdr(cdr(form)), s, form);
+  Node* b = A.analyze_body(cdr(cdr(form)), A.new_scope(s), form);
   return A.arena.make<IfNode>(c, b, A.void_node());
 }
 
 Node* f_unless(Analyzer& A, Value form, Scope* s) {
   if (nargs(A, form) < 2) A.bad_syntax(form);
   Node* c = A.analyze(arg(A, form, 0), s);
-  Node* b = A.analyze_seq(cdr(cdr(form)), s, form);
+  Node* b = A.analyze_body(cdr(cdr(form)), A.new_scope(s), form);
   return A.arena.make<IfNode>(c, A.void_node(), b);
 }
 
@@ -409,7 +410,7 @@ Node* f_cond(Analyzer& A, Value form, Scope* s) {
     if (A.refers_to(car(c), s, else_sym)) {
       if (i != clauses.size() - 1) A.bad_syntax(form, "bad syntax (`else' clause must be last)", c);
       if (cdr(c).is_null()) A.bad_syntax(form, "missing expressions in `else' clause", c);
-      acc = A.analyze_seq(cdr(c), s, c);
+      acc = A.analyze_body(cdr(c), A.new_scope(s), c);
       continue;
     }
     if (cdr(c).is_null()) {
@@ -436,7 +437,7 @@ Node* f_cond(Analyzer& A, Value form, Scope* s) {
       acc = let;
       continue;
     }
-    acc = A.arena.make<IfNode>(A.analyze(car(c), s), A.analyze_seq(cdr(c), s, c), acc);
+    acc = A.arena.make<IfNode>(A.analyze(car(c), s), A.analyze_body(cdr(c), A.new_scope(s), c), acc);
   }
   return acc;
 }
@@ -467,7 +468,7 @@ Node* f_case(Analyzer& A, Value form, Scope* s) {
     if (is_pair(cdr(c)) && A.refers_to(car(cdr(c)), ls, A.I.sym.arrow)) {
       body = A.call(A.analyze(car(cdr(cdr(c))), ls), {A.local_ref(t, ls)}, c);
     } else {
-      body = A.analyze_seq(cdr(c), ls, c);
+      body = A.analyze_body(cdr(c), A.new_scope(ls), c);
     }
     if (is_else) {
       acc = body;

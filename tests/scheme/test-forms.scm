@@ -215,3 +215,10 @@
       (eval-msg 'quasiquote '(unquote)))
 (test "case: dotted clause" "case: bad syntax (illegal use of `.' in clause)\n  at: ((1) . 5)\n  in: (case 1 ((1) . 5))"
       (eval-msg 'case 1 '((1) . 5)))
+;; the bodies of when, unless, and cond and case clauses are internal-definition contexts
+(test "define in cond" 2 (cond (#t (define x 1) (+ x 1))))
+(test "define in cond else" 3 (cond (#f 0) (else (define y 3) y)))
+(test "define in when" 2 (when #t (define x 1) (+ x 1)))
+(test "define in unless" 4 (unless #f (define (f) 4) (f)))
+(test "define in case" 5 (case 1 ((1) (define x 5) x) (else 0)))
+(test "cond body local" 'outer (let ((x 'outer)) (cond (#t (define x 'inner) x)) x))
