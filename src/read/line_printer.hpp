@@ -116,6 +116,53 @@ struct PrintSeq {
   bool has_marker() const { return marker || !marker_name.is_empty_slot(); }
 };
 
+// A stack of printer frames (each holding a PrintSeq named seq). The
+// frames' Values live in a RootedValues beside them (frame i's at
+// 3i .. 3i+2), so the collector sees them; the copies kept in the frames
+// themselves are cleared.
+template <class Frame>
+class SeqFrameStack {
+ public:
+  explicit SeqFrameStack(Heap& heap) : values_(heap) {}
+  size_t size() const { return frames_.size(); }
+  bool empty() const { return frames_.empty(); }
+  void push(const Frame& f) {
+    frames_.push_back(without_values(f));
+    values_.push_back(f.seq.src);
+    values_.push_back(f.seq.aux);
+    values_.push_back(f.seq.marker_name);
+  }
+  Frame top() const {
+    Frame f = frames_.back();
+    size_t base = values_.size() - 3;
+    f.seq.src = values_[base];
+    f.seq.aux = values_[base + 1];
+    f.seq.marker_name = values_[base + 2];
+    return f;
+  }
+  void replace_top(const Frame& f) {
+    frames_.back() = without_values(f);
+    size_t base = values_.size() - 3;
+    values_[base] = f.seq.src;
+    values_[base + 1] = f.seq.aux;
+    values_[base + 2] = f.seq.marker_name;
+  }
+  void pop() {
+    frames_.pop_back();
+    for (int i = 0; i < 3; ++i) values_.pop_back();
+  }
+
+ private:
+  static Frame without_values(Frame f) {
+    f.seq.src = Value();
+    f.seq.aux = Value();
+    f.seq.marker_name = Value();
+    return f;
+  }
+  std::vector<Frame> frames_;
+  RootedValues values_;
+};
+
 // Writes values on one line into a PrintOut. The traversal is iterative:
 // its work stack lives in C++ heap memory (the Values in a RootedValues), so
 // deep nesting costs no C++ stack.
@@ -194,8 +241,7 @@ class LinePrinter {
   PrintGraph& graph_;
   PrintStyle style_;
   PrintFlavor flavor_;
-  std::vector<Frame> frames_;   // Values of frame i live in frame_values_[3i .. 3i+2]
-  RootedValues frame_values_;
+  SeqFrameStack<Frame> frames_;
   std::unordered_map<const Object*, std::vector<std::pair<Value, Value>>> hash_orders_;
 };
 

@@ -124,7 +124,7 @@ constexpr size_t kIndentBody = 2;
 class PrettyPrinter {
  public:
   PrettyPrinter(Interp& I, PrintGraph& graph, PrintStyle style, size_t width)
-      : graph_(graph), line_(I, graph, style, PrintFlavor::Pretty), width_(width), frame_values_(I.heap) {}
+      : graph_(graph), line_(I, graph, style, PrintFlavor::Pretty), width_(width), frames_(I.heap) {}
 
   void print(PrintOut& out, Value v, Quoting q) {
     if (width_ == kPrettyUnlimited) {
@@ -156,39 +156,10 @@ class PrettyPrinter {
   };
 
   // --- the frame stack (Values in a RootedValues: heap invariant 1) ---------
-  void push(const Frame& f) {
-    Frame meta = f;
-    meta.seq.src = Value();
-    meta.seq.aux = Value();
-    meta.seq.marker_name = Value();
-    frames_.push_back(meta);
-    frame_values_.push_back(f.seq.src);
-    frame_values_.push_back(f.seq.aux);
-    frame_values_.push_back(f.seq.marker_name);
-  }
-  Frame load_top() {
-    Frame f = frames_.back();
-    size_t base = frame_values_.size() - 3;
-    f.seq.src = frame_values_[base];
-    f.seq.aux = frame_values_[base + 1];
-    f.seq.marker_name = frame_values_[base + 2];
-    return f;
-  }
-  void pop() {
-    frames_.pop_back();
-    for (int i = 0; i < 3; ++i) frame_values_.pop_back();
-  }
-  void store_top(const Frame& f) {
-    Frame& meta = frames_.back();
-    meta = f;
-    meta.seq.src = Value();
-    meta.seq.aux = Value();
-    meta.seq.marker_name = Value();
-    size_t base = frame_values_.size() - 3;
-    frame_values_[base] = f.seq.src;
-    frame_values_[base + 1] = f.seq.aux;
-    frame_values_[base + 2] = f.seq.marker_name;
-  }
+  void push(const Frame& f) { frames_.push(f); }
+  Frame load_top() { return frames_.top(); }
+  void pop() { frames_.pop(); }
+  void store_top(const Frame& f) { frames_.replace_top(f); }
 
   // --- output helpers ---------------------------------------------------------
   // Move to column `to`: on the same line when the current column is before
@@ -526,8 +497,7 @@ class PrettyPrinter {
   PrintGraph& graph_;
   LinePrinter line_;
   size_t width_;
-  std::vector<Frame> frames_;   // Values of frame i live in frame_values_[3i .. 3i+2]
-  RootedValues frame_values_;
+  SeqFrameStack<Frame> frames_;
 };
 
 }  // namespace

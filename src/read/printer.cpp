@@ -366,46 +366,12 @@ void PrintOut::put(std::string_view s) {
 // ---------------------------------------------------------------------------
 
 LinePrinter::LinePrinter(Interp& I, PrintGraph& graph, PrintStyle style, PrintFlavor flavor)
-    : I(I), graph_(graph), style_(style), flavor_(flavor), frame_values_(I.heap) {}
+    : I(I), graph_(graph), style_(style), flavor_(flavor), frames_(I.heap) {}
 
-void LinePrinter::push(const Frame& f) {
-  Frame meta = f;
-  meta.seq.src = Value();
-  meta.seq.aux = Value();
-  meta.seq.marker_name = Value();
-  frames_.push_back(meta);
-  frame_values_.push_back(f.seq.src);
-  frame_values_.push_back(f.seq.aux);
-  frame_values_.push_back(f.seq.marker_name);
-}
-
-LinePrinter::Frame LinePrinter::load_top() {
-  Frame f = frames_.back();
-  size_t base = frame_values_.size() - 3;
-  f.seq.src = frame_values_[base];
-  f.seq.aux = frame_values_[base + 1];
-  f.seq.marker_name = frame_values_[base + 2];
-  return f;
-}
-
-void LinePrinter::store_top(const Frame& f) {
-  Frame& meta = frames_.back();
-  meta = f;
-  meta.seq.src = Value();
-  meta.seq.aux = Value();
-  meta.seq.marker_name = Value();
-  size_t base = frame_values_.size() - 3;
-  frame_values_[base] = f.seq.src;
-  frame_values_[base + 1] = f.seq.aux;
-  frame_values_[base + 2] = f.seq.marker_name;
-}
-
-void LinePrinter::pop() {
-  frames_.pop_back();
-  frame_values_.pop_back();
-  frame_values_.pop_back();
-  frame_values_.pop_back();
-}
+void LinePrinter::push(const Frame& f) { frames_.push(f); }
+LinePrinter::Frame LinePrinter::load_top() { return frames_.top(); }
+void LinePrinter::store_top(const Frame& f) { frames_.replace_top(f); }
+void LinePrinter::pop() { frames_.pop(); }
 
 Quoting LinePrinter::to_quoted(PrintOut& out, Quoting q, Value v) {
   if (q != Quoting::Unquoted) return q;
