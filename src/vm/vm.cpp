@@ -210,9 +210,7 @@ void Vm::adapt_arguments(Value callee, Value code, Value* a, int argc) {
 
 Value Vm::apply(Value proc, const Value* args, int argc) {
   Value* base = sp_;
-  if (__builtin_expect(stack_limit_ != stack_normal_limit_, 0) && base < stack_normal_limit_ - (stack_hard_limit_ - stack_normal_limit_)) {
-    stack_limit_ = stack_normal_limit_;  // the overflow has been handled: re-arm the reserve
-  }
+  rearm_stack_reserve(base);
   if (base + argc + 1 + 64 > stack_limit_) check_stack(base + argc + 1 + 64);
   base[0] = proc;
   for (int i = 0; i < argc; ++i) base[1 + i] = args[i];
@@ -243,7 +241,8 @@ Value Vm::apply(Value proc, const Value* args, int argc) {
 // exception run on top of the full stack: so the first overflow opens the
 // reserve for them. The reserve is re-armed once the stack is back well
 // below the ordinary limit (checked in apply, which the REPL and the loader
-// go through for every form). Overflowing the reserve too means the handlers
+// go through for every form, and when a continuation is invoked, which is how
+// a handler escapes). Overflowing the reserve too means the handlers
 // themselves recurse without end: that is reported and the process exits.
 void Vm::check_stack(Value* top) {
   if (top > stack_limit_) {
@@ -504,6 +503,7 @@ Value Vm::run(Value* entry_slot, int entry_argc) {
           size_t len = vector_length(seg);
           std::memcpy(level_base_, vector_data(seg), len * sizeof(Value));
           sp = level_base_ + len;
+          rearm_stack_reserve(sp);
           ret_fp = fix(kinfo->ret_fp);
           ret_pc = fix(kinfo->ret_pc);
           goto do_return;
@@ -1071,6 +1071,7 @@ Value Vm::run(Value* entry_slot, int entry_argc) {
       size_t len = vector_length(seg);
       std::memcpy(level_base_, vector_data(seg), len * sizeof(Value));
       sp = level_base_ + len;
+      rearm_stack_reserve(sp);
       ret_fp = fix(kinfo->ret_fp);
       ret_pc = fix(kinfo->ret_pc);
       r = j.value;

@@ -83,6 +83,15 @@ class Vm : public RootScanner {
   [[noreturn]] void throw_not_procedure(Value f, Value* args, int argc);
   void adapt_arguments(Value callee, Value code, Value* args, int argc);
   void check_stack(Value* top);
+  // After a stack overflow the limit is the hard one (see check_stack); once
+  // the stack is back below the ordinary limit by the reserve's size, the
+  // ordinary limit applies again.
+  void rearm_stack_reserve(Value* top) {
+    if (__builtin_expect(stack_limit_ != stack_normal_limit_, 0) &&
+        top < stack_normal_limit_ - (stack_hard_limit_ - stack_normal_limit_)) {
+      stack_limit_ = stack_normal_limit_;
+    }
+  }
   Value capture_continuation(Value* sp_after, Value* fp, int pc_off);
 
   Interp& I;

@@ -83,6 +83,9 @@ check "10^8-round tail loop" "100000000" \
 check "error at the end of a tail loop" "1 car: contract violation" "$rc $(head -1 "$tmp/stderr")"
 ERGO_STACK_MB=64 "$ergo" -e '(define (g n) (+ 1 (g n)))' -e '(g 1)' 2>"$tmp/stderr"; rc=$?
 check "runaway recursion status" "1" "$rc"
+check "stack overflows caught one after another" "'(0 1 2)" \
+  "$(ERGO_STACK_MB=32 "$ergo" -e '(define (g n) (+ 1 (g n)))' \
+      -e '(for/list ([i 3]) (with-handlers ([exn:fail:out-of-memory? (lambda (e) i)]) (g 1)))' 2>&1)"
 contains "runaway recursion message" "out of memory" "$(cat "$tmp/stderr")"
 check "2^22-step ERGO program" "4194304" \
   "$("$ergo" -f bat.scm -e '(length (ergo-do (:while (< n 4194304) (:act inc!))))' 2>&1 | tail -1)"
