@@ -29,6 +29,8 @@
 (test-error "unknown mode" (ergo-do #:mode 'sideways (:act a)))
 (test-error "not a program" (ergo-do 'inc!))
 (test-error "a non-program inside :begin" (ergo-do (:begin (note! 1) (:act a))))
+(test "a non-program inside :begin is named" ":begin: contract violation\n  expected: ERGO program\n  given: '(note! 1)"
+      (with-handlers ((exn? exn-message)) (ergo-do (:begin (note! 1) (:act a)))))
 
 ;; choice and backtracking
 (test "choose in source order" '(a) (ergo-do (:choose (:act a) (:act b))))
