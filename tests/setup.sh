@@ -1,7 +1,20 @@
 #!/bin/sh
 # setup.sh — install the Debian packages the build and the tests need (run as root).
 set -e
-PACKAGES="build-essential cmake pkg-config libgmp-dev libedit-dev libboost-dev libboost-system-dev libfmt-dev catch2 tmux graphviz"
+# One package a line, so that a new need is a one-line change.
+PACKAGES="
+build-essential
+cmake
+pkg-config
+libgmp-dev
+libedit-dev
+libboost-dev
+libboost-system-dev
+libfmt-dev
+catch2
+tmux
+graphviz
+"
 missing=""
 for p in $PACKAGES; do
   dpkg -s "$p" >/dev/null 2>&1 || missing="$missing $p"
