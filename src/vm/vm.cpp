@@ -1,269 +1,14 @@
-// vm.cpp — the dispatch loop: calls, returns, tail calls, inline primitives, errors.
+// vm.cpp — the dispatch loop: instructions, the two common calls, returns, inline primitives.
 #include "vm/vm.hpp"
 
-#include <sys/mman.h>
-
-#include <algorithm>
-#include <cstdio>
-#include <cstring>
-
-#include "read/printer.hpp"
 #include "runtime/equal.hpp"
 #include "runtime/numbers.hpp"
 
 namespace ergo {
 
 namespace {
-
 inline Value fix(int64_t n) { return Value::fixnum(n); }
-
-// A Continuation object: vals [saved stack segment (Vector)], raw ContInfo.
-struct ContInfo {
-  int level;
-  int64_t level_base_off;  // offset of the run's base in the stack
-  int64_t ret_fp;          // fixnum payloads of the return info
-  int64_t ret_pc;
-};
-
-inline ContInfo* cont_info(Value k) { return reinterpret_cast<ContInfo*>(as_generic(k)->raw()); }
-
 }  // namespace
-
-Vm::Vm(Interp& interp, size_t stack_bytes) : I(interp) {
-  stack_bytes_ = stack_bytes;
-  void* p = mmap(nullptr, stack_bytes_, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0);
-  if (p == MAP_FAILED) {
-    std::fprintf(stderr, "ergo: cannot reserve the Scheme stack\n");
-    std::abort();
-  }
-  stack_base_ = static_cast<Value*>(p);
-  // Keep a margin so that primitives spreading arguments have room, and an
-  // overflow reserve (see check_stack) above the ordinary limit.
-  size_t slots = stack_bytes_ / sizeof(Value);
-  size_t reserve = slots / 16;
-  stack_hard_limit_ = stack_base_ + slots - 4096;
-  stack_normal_limit_ = stack_hard_limit_ - reserve;
-  stack_limit_ = stack_normal_limit_;
-  sp_ = stack_base_;
-  level_base_ = stack_base_;
-  raise_proc = kFalse;
-  I.heap.add_root_scanner(this);
-}
-
-Vm::~Vm() {
-  I.heap.remove_root_scanner(this);
-  munmap(stack_base_, stack_bytes_);
-}
-
-void Vm::scan_roots(Heap& heap) {
-  heap.mark_range(stack_base_, sp_);
-  heap.mark_value(handlers);
-  heap.mark_value(winders);
-  heap.mark_value(raise_proc);
-}
-
-std::string Vm::procedure_name(Value f) {
-  if (is_closure(f)) {
-    Value n = code_name(closure_code(f));
-    if (is_symbol(n)) return std::string(symbol_name(n));
-    return {};
-  }
-  if (is_primitive(f) || is_type(f, Type::CaseLambda)) {
-    Value n = as_generic(f)->vals[0];
-    if (is_symbol(n)) return std::string(symbol_name(n));
-  }
-  return {};
-}
-
-namespace {
-SrcLoc lookup_srcloc(const CodeInfo* ci, const uint32_t* pc) {
-  if (!ci->nsrcmap || !pc) return ci->loc;
-  uint64_t off = uint64_t(pc - ci->insns);
-  SrcLoc best = ci->loc;
-  for (uint32_t i = 0; i < ci->nsrcmap; ++i) {
-    if (ci->srcmap[2 * i] < off) best = SrcLoc::unpack(ci->srcmap[2 * i + 1]);
-    else break;
-  }
-  return best;
-}
-}  // namespace
-
-SrcLoc Vm::current_location() const {
-  if (!fp_ || fp_ <= stack_base_ || fp_ > sp_) return {};
-  Value f = fp_[-1];
-  if (!is_closure(f)) return {};
-  const CodeInfo* ci = code_info(closure_code(f));
-  if (pc_ < ci->insns || pc_ > ci->insns + ci->ninsns) return ci->loc;
-  return lookup_srcloc(ci, pc_);
-}
-
-std::vector<SrcLoc> Vm::backtrace(size_t max_frames) const {
-  std::vector<SrcLoc> out;
-  const Value* fp = fp_;
-  const uint32_t* pc = pc_;
-  while (fp && fp > stack_base_ && fp <= sp_ && out.size() < max_frames) {
-    Value f = fp[-1];
-    if (!is_closure(f)) break;
-    const CodeInfo* ci = code_info(closure_code(f));
-    SrcLoc l = (pc >= ci->insns && pc <= ci->insns + ci->ninsns) ? lookup_srcloc(ci, pc) : ci->loc;
-    if (l.known()) out.push_back(l);
-    Value rfp = fp[ci->nparams], rpc = fp[ci->nparams + 1];
-    if (!rfp.is_fixnum() || !rpc.is_fixnum() || rpc.as_fixnum() < 0) break;
-    fp = stack_base_ + rfp.as_fixnum();
-    Value cf = fp[-1];
-    if (!is_closure(cf)) break;
-    pc = code_info(closure_code(cf))->insns + rpc.as_fixnum();
-  }
-  return out;
-}
-
-bool Vm::trivial_thunk_value(Value thunk, Value* out) {
-  if (!is_closure(thunk)) return false;
-  const CodeInfo* ci = code_info(closure_code(thunk));
-  if (ci->ninsns != 2 || !ci->simple || ci->nreq != 0 || insn_op(ci->insns[1]) != OP_RETURN) return false;
-  uint32_t w = ci->insns[0];
-  switch (insn_op(w)) {
-    case OP_GREF: {
-      Value v = cell_value(ci->consts[insn_ua(w)]);
-      if (v.is_undefined()) return false;  // let the call raise the error
-      *out = v;
-      return true;
-    }
-    case OP_CONST: *out = ci->consts[insn_ua(w)]; return true;
-    case OP_FIXNUM: *out = Value::fixnum(insn_a(w)); return true;
-    case OP_TRUE: *out = kTrue; return true;
-    case OP_FALSE: *out = kFalse; return true;
-    case OP_NIL: *out = kNull; return true;
-    case OP_VOID: *out = kVoid; return true;
-    default: return false;
-  }
-}
-
-Value Vm::thunk_global_cell(Value thunk) {
-  if (!is_closure(thunk)) return Value();
-  const CodeInfo* ci = code_info(closure_code(thunk));
-  if (ci->ninsns != 2 || !ci->simple || ci->nreq != 0 || insn_op(ci->insns[1]) != OP_RETURN) return Value();
-  uint32_t w = ci->insns[0];
-  if (insn_op(w) != OP_GREF) return Value();
-  return ci->consts[insn_ua(w)];
-}
-
-void Vm::throw_not_procedure(Value f, Value* args, int argc) {
-  (void)args;
-  (void)argc;
-  std::string msg = "application: not a procedure;\n expected a procedure that can be applied to arguments\n  given: ";
-  msg += print_to_string(I, f, PrintStyle::Print);
-  throw_exn(I, ExnKind::Contract, msg);
-}
-
-// Rewrite args[0..argc) into the parameter slots of a non-simple procedure:
-// keyword arguments to their slots, missing optionals as kUnsupplied, the
-// rest list. The caller has reserved frame_slots above args.
-void Vm::adapt_arguments(Value callee, Value code, Value* a, int argc) {
-  CodeInfo* ci = code_info(code);
-  const int nreq = ci->nreq, nopt = ci->nopt, nkeys = ci->nkeys;
-  Value kw[64];
-  int npos = argc;
-  if (nkeys) {
-    Value kwnames = as_generic(code)->vals[kCodeKeywords];
-    for (int k = 0; k < nkeys; ++k) kw[k] = kUnsupplied;
-    int w = 0;
-    for (int i = 0; i < argc; ++i) {
-      if (is_keyword(a[i]) && i + 1 < argc) {
-        int k = 0;
-        while (k < nkeys && vector_data(kwnames)[k] != a[i]) ++k;
-        if (k == nkeys) {
-          std::string msg = "application: procedure does not expect an argument with given keyword\n  procedure: ";
-          msg += print_to_string(I, callee, PrintStyle::Print);
-          msg += "\n  given keyword: ";
-          msg += print_to_string(I, a[i], PrintStyle::Print);
-          throw_exn(I, ExnKind::Contract, msg);
-        }
-        kw[k] = a[i + 1];
-        ++i;
-      } else {
-        a[w++] = a[i];
-      }
-    }
-    npos = w;
-    Value req = as_generic(code)->vals[kCodeKeyRequired];
-    for (int k = 0; k < nkeys; ++k) {
-      if (kw[k].is_unsupplied() && vector_data(req)[k].is_true()) {
-        std::string msg = "application: required keyword argument not supplied\n  procedure: ";
-        msg += print_to_string(I, callee, PrintStyle::Print);
-        msg += "\n  required keyword: ";
-        msg += print_to_string(I, vector_data(kwnames)[k], PrintStyle::Print);
-        throw_exn(I, ExnKind::Contract, msg);
-      }
-    }
-  }
-  if (npos < nreq || (!ci->rest && npos > nreq + nopt)) throw_arity(I, callee, a, npos);
-  for (int i = npos; i < nreq + nopt; ++i) a[i] = kUnsupplied;
-  int slot = nreq + nopt;
-  if (ci->rest) {
-    Value lst = kNull;
-    for (int i = npos - 1; i >= nreq + nopt; --i) lst = I.heap.cons(a[i], lst);
-    a[slot++] = lst;
-  }
-  for (int k = 0; k < nkeys; ++k) a[slot++] = kw[k];
-}
-
-Value Vm::apply(Value proc, const Value* args, int argc) {
-  Value* base = sp_;
-  rearm_stack_reserve(base);
-  if (base + argc + 1 + 64 > stack_limit_) check_stack(base + argc + 1 + 64);
-  base[0] = proc;
-  for (int i = 0; i < argc; ++i) base[1 + i] = args[i];
-  sp_ = base + 1 + argc;
-
-  struct Restore {
-    Vm& vm;
-    Value* base;
-    Value* fp;
-    const uint32_t* pc;
-    int level;
-    Value* level_base;
-    ~Restore() {
-      vm.sp_ = base;
-      vm.fp_ = fp;
-      vm.pc_ = pc;
-      vm.level_ = level;
-      vm.level_base_ = level_base;
-    }
-  } restore{*this, base, fp_, pc_, level_, level_base_};
-
-  ++level_;
-  level_base_ = base;
-  return run(base, argc);
-}
-
-// A stack overflow raises a Scheme exception, and the handlers of that
-// exception run on top of the full stack: so the first overflow opens the
-// reserve for them. The reserve is re-armed once the stack is back well
-// below the ordinary limit (checked in apply, which the REPL and the loader
-// go through for every form, and when a continuation is invoked, which is how
-// a handler escapes). Overflowing the reserve too means the handlers
-// themselves recurse without end: that is reported and the process exits.
-void Vm::check_stack(Value* top) {
-  if (top > stack_limit_) {
-    if (stack_limit_ == stack_hard_limit_) {
-      std::fprintf(stderr, "ergo: out of memory: the Scheme stack is exhausted while handling a stack overflow\n");
-      std::fflush(stderr);
-      std::_Exit(70);
-    }
-    stack_limit_ = stack_hard_limit_;
-    throw_exn(I, ExnKind::OutOfMemory,
-              "out of memory: Scheme recursion too deep (the stack limit of " +
-                  std::to_string(stack_bytes_ >> 20) + " MB is reached)");
-  }
-}
-
-Value Vm::capture_continuation(Value* sp_after, Value* fp, int pc_off) {
-  (void)sp_after;
-  (void)fp;
-  (void)pc_off;
-  return kFalse;
-}
 
 // ---------------------------------------------------------------------------
 // The dispatch loop
@@ -306,6 +51,8 @@ Value Vm::run(Value* entry_slot, int entry_argc) {
 #define TOP() (sp[-1])
 #define NEXT() goto* dispatch[insn_op(*pc)]
 #define A_OPERAND() insn_a(pc[-1])
+  // An error raised from here on is delivered where the call's value would go.
+#define MARK_CALL_FAILPOINT() (e_base = call_slot, e_tail = tail, e_ret_fp = ret_fp, e_ret_pc = ret_pc)
 
   static void* dispatch[] = {
 #define ERGO_OP_LABEL(name, extra, desc) &&L_##name,
@@ -322,31 +69,20 @@ Value Vm::run(Value* entry_slot, int entry_argc) {
       }
 
     do_call: {
+      // A simple closure given exactly its parameters and a plain primitive
+      // are called here; every other call goes through the call protocol
+      // of calls.cpp.
       Value f = call_slot[0];
       if (is_closure(f)) {
-        Value code = closure_code(f);
-        const CodeInfo* nci = code_info(code);
+        const CodeInfo* nci = code_info(closure_code(f));
         Value* nfp = call_slot + 1;
-        Value* top = nfp + nci->frame_slots + nci->max_stack + 1;
-        if (__builtin_expect(top > stack_limit_, 0)) {
-          e_base = call_slot; e_tail = tail; e_ret_fp = ret_fp; e_ret_pc = ret_pc;
+        if (__builtin_expect(!(nci->simple && argc == nci->nreq) ||
+                                 nfp + nci->frame_slots + nci->max_stack + 1 > stack_limit_ || attention_pending(),
+                             0)) {
+          MARK_CALL_FAILPOINT();
           sp = nfp + argc;
           SYNC();
-          check_stack(top);
-        }
-        if (!(nci->simple && argc == nci->nreq)) {
-          e_base = call_slot; e_tail = tail; e_ret_fp = ret_fp; e_ret_pc = ret_pc;
-          sp = nfp + argc;
-          SYNC();
-          adapt_arguments(f, code, nfp, argc);
-        }
-        if (__builtin_expect(I.gil.waiting() | I.break_requested.load(std::memory_order_relaxed) |
-                                 I.attention.load(std::memory_order_relaxed), 0)) {
-          // a safe point: another thread waits for the lock, or a break
-          e_base = call_slot; e_tail = tail; e_ret_fp = ret_fp; e_ret_pc = ret_pc;
-          sp = nfp + nci->nparams;
-          SYNC();
-          I.safe_point();
+          prepare_closure_entry(Call{call_slot, argc, ret_fp, ret_pc, tail}, nci);
         }
         uint32_t np = nci->nparams;
         nfp[np] = ret_fp;
@@ -359,202 +95,35 @@ Value Vm::run(Value* entry_slot, int entry_argc) {
         pc = nci->insns;
         NEXT();
       }
+      MARK_CALL_FAILPOINT();
+      sp = call_slot + 1 + argc;
+      SYNC();
       if (is_primitive(f)) {
         auto* info = reinterpret_cast<const PrimitiveInfo*>(as_generic(f)->raw());
-        if (__builtin_expect(argc < info->min_args || (info->max_args >= 0 && argc > info->max_args), 0)) {
-          e_base = call_slot; e_tail = tail; e_ret_fp = ret_fp; e_ret_pc = ret_pc;
-          sp = call_slot + 1 + argc;
-          SYNC();
+        if (__builtin_expect(argc < info->min_args || (info->max_args >= 0 && argc > info->max_args), 0))
           throw_arity(I, f, call_slot + 1, argc);
-        }
-        if (info->vm_op) {
-          switch (info->vm_op) {
-            case VM_APPLY: {
-              // call_slot: apply f a ... lst
-              Value lst = call_slot[argc];
-              size_t n = 0;
-              for (Value l = lst; is_pair(l); l = cdr(l)) ++n;
-              Value l = lst;
-              for (; is_pair(l); l = cdr(l)) {}
-              if (!l.is_null()) {
-                e_base = call_slot; e_tail = tail; e_ret_fp = ret_fp; e_ret_pc = ret_pc;
-                sp = call_slot + 1 + argc;
-                SYNC();
-                throw_wrong_type(I, "apply", "list?", lst);
-              }
-              if (call_slot + argc + n + 64 > stack_limit_) {
-                e_base = call_slot; e_tail = tail; e_ret_fp = ret_fp; e_ret_pc = ret_pc;
-                sp = call_slot + 1 + argc;
-                SYNC();
-                check_stack(call_slot + argc + n + 64);
-              }
-              // shift f and the leading arguments down over "apply"
-              for (int i = 0; i < argc - 1; ++i) call_slot[i] = call_slot[i + 1];
-              Value* w = call_slot + argc - 1;
-              for (Value x = lst; is_pair(x); x = cdr(x)) *w++ = car(x);
-              argc = int(argc - 2 + n);
-              goto do_call;
-            }
-            case VM_VALUES: {
-              if (argc == 1) {
-                r = call_slot[1];
-              } else {
-                sp = call_slot + 1 + argc;
-                SYNC();
-                r = I.make_values(call_slot + 1, size_t(argc));
-              }
-              sp = call_slot;
-              if (!tail) { PUSH(r); NEXT(); }
-              goto do_return;
-            }
-            case VM_APPLY_VALUES: {
-              Value g = call_slot[1];
-              Value vals = call_slot[2];
-              call_slot[0] = g;
-              if (is_type(vals, Type::Values)) {
-                auto gv = as_generic(vals);
-                if (call_slot + gv->nvals + 64 > stack_limit_) {
-                  sp = call_slot + 3;
-                  SYNC();
-                  check_stack(call_slot + gv->nvals + 64);
-                }
-                for (uint32_t i = 0; i < gv->nvals; ++i) call_slot[1 + i] = gv->vals[i];
-                argc = int(gv->nvals);
-              } else {
-                call_slot[1] = vals;
-                argc = 1;
-              }
-              goto do_call;
-            }
-            case VM_CALLCC: {
-              Value g = call_slot[1];
-              sp = call_slot + 2;
-              SYNC();
-              // The continuation: return into (ret_fp, ret_pc) with the
-              // stack of this run up to call_slot.
-              size_t len = size_t(call_slot - level_base_);
-              Generic* seg = I.heap.make_generic(Type::Vector, uint32_t(len), 0);
-              std::memcpy(seg->vals, level_base_, len * sizeof(Value));
-              Generic* k = I.heap.make_generic(Type::Continuation, 1, sizeof(ContInfo));
-              k->vals[0] = Value::object(seg);
-              auto* kinfo = reinterpret_cast<ContInfo*>(k->raw());
-              kinfo->level = level_;
-              kinfo->level_base_off = level_base_ - stack_base_;
-              if (tail) {
-                kinfo->ret_fp = ret_fp.as_fixnum();
-                kinfo->ret_pc = ret_pc.as_fixnum();
-              } else {
-                kinfo->ret_fp = fp - stack_base_;
-                kinfo->ret_pc = pc - ci->insns;
-              }
-              call_slot[0] = g;
-              call_slot[1] = Value::object(k);
-              argc = 1;
-              goto do_call;
-            }
-            default: break;
-          }
-        }
-        sp = call_slot + 1 + argc;
-        e_base = call_slot; e_tail = tail; e_ret_fp = ret_fp; e_ret_pc = ret_pc;
-        SYNC();
-        r = info->fn(I, call_slot + 1, argc);
-        sp = call_slot;
-        if (!tail) { PUSH(r); NEXT(); }
-        goto do_return;
-      }
-      if (is_type(f, Type::CaseLambda)) {
-        auto g = as_generic(f);
-        for (uint32_t i = 1; i < g->nvals; ++i) {
-          const CodeInfo* cci = code_info(closure_code(g->vals[i]));
-          if (argc >= cci->nreq && (cci->rest || argc <= cci->nreq + cci->nopt)) {
-            call_slot[0] = g->vals[i];
-            goto do_call;
-          }
-        }
-        e_base = call_slot; e_tail = tail; e_ret_fp = ret_fp; e_ret_pc = ret_pc;
-        sp = call_slot + 1 + argc;
-        SYNC();
-        throw_arity(I, f, call_slot + 1, argc);
-      }
-      if (is_type(f, Type::Continuation)) {
-        if (argc == 1) {
-          r = call_slot[1];
-        } else {
-          sp = call_slot + 1 + argc;
-          SYNC();
-          r = I.make_values(call_slot + 1, size_t(argc));
-        }
-        ContInfo* kinfo = cont_info(f);
-        if (kinfo->level < level_) {
-          sp = call_slot + 1 + argc;
-          SYNC();
-          I.inflight.set(r);
-          throw ContinuationJump{f, r};
-        }
-        if (kinfo->level > level_ || kinfo->level_base_off != level_base_ - stack_base_) {
-          e_base = call_slot; e_tail = tail; e_ret_fp = ret_fp; e_ret_pc = ret_pc;
-          sp = call_slot + 1 + argc;
-          SYNC();
-          throw_exn(I, ExnKind::Contract, "continuation application: attempt to cross a continuation barrier");
-        }
-        {
-          Value seg = as_generic(f)->vals[0];
-          size_t len = vector_length(seg);
-          std::memcpy(level_base_, vector_data(seg), len * sizeof(Value));
-          sp = level_base_ + len;
-          rearm_stack_reserve(sp);
-          ret_fp = fix(kinfo->ret_fp);
-          ret_pc = fix(kinfo->ret_pc);
+        if (!info->vm_op) {
+          r = info->fn(I, call_slot + 1, argc);
+          sp = call_slot;
+          if (!tail) { PUSH(r); NEXT(); }
           goto do_return;
         }
       }
-      if (is_type(f, Type::Parameter)) {
-        auto g = as_generic(f);
-        if (argc == 0) {
-          r = g->vals[0];
-        } else if (argc == 1) {
-          Value v = call_slot[1];
-          if (!g->vals[1].is_false()) {
-            // the guard converts (and checks) the new value
-            e_base = call_slot; e_tail = tail; e_ret_fp = ret_fp; e_ret_pc = ret_pc;
-            sp = call_slot + 2;
-            SYNC();
-            v = I.call1(g->vals[1], v);
-          }
-          I.heap.store(g, &g->vals[0], v);
-          r = kVoid;
-        } else {
-          e_base = call_slot; e_tail = tail; e_ret_fp = ret_fp; e_ret_pc = ret_pc;
-          sp = call_slot + 1 + argc;
-          SYNC();
-          throw_arity(I, f, call_slot + 1, argc);
-        }
-        sp = call_slot;
-        if (!tail) { PUSH(r); NEXT(); }
-        goto do_return;
-      }
-      if (is_type(f, Type::Struct)) {
-        Value proc = I.struct_procedure(f);
-        if (!proc.is_false()) {
-          // call (proc f args...) or the field's procedure
-          if (call_slot + argc + 64 > stack_limit_) {
-            sp = call_slot + 1 + argc;
-            SYNC();
-            check_stack(call_slot + argc + 64);
-          }
-          if (is_closure(proc) || is_primitive(proc) || is_type(proc, Type::CaseLambda)) {
-            for (int i = argc; i >= 0; --i) call_slot[i + 1] = call_slot[i];
-            call_slot[0] = proc;
-            argc += 1;
-          }
+      Call c{call_slot, argc, ret_fp, ret_pc, tail};
+      switch (call_other(c, r)) {
+        case Then::Recall:
+          argc = c.argc;
           goto do_call;
-        }
+        case Then::Deliver:
+          sp = call_slot;
+          if (!tail) { PUSH(r); NEXT(); }
+          goto do_return;
+        case Then::Resume:
+          sp = sp_;
+          ret_fp = c.ret_fp;
+          ret_pc = c.ret_pc;
+          goto do_return;
       }
-      e_base = call_slot; e_tail = tail; e_ret_fp = ret_fp; e_ret_pc = ret_pc;
-      sp = call_slot + 1 + argc;
-      SYNC();
-      throw_not_procedure(f, call_slot + 1, argc);
     }
 
     do_return:
@@ -790,8 +359,7 @@ Value Vm::run(Value* entry_slot, int entry_argc) {
       for (int i = 0; i < argc; ++i) fp[i] = src[i];
       sp = fp + ci->frame_slots;
       pc = ci->insns;
-      if (__builtin_expect(I.gil.waiting() | I.break_requested.load(std::memory_order_relaxed) |
-                               I.attention.load(std::memory_order_relaxed), 0)) {
+      if (__builtin_expect(attention_pending(), 0)) {
         e_base = sp; e_tail = false;
         SYNC();
         I.safe_point();
@@ -1064,16 +632,13 @@ Value Vm::run(Value* entry_slot, int entry_argc) {
       pending_raise = I.make_exn(ExnKind::OutOfMemory, "out of memory");
       pending_continuable = false;
     } catch (ContinuationJump& j) {
-      ContInfo* kinfo = cont_info(j.continuation);
-      if (kinfo->level != level_) throw;
-      if (kinfo->level_base_off != level_base_ - stack_base_) throw;
-      Value seg = as_generic(j.continuation)->vals[0];
-      size_t len = vector_length(seg);
-      std::memcpy(level_base_, vector_data(seg), len * sizeof(Value));
-      sp = level_base_ + len;
-      rearm_stack_reserve(sp);
-      ret_fp = fix(kinfo->ret_fp);
-      ret_pc = fix(kinfo->ret_pc);
+      // a continuation invoked in an inner run, captured in this one
+      if (!captured_in_this_run(j.continuation)) throw;
+      Call c{};
+      reinstate(j.continuation, c);
+      sp = sp_;
+      ret_fp = c.ret_fp;
+      ret_pc = c.ret_pc;
       r = j.value;
       resume = Resume::Return;
     }
@@ -1082,34 +647,24 @@ Value Vm::run(Value* entry_slot, int entry_argc) {
       // continuable?), at the point recorded in e_base / e_tail.
       Value payload = pending_raise;
       pending_raise = Value();
-      I.inflight.set(payload);
-      I.annotate_exn(payload);
-      if (!raise_proc.is_object()) throw UncaughtException{payload};
-      sp = e_base;
+      Call c = raise_call(Call{e_base, 0, e_ret_fp, e_ret_pc, e_tail}, payload, pending_continuable);
       fp = fp_;
       pc = pc_;
       if (fp && fp > stack_base_ && is_closure(fp[-1])) {
         ci = code_info(closure_code(fp[-1]));
         K = ci->consts;
       }
-      call_slot = sp;
-      call_slot[0] = raise_proc;
-      call_slot[1] = payload;
-      call_slot[2] = Value::boolean(pending_continuable);
-      argc = 2;
-      sp = call_slot + 3;
-      tail = e_tail;
-      if (e_tail) {
-        ret_fp = e_ret_fp;
-        ret_pc = e_ret_pc;
-      } else {
-        ret_fp = fix(fp - stack_base_);
-        ret_pc = fix(pc - ci->insns);
-      }
+      sp = sp_;
+      call_slot = c.slot;
+      argc = c.argc;
+      ret_fp = c.ret_fp;
+      ret_pc = c.ret_pc;
+      tail = c.tail;
       resume = Resume::Call;
     }
   }
 #undef SYNC
+#undef MARK_CALL_FAILPOINT
 #undef PUSH
 #undef POP
 #undef TOP

@@ -79,9 +79,50 @@ class Vm : public RootScanner {
 
  private:
   friend class Interp;
-  Value run(Value* callee_slot, int argc);
+
+  // --- the call protocol (vm/calls.cpp) ---------------------------------------
+  // The call being made: the callee at slot[0], its arguments at
+  // slot[1..argc]. ret_fp and ret_pc (fixnums) name the frame and the pc that
+  // receive its value (ret_pc < 0: the value ends the run). tail: the caller's
+  // frame is already gone, so the value is delivered by returning through
+  // ret_fp/ret_pc rather than pushed onto the running frame.
+  struct Call {
+    Value* slot;
+    int argc;
+    Value ret_fp;
+    Value ret_pc;
+    bool tail;
+  };
+  // What the dispatch loop does once call_other has run.
+  enum class Then {
+    Recall,   // the call was rewritten in place (apply, case-lambda, call/cc...): make it
+    Deliver,  // the call's value is r
+    Resume,   // a continuation was reinstated: deliver r through c.ret_fp/ret_pc from sp_
+  };
+  // A closure call that is not simple: check the stack, adapt the arguments
+  // to the parameter slots, stop at a safe point if one is pending. The loop
+  // sets up the frame afterwards.
+  void prepare_closure_entry(const Call& c, const CodeInfo* ci);
+  // A call of anything but a closure or a plain primitive.
+  Then call_other(Call& c, Value& r);
+  // Copy a continuation's stack segment back and aim c's return at its
+  // frame; sp_ is then where the value goes.
+  void reinstate(Value k, Call& c);
+  // Whether a continuation captured in this very run can be reinstated here.
+  bool captured_in_this_run(Value k) const;
+  // The call (raise payload continuable?) that replaces an operation that
+  // failed with a C++ error; at is where the operation's value would have gone.
+  Call raise_call(const Call& at, Value payload, bool continuable);
   [[noreturn]] void throw_not_procedure(Value f, Value* args, int argc);
   void adapt_arguments(Value callee, Value code, Value* args, int argc);
+  // Pending work for a safe point: another thread waits for the lock, a
+  // break or a kill request.
+  bool attention_pending() const {
+    return (I.gil.waiting() | I.break_requested.load(std::memory_order_relaxed) |
+            I.attention.load(std::memory_order_relaxed)) != 0;
+  }
+
+  // --- the stack (vm/stack.cpp) -------------------------------------------------
   void check_stack(Value* top);
   // After a stack overflow the limit is the hard one (see check_stack); once
   // the stack is back below the ordinary limit by the reserve's size, the
@@ -92,7 +133,9 @@ class Vm : public RootScanner {
       stack_limit_ = stack_normal_limit_;
     }
   }
-  Value capture_continuation(Value* sp_after, Value* fp, int pc_off);
+
+  // --- the dispatch loop (vm/vm.cpp) --------------------------------------------
+  Value run(Value* callee_slot, int argc);
 
   Interp& I;
   Value* stack_base_ = nullptr;

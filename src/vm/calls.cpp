@@ -1,0 +1,369 @@
+// calls.cpp — the VM's call protocol: entering procedures of every kind, continuations, and raise.
+//
+// The dispatch loop (vm.cpp) makes the two common calls itself: a simple
+// closure given exactly its parameters, and a plain primitive. Everything
+// else about a call lives here, as Lua keeps it in ldo.c beside lvm.c:
+// argument adaptation, the VM-level primitives (apply, values, call/cc),
+// case-lambda, parameters, applicable structs, continuations, and turning
+// a C++ error into a Scheme raise at the failing operation.
+#include <cstring>
+
+#include "read/printer.hpp"
+#include "vm/vm.hpp"
+
+namespace ergo {
+
+namespace {
+
+inline Value fix(int64_t n) { return Value::fixnum(n); }
+
+// A Continuation object: vals [saved stack segment (Vector)], raw ContInfo.
+// The segment is the stack of the run that captured it, from the run's base
+// up to the call of call/cc; reinstating it is only possible in that same run
+// (same nesting level and base), reached directly or by unwinding inner runs
+// with a ContinuationJump.
+struct ContInfo {
+  int level;
+  int64_t level_base_off;  // offset of the run's base in the stack
+  int64_t ret_fp;          // fixnum payloads of the return info
+  int64_t ret_pc;
+};
+
+inline ContInfo* cont_info(Value k) { return reinterpret_cast<ContInfo*>(as_generic(k)->raw()); }
+
+}  // namespace
+
+// ---------------------------------------------------------------------------
+// Entering from C++
+// ---------------------------------------------------------------------------
+
+Value Vm::apply(Value proc, const Value* args, int argc) {
+  Value* base = sp_;
+  rearm_stack_reserve(base);
+  if (base + argc + 1 + 64 > stack_limit_) check_stack(base + argc + 1 + 64);
+  base[0] = proc;
+  for (int i = 0; i < argc; ++i) base[1 + i] = args[i];
+  sp_ = base + 1 + argc;
+
+  struct Restore {
+    Vm& vm;
+    Value* base;
+    Value* fp;
+    const uint32_t* pc;
+    int level;
+    Value* level_base;
+    ~Restore() {
+      vm.sp_ = base;
+      vm.fp_ = fp;
+      vm.pc_ = pc;
+      vm.level_ = level;
+      vm.level_base_ = level_base;
+    }
+  } restore{*this, base, fp_, pc_, level_, level_base_};
+
+  ++level_;
+  level_base_ = base;
+  return run(base, argc);
+}
+
+// ---------------------------------------------------------------------------
+// Closures
+// ---------------------------------------------------------------------------
+
+void Vm::prepare_closure_entry(const Call& c, const CodeInfo* ci) {
+  Value f = c.slot[0];
+  Value* nfp = c.slot + 1;
+  Value* top = nfp + ci->frame_slots + ci->max_stack + 1;
+  if (__builtin_expect(top > stack_limit_, 0)) check_stack(top);
+  if (!(ci->simple && c.argc == ci->nreq)) adapt_arguments(f, closure_code(f), nfp, c.argc);
+  if (__builtin_expect(attention_pending(), 0)) {
+    sp_ = nfp + ci->nparams;
+    I.safe_point();
+  }
+}
+
+// Rewrite args[0..argc) into the parameter slots of a non-simple procedure:
+// keyword arguments to their slots, missing optionals as kUnsupplied, the
+// rest list. The caller has reserved frame_slots above args.
+void Vm::adapt_arguments(Value callee, Value code, Value* a, int argc) {
+  CodeInfo* ci = code_info(code);
+  const int nreq = ci->nreq, nopt = ci->nopt, nkeys = ci->nkeys;
+  Value kw[64];
+  int npos = argc;
+  if (nkeys) {
+    Value kwnames = as_generic(code)->vals[kCodeKeywords];
+    for (int k = 0; k < nkeys; ++k) kw[k] = kUnsupplied;
+    int w = 0;
+    for (int i = 0; i < argc; ++i) {
+      if (is_keyword(a[i]) && i + 1 < argc) {
+        int k = 0;
+        while (k < nkeys && vector_data(kwnames)[k] != a[i]) ++k;
+        if (k == nkeys) {
+          std::string msg = "application: procedure does not expect an argument with given keyword\n  procedure: ";
+          msg += print_to_string(I, callee, PrintStyle::Print);
+          msg += "\n  given keyword: ";
+          msg += print_to_string(I, a[i], PrintStyle::Print);
+          throw_exn(I, ExnKind::Contract, msg);
+        }
+        kw[k] = a[i + 1];
+        ++i;
+      } else {
+        a[w++] = a[i];
+      }
+    }
+    npos = w;
+    Value req = as_generic(code)->vals[kCodeKeyRequired];
+    for (int k = 0; k < nkeys; ++k) {
+      if (kw[k].is_unsupplied() && vector_data(req)[k].is_true()) {
+        std::string msg = "application: required keyword argument not supplied\n  procedure: ";
+        msg += print_to_string(I, callee, PrintStyle::Print);
+        msg += "\n  required keyword: ";
+        msg += print_to_string(I, vector_data(kwnames)[k], PrintStyle::Print);
+        throw_exn(I, ExnKind::Contract, msg);
+      }
+    }
+  }
+  if (npos < nreq || (!ci->rest && npos > nreq + nopt)) throw_arity(I, callee, a, npos);
+  for (int i = npos; i < nreq + nopt; ++i) a[i] = kUnsupplied;
+  int slot = nreq + nopt;
+  if (ci->rest) {
+    Value lst = kNull;
+    for (int i = npos - 1; i >= nreq + nopt; --i) lst = I.heap.cons(a[i], lst);
+    a[slot++] = lst;
+  }
+  for (int k = 0; k < nkeys; ++k) a[slot++] = kw[k];
+}
+
+// ---------------------------------------------------------------------------
+// Every other callee
+// ---------------------------------------------------------------------------
+
+// On entry sp_ is c.slot + 1 + c.argc and the loop has recorded c as the
+// point where an error raised here is delivered.
+Vm::Then Vm::call_other(Call& c, Value& r) {
+  Value* slot = c.slot;
+  int argc = c.argc;
+  Value f = slot[0];
+
+  if (is_primitive(f)) {
+    // Only VM-level primitives come here: the loop calls the others.
+    auto* info = reinterpret_cast<const PrimitiveInfo*>(as_generic(f)->raw());
+    switch (info->vm_op) {
+      case VM_APPLY: {
+        // (apply f a ... lst): spread lst over the call
+        Value lst = slot[argc];
+        size_t n = 0;
+        Value l = lst;
+        for (; is_pair(l); l = cdr(l)) ++n;
+        if (!l.is_null()) throw_wrong_type(I, "apply", "list?", lst);
+        if (slot + argc + n + 64 > stack_limit_) check_stack(slot + argc + n + 64);
+        // shift f and the leading arguments down over "apply"
+        for (int i = 0; i < argc - 1; ++i) slot[i] = slot[i + 1];
+        Value* w = slot + argc - 1;
+        for (Value x = lst; is_pair(x); x = cdr(x)) *w++ = car(x);
+        c.argc = int(argc - 2 + n);
+        return Then::Recall;
+      }
+      case VM_VALUES:
+        r = argc == 1 ? slot[1] : I.make_values(slot + 1, size_t(argc));
+        return Then::Deliver;
+      case VM_APPLY_VALUES: {
+        // (%apply-values g vals): call g with the values of vals
+        Value g = slot[1];
+        Value vals = slot[2];
+        slot[0] = g;
+        if (is_type(vals, Type::Values)) {
+          auto gv = as_generic(vals);
+          if (slot + gv->nvals + 64 > stack_limit_) check_stack(slot + gv->nvals + 64);
+          for (uint32_t i = 0; i < gv->nvals; ++i) slot[1 + i] = gv->vals[i];
+          c.argc = int(gv->nvals);
+        } else {
+          slot[1] = vals;
+          c.argc = 1;
+        }
+        return Then::Recall;
+      }
+      case VM_CALLCC: {
+        // (%call/cc g): the continuation returns into c.ret_fp/ret_pc with
+        // the stack of this run up to slot.
+        Value g = slot[1];
+        size_t len = size_t(slot - level_base_);
+        Generic* seg = I.heap.make_generic(Type::Vector, uint32_t(len), 0);
+        std::memcpy(seg->vals, level_base_, len * sizeof(Value));
+        Generic* k = I.heap.make_generic(Type::Continuation, 1, sizeof(ContInfo));
+        k->vals[0] = Value::object(seg);
+        auto* kinfo = reinterpret_cast<ContInfo*>(k->raw());
+        kinfo->level = level_;
+        kinfo->level_base_off = level_base_ - stack_base_;
+        kinfo->ret_fp = c.ret_fp.as_fixnum();
+        kinfo->ret_pc = c.ret_pc.as_fixnum();
+        slot[0] = g;
+        slot[1] = Value::object(k);
+        c.argc = 1;
+        return Then::Recall;
+      }
+      default: break;
+    }
+    r = info->fn(I, slot + 1, argc);
+    return Then::Deliver;
+  }
+
+  if (is_type(f, Type::CaseLambda)) {
+    auto g = as_generic(f);
+    for (uint32_t i = 1; i < g->nvals; ++i) {
+      const CodeInfo* cci = code_info(closure_code(g->vals[i]));
+      if (argc >= cci->nreq && (cci->rest || argc <= cci->nreq + cci->nopt)) {
+        slot[0] = g->vals[i];
+        return Then::Recall;
+      }
+    }
+    throw_arity(I, f, slot + 1, argc);
+  }
+
+  if (is_type(f, Type::Continuation)) {
+    r = argc == 1 ? slot[1] : I.make_values(slot + 1, size_t(argc));
+    ContInfo* kinfo = cont_info(f);
+    if (kinfo->level < level_) {
+      // captured in an outer run: unwind the C++ frames of the inner runs
+      I.inflight.set(r);
+      throw ContinuationJump{f, r};
+    }
+    if (!captured_in_this_run(f))
+      throw_exn(I, ExnKind::Contract, "continuation application: attempt to cross a continuation barrier");
+    reinstate(f, c);
+    return Then::Resume;
+  }
+
+  if (is_type(f, Type::Parameter)) {
+    auto g = as_generic(f);
+    if (argc == 0) {
+      r = g->vals[0];
+    } else if (argc == 1) {
+      Value v = slot[1];
+      if (!g->vals[1].is_false()) v = I.call1(g->vals[1], v);  // the guard converts (and checks) it
+      I.heap.store(g, &g->vals[0], v);
+      r = kVoid;
+    } else {
+      throw_arity(I, f, slot + 1, argc);
+    }
+    return Then::Deliver;
+  }
+
+  if (is_type(f, Type::Struct)) {
+    Value proc = I.struct_procedure(f);
+    if (!proc.is_false()) {
+      // call (proc f args...) or the field's procedure
+      if (slot + argc + 64 > stack_limit_) check_stack(slot + argc + 64);
+      if (is_closure(proc) || is_primitive(proc) || is_type(proc, Type::CaseLambda)) {
+        for (int i = argc; i >= 0; --i) slot[i + 1] = slot[i];
+        slot[0] = proc;
+        c.argc = argc + 1;
+      }
+      return Then::Recall;
+    }
+  }
+
+  throw_not_procedure(f, slot + 1, argc);
+}
+
+void Vm::throw_not_procedure(Value f, Value* args, int argc) {
+  (void)args;
+  (void)argc;
+  std::string msg = "application: not a procedure;\n expected a procedure that can be applied to arguments\n  given: ";
+  msg += print_to_string(I, f, PrintStyle::Print);
+  throw_exn(I, ExnKind::Contract, msg);
+}
+
+// ---------------------------------------------------------------------------
+// Names, and calls that need no run
+// ---------------------------------------------------------------------------
+
+std::string Vm::procedure_name(Value f) {
+  if (is_closure(f)) {
+    Value n = code_name(closure_code(f));
+    if (is_symbol(n)) return std::string(symbol_name(n));
+    return {};
+  }
+  if (is_primitive(f) || is_type(f, Type::CaseLambda)) {
+    Value n = as_generic(f)->vals[0];
+    if (is_symbol(n)) return std::string(symbol_name(n));
+  }
+  return {};
+}
+
+bool Vm::trivial_thunk_value(Value thunk, Value* out) {
+  if (!is_closure(thunk)) return false;
+  const CodeInfo* ci = code_info(closure_code(thunk));
+  if (ci->ninsns != 2 || !ci->simple || ci->nreq != 0 || insn_op(ci->insns[1]) != OP_RETURN) return false;
+  uint32_t w = ci->insns[0];
+  switch (insn_op(w)) {
+    case OP_GREF: {
+      Value v = cell_value(ci->consts[insn_ua(w)]);
+      if (v.is_undefined()) return false;  // let the call raise the error
+      *out = v;
+      return true;
+    }
+    case OP_CONST: *out = ci->consts[insn_ua(w)]; return true;
+    case OP_FIXNUM: *out = Value::fixnum(insn_a(w)); return true;
+    case OP_TRUE: *out = kTrue; return true;
+    case OP_FALSE: *out = kFalse; return true;
+    case OP_NIL: *out = kNull; return true;
+    case OP_VOID: *out = kVoid; return true;
+    default: return false;
+  }
+}
+
+Value Vm::thunk_global_cell(Value thunk) {
+  if (!is_closure(thunk)) return Value();
+  const CodeInfo* ci = code_info(closure_code(thunk));
+  if (ci->ninsns != 2 || !ci->simple || ci->nreq != 0 || insn_op(ci->insns[1]) != OP_RETURN) return Value();
+  uint32_t w = ci->insns[0];
+  if (insn_op(w) != OP_GREF) return Value();
+  return ci->consts[insn_ua(w)];
+}
+
+// ---------------------------------------------------------------------------
+// Continuations
+// ---------------------------------------------------------------------------
+
+bool Vm::captured_in_this_run(Value k) const {
+  const ContInfo* kinfo = cont_info(k);
+  return kinfo->level == level_ && kinfo->level_base_off == level_base_ - stack_base_;
+}
+
+void Vm::reinstate(Value k, Call& c) {
+  const ContInfo* kinfo = cont_info(k);
+  Value seg = as_generic(k)->vals[0];
+  size_t len = vector_length(seg);
+  std::memcpy(level_base_, vector_data(seg), len * sizeof(Value));
+  sp_ = level_base_ + len;
+  rearm_stack_reserve(sp_);
+  c.ret_fp = fix(kinfo->ret_fp);
+  c.ret_pc = fix(kinfo->ret_pc);
+  c.tail = true;
+}
+
+// ---------------------------------------------------------------------------
+// Raise
+// ---------------------------------------------------------------------------
+
+// The registers fp_ and pc_ are those of the failing operation (the loop
+// synchronises them before anything can throw).
+Vm::Call Vm::raise_call(const Call& at, Value payload, bool continuable) {
+  I.inflight.set(payload);
+  I.annotate_exn(payload);
+  if (!raise_proc.is_object()) throw UncaughtException{payload};
+  Call c{at.slot, 2, at.ret_fp, at.ret_pc, at.tail};
+  if (!at.tail) {
+    // the value of raise (when continuable) goes where the operation's would
+    c.ret_fp = fix(fp_ - stack_base_);
+    c.ret_pc = fix(pc_ - code_info(closure_code(fp_[-1]))->insns);
+  }
+  c.slot[0] = raise_proc;
+  c.slot[1] = payload;
+  c.slot[2] = Value::boolean(continuable);
+  sp_ = c.slot + 3;
+  return c;
+}
+
+}  // namespace ergo
