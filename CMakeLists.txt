@@ -43,10 +43,48 @@ add_custom_command(
   COMMENT "Embedding lib/ergo Scheme libraries"
   VERBATIM)
 
-# --- the interpreter library --------------------------------------------------
-file(GLOB_RECURSE ERGO_SOURCES CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/src/*.cpp")
-list(REMOVE_ITEM ERGO_SOURCES "${CMAKE_SOURCE_DIR}/src/app/main.cpp")
-add_library(ergo_core STATIC ${ERGO_SOURCES} "${ERGO_EMBEDDED_CPP}")
+# --- the interpreter, one object library per layer ----------------------------
+# The layers, lowest first; a layer includes only the layers below it
+# (docs/architecture.md; tests/check-layers.sh checks it).
+set(ERGO_LAYERS
+  "core:core"           # values, objects, heap, symbols, errors, the GIL, the Interp
+  "data:data"           # numbers, strings, hash tables, structs, ports, regexps
+  "text:read print"     # the reader and the printers
+  "runtime:runtime"     # the Scheme builtins, by family
+  "front:expand compile"  # macro expansion and the compiler
+  "vm:vm"               # the bytecode machine, calls, continuations
+  "ergo:ergo"           # the ERGO engine
+  "online:online"       # threads, channels, TCP, online interfaces
+  "api:api"             # the embedding API (include/ergo/)
+  "app:app"             # the command line and the REPL
+)
+set(ERGO_LAYER_TARGETS)
+foreach(entry ${ERGO_LAYERS})
+  string(REPLACE ":" ";" parts "${entry}")
+  list(GET parts 0 layer)
+  list(GET parts 1 folders)
+  string(REPLACE " " ";" folders "${folders}")
+  set(srcs)
+  foreach(folder ${folders})
+    file(GLOB folder_srcs CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/src/${folder}/*.cpp")
+    list(APPEND srcs ${folder_srcs})
+  endforeach()
+  list(REMOVE_ITEM srcs "${CMAKE_SOURCE_DIR}/src/app/main.cpp")
+  add_library(layer_${layer} OBJECT ${srcs})
+  target_include_directories(layer_${layer}
+    PUBLIC "${CMAKE_SOURCE_DIR}/include"
+    PRIVATE "${CMAKE_SOURCE_DIR}/src" ${GMP_INCLUDE_DIR})
+  target_link_libraries(layer_${layer} PRIVATE Threads::Threads PkgConfig::LIBEDIT Boost::boost)
+  target_compile_options(layer_${layer} PRIVATE -Wall -Wextra -Wno-unused-parameter -fno-strict-aliasing)
+  list(APPEND ERGO_LAYER_TARGETS layer_${layer})
+endforeach()
+
+# The whole interpreter as one static library (the ergo program, the unit tests).
+set(ERGO_LAYER_OBJECTS)
+foreach(t ${ERGO_LAYER_TARGETS})
+  list(APPEND ERGO_LAYER_OBJECTS $<TARGET_OBJECTS:${t}>)
+endforeach()
+add_library(ergo_core STATIC ${ERGO_LAYER_OBJECTS} "${ERGO_EMBEDDED_CPP}")
 target_include_directories(ergo_core
   PUBLIC "${CMAKE_SOURCE_DIR}/include"
   PRIVATE "${CMAKE_SOURCE_DIR}/src" ${GMP_INCLUDE_DIR})

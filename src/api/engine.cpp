@@ -2,13 +2,13 @@
 #include "ergo/engine.hpp"
 
 #include "core/interp.hpp"
-#include "read/pretty.hpp"
+#include "print/pretty.hpp"
 #include "read/reader.hpp"
-#include "runtime/port.hpp"
+#include "data/port.hpp"
 #include "runtime/print_prims.hpp"
-#include "runtime/structs.hpp"
+#include "data/structs.hpp"
 #include "vm/vm.hpp"
-#include "online/interrupts.hpp"
+#include "core/interrupts.hpp"
 #include "online/threads.hpp"
 
 namespace ergo {

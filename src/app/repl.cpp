@@ -4,11 +4,11 @@
 
 #include "core/interp.hpp"
 #include "ergo/engine.hpp"
-#include "read/pretty.hpp"
+#include "print/pretty.hpp"
 #include "read/reader.hpp"
-#include "runtime/port.hpp"
+#include "data/port.hpp"
 #include "runtime/print_prims.hpp"
-#include "runtime/structs.hpp"
+#include "data/structs.hpp"
 #include "vm/vm.hpp"
 
 namespace ergo {

@@ -2,7 +2,7 @@
 #include "compile/analyzer.hpp"
 
 #include "expand/macros.hpp"
-#include "read/printer.hpp"
+#include "print/printer.hpp"
 
 namespace ergo {
 

@@ -4,9 +4,9 @@
 
 #include <unordered_map>
 
-#include "compile/code.hpp"
-#include "read/printer.hpp"
-#include "vm/opcodes.hpp"
+#include "core/code.hpp"
+#include "print/printer.hpp"
+#include "compile/opcodes.hpp"
 
 namespace ergo {
 

@@ -2,9 +2,9 @@
 #include "compile/compiler.hpp"
 
 #include "compile/analyzer.hpp"
-#include "compile/code.hpp"
+#include "core/code.hpp"
 #include "compile/codegen.hpp"
-#include "read/printer.hpp"
+#include "print/printer.hpp"
 
 namespace ergo {
 

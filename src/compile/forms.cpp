@@ -4,10 +4,10 @@
 #include "expand/for_macros.hpp"
 #include "expand/macro_util.hpp"
 #include "expand/macros.hpp"
-#include "expand/sequences.hpp"
-#include "read/printer.hpp"
+#include "runtime/sequences.hpp"
+#include "print/printer.hpp"
 #include "read/reader.hpp"
-#include "runtime/port.hpp"
+#include "data/port.hpp"
 
 #include <fstream>
 #include <sstream>

@@ -2,7 +2,7 @@
 #include "core/error.hpp"
 
 #include "core/interp.hpp"
-#include "read/printer.hpp"
+#include "print/printer.hpp"
 #include "vm/vm.hpp"
 
 namespace ergo {

@@ -9,7 +9,7 @@
 #include <sstream>
 
 #include "compile/analyzer.hpp"
-#include "compile/code.hpp"
+#include "core/code.hpp"
 #include "compile/compiler.hpp"
 #include "ergo/bat.hpp"
 #include "ergo/ergo.hpp"
@@ -18,12 +18,12 @@
 #include "online/tcp.hpp"
 #include "online/threads.hpp"
 #include "core/embedded.hpp"
-#include "read/printer.hpp"
+#include "print/printer.hpp"
 #include "read/reader.hpp"
-#include "runtime/hash.hpp"
-#include "runtime/port.hpp"
-#include "runtime/structs.hpp"
-#include "vm/opcodes.hpp"
+#include "data/hash.hpp"
+#include "data/port.hpp"
+#include "data/structs.hpp"
+#include "compile/opcodes.hpp"
 #include <cstdlib>
 #include "vm/vm.hpp"
 

@@ -11,7 +11,7 @@
 #include "core/error.hpp"
 #include "core/heap.hpp"
 #include "core/symbols.hpp"
-#include "online/gil.hpp"
+#include "core/gil.hpp"
 
 namespace ergo {
 

@@ -2,9 +2,9 @@
 #include "ergo/bat.hpp"
 
 #include "compile/compiler.hpp"
-#include "read/printer.hpp"
-#include "runtime/port.hpp"
-#include "runtime/structs.hpp"
+#include "print/printer.hpp"
+#include "data/port.hpp"
+#include "data/structs.hpp"
 #include "vm/vm.hpp"
 
 namespace ergo {

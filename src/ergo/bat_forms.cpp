@@ -2,7 +2,7 @@
 #include "ergo/bat.hpp"
 #include "compile/compiler.hpp"
 #include "expand/macro_util.hpp"
-#include "read/printer.hpp"
+#include "print/printer.hpp"
 
 namespace ergo {
 

@@ -6,8 +6,8 @@
 #include <cstring>
 #include <fstream>
 
-#include "read/printer.hpp"
-#include "runtime/port.hpp"
+#include "print/printer.hpp"
+#include "data/port.hpp"
 
 namespace ergo {
 

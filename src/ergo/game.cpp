@@ -4,8 +4,8 @@
 #include <vector>
 
 #include "ergo/bat.hpp"
-#include "read/printer.hpp"
-#include "runtime/numbers.hpp"
+#include "print/printer.hpp"
+#include "data/numbers.hpp"
 
 namespace ergo {
 

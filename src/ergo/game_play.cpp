@@ -3,10 +3,10 @@
 
 #include "ergo/bat.hpp"
 #include "ergo/game.hpp"
-#include "read/printer.hpp"
+#include "print/printer.hpp"
 #include "read/reader.hpp"
-#include "runtime/numbers.hpp"
-#include "runtime/port.hpp"
+#include "data/numbers.hpp"
+#include "data/port.hpp"
 
 namespace ergo {
 

@@ -8,9 +8,9 @@
 #include "ergo/planners.hpp"
 #include "ergo/program.hpp"
 #include "ergo/states.hpp"
-#include "runtime/equal.hpp"
+#include "data/equal.hpp"
 #include "runtime/keyword_args.hpp"
-#include "runtime/port.hpp"
+#include "data/port.hpp"
 
 namespace ergo {
 

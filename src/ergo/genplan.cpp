@@ -6,7 +6,7 @@
 #include "ergo/planners.hpp"
 #include "ergo/worlds.hpp"
 #include "runtime/keyword_args.hpp"
-#include "runtime/port.hpp"
+#include "data/port.hpp"
 
 namespace ergo {
 

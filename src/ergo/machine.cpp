@@ -3,9 +3,9 @@
 
 #include "ergo/bat.hpp"
 #include "ergo/program.hpp"
-#include "read/printer.hpp"
+#include "print/printer.hpp"
 #include "read/reader.hpp"
-#include "runtime/port.hpp"
+#include "data/port.hpp"
 #include "vm/vm.hpp"
 
 namespace ergo {

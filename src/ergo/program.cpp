@@ -2,8 +2,8 @@
 #include "ergo/program.hpp"
 
 #include "ergo/bat.hpp"
-#include "read/printer.hpp"
-#include "runtime/port.hpp"
+#include "print/printer.hpp"
+#include "data/port.hpp"
 
 namespace ergo {
 

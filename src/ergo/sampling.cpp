@@ -2,8 +2,8 @@
 #include <cmath>
 
 #include "core/interp.hpp"
-#include "runtime/equal.hpp"
-#include "runtime/numbers.hpp"
+#include "data/equal.hpp"
+#include "data/numbers.hpp"
 
 namespace ergo {
 

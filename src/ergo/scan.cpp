@@ -3,7 +3,7 @@
 
 #include "ergo/bat.hpp"
 #include "ergo/states.hpp"
-#include "runtime/numbers.hpp"
+#include "data/numbers.hpp"
 #include "vm/vm.hpp"
 
 namespace ergo {

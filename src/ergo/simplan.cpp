@@ -4,8 +4,8 @@
 #include "ergo/bat.hpp"
 #include "ergo/simplan.hpp"
 #include "ergo/states.hpp"
-#include "runtime/equal.hpp"
-#include "runtime/port.hpp"
+#include "data/equal.hpp"
+#include "data/port.hpp"
 #include "vm/vm.hpp"
 
 namespace ergo {

@@ -6,8 +6,8 @@
 #include <unordered_map>
 
 #include "ergo/bat.hpp"
-#include "runtime/equal.hpp"
-#include "runtime/numbers.hpp"
+#include "data/equal.hpp"
+#include "data/numbers.hpp"
 
 namespace ergo {
 

@@ -6,8 +6,8 @@
 #include "ergo/bat.hpp"
 #include "ergo/states.hpp"
 #include "expand/macro_util.hpp"
-#include "read/printer.hpp"
-#include "runtime/numbers.hpp"
+#include "print/printer.hpp"
+#include "data/numbers.hpp"
 
 namespace ergo {
 

@@ -4,7 +4,7 @@
 #include <algorithm>
 
 #include "ergo/bat.hpp"
-#include "runtime/equal.hpp"
+#include "data/equal.hpp"
 
 namespace ergo {
 

@@ -25,7 +25,7 @@
 
 #include "compile/compiler.hpp"
 #include "expand/macro_util.hpp"
-#include "runtime/numbers.hpp"
+#include "data/numbers.hpp"
 
 namespace ergo {
 

@@ -2,7 +2,7 @@
 #include "expand/macro_util.hpp"
 
 #include "compile/compiler.hpp"
-#include "read/printer.hpp"
+#include "print/printer.hpp"
 
 namespace ergo {
 

@@ -5,8 +5,8 @@
 #include <vector>
 
 #include "compile/compiler.hpp"
-#include "read/printer.hpp"
-#include "runtime/equal.hpp"
+#include "print/printer.hpp"
+#include "data/equal.hpp"
 
 namespace ergo {
 

@@ -3,7 +3,7 @@
 
 #include "ergo/machine.hpp"
 #include "ergo/program.hpp"
-#include "runtime/procs.hpp"
+#include "data/procs.hpp"
 
 namespace ergo {
 

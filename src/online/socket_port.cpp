@@ -8,7 +8,7 @@
 #include <cerrno>
 #include <cstring>
 
-#include "online/interrupts.hpp"
+#include "core/interrupts.hpp"
 
 namespace ergo {
 

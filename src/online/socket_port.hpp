@@ -3,7 +3,7 @@
 
 #include <memory>
 
-#include "runtime/port.hpp"
+#include "data/port.hpp"
 
 namespace ergo {
 

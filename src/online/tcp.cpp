@@ -13,11 +13,11 @@
 #include <cerrno>
 #include <cstring>
 
-#include "online/interrupts.hpp"
+#include "core/interrupts.hpp"
 #include "online/socket_port.hpp"
-#include "read/printer.hpp"
+#include "print/printer.hpp"
 #include "runtime/format.hpp"
-#include "runtime/numbers.hpp"
+#include "data/numbers.hpp"
 
 namespace ergo {
 

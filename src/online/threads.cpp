@@ -8,10 +8,10 @@
 #include <deque>
 #include <memory>
 
-#include "online/interrupts.hpp"
-#include "read/printer.hpp"
-#include "runtime/numbers.hpp"
-#include "runtime/port.hpp"
+#include "core/interrupts.hpp"
+#include "print/printer.hpp"
+#include "data/numbers.hpp"
+#include "data/port.hpp"
 #include "vm/vm.hpp"
 
 namespace ergo {

@@ -1,8 +1,8 @@
 // reader.cpp — tokens and data: lists, strings, characters, numbers, # syntax.
 #include "read/reader.hpp"
 
-#include "runtime/numbers.hpp"
-#include "runtime/port.hpp"
+#include "data/numbers.hpp"
+#include "data/port.hpp"
 
 namespace ergo {
 

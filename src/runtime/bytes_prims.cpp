@@ -1,8 +1,8 @@
 // bytes_prims.cpp — byte strings: construction, access, and conversion to and from UTF-8 strings.
 #include <cstring>
 
-#include "runtime/numbers.hpp"
-#include "runtime/port.hpp"
+#include "data/numbers.hpp"
+#include "data/port.hpp"
 
 namespace ergo {
 

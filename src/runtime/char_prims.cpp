@@ -1,6 +1,6 @@
 // char_prims.cpp — characters: conversion, comparison, classification and case.
-#include "runtime/numbers.hpp"
-#include "runtime/unicode.hpp"
+#include "data/numbers.hpp"
+#include "data/unicode.hpp"
 
 namespace ergo {
 

@@ -1,14 +1,14 @@
 // control_prims.cpp — procedures of control: apply, values, continuations, errors, parameters.
 #include <chrono>
 
-#include "compile/code.hpp"
+#include "core/code.hpp"
 #include "compile/compiler.hpp"
-#include "read/printer.hpp"
+#include "print/printer.hpp"
 #include "runtime/format.hpp"
-#include "runtime/hash.hpp"
-#include "runtime/numbers.hpp"
-#include "runtime/port.hpp"
-#include "runtime/structs.hpp"
+#include "data/hash.hpp"
+#include "data/numbers.hpp"
+#include "data/port.hpp"
+#include "data/structs.hpp"
 #include "vm/vm.hpp"
 
 namespace ergo {
@@ -19,6 +19,9 @@ void register_vector_primitives(Interp& I);
 void register_io_primitives(Interp& I);
 void register_misc_primitives(Interp& I);
 void register_print_primitives(Interp& I);
+void register_hash_primitives(Interp& I);
+void register_struct_primitives(Interp& I);
+void register_struct_forms(Interp& I);
 
 namespace {
 
@@ -337,6 +340,7 @@ void register_core_primitives(Interp& I) {
   register_vector_primitives(I);
   register_hash_primitives(I);
   register_struct_primitives(I);
+  register_struct_forms(I);
   register_io_primitives(I);
   register_misc_primitives(I);
   register_print_primitives(I);

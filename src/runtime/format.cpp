@@ -6,10 +6,10 @@
 #include <cmath>
 #include <cstring>
 
-#include "read/printer.hpp"
+#include "print/printer.hpp"
 #include "runtime/keyword_args.hpp"
-#include "runtime/numbers.hpp"
-#include "runtime/port.hpp"
+#include "data/numbers.hpp"
+#include "data/port.hpp"
 
 namespace ergo {
 

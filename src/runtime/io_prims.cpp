@@ -6,12 +6,12 @@
 #include <cerrno>
 #include <cstring>
 
-#include "read/printer.hpp"
+#include "print/printer.hpp"
 #include "read/reader.hpp"
 #include "runtime/format.hpp"
 #include "runtime/keyword_args.hpp"
-#include "runtime/numbers.hpp"
-#include "runtime/port.hpp"
+#include "data/numbers.hpp"
+#include "data/port.hpp"
 
 namespace ergo {
 

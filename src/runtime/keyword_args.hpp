@@ -5,7 +5,7 @@
 #include <string_view>
 
 #include "core/interp.hpp"
-#include "read/printer.hpp"
+#include "print/printer.hpp"
 
 namespace ergo {
 

@@ -1,11 +1,11 @@
 // list_prims.cpp — pairs and lists: car/cdr family, construction, search, slicing, and their checks.
 #include <algorithm>
 
-#include "read/printer.hpp"
-#include "runtime/equal.hpp"
+#include "print/printer.hpp"
+#include "data/equal.hpp"
 #include "runtime/format.hpp"
-#include "runtime/numbers.hpp"
-#include "runtime/procs.hpp"
+#include "data/numbers.hpp"
+#include "data/procs.hpp"
 
 namespace ergo {
 

@@ -16,7 +16,7 @@
 #include "compile/analyzer.hpp"
 #include "compile/compiler.hpp"
 #include "runtime/format.hpp"
-#include "runtime/numbers.hpp"
+#include "data/numbers.hpp"
 
 namespace ergo {
 

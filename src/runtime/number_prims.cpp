@@ -1,8 +1,8 @@
 // number_prims.cpp — the Scheme procedures of the numeric tower (arithmetic, predicates, conversions, text).
 #include <cmath>
 
-#include "runtime/bignum.hpp"
-#include "runtime/number_util.hpp"
+#include "data/bignum.hpp"
+#include "data/number_util.hpp"
 
 namespace ergo::num {
 

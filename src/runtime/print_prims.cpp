@@ -3,9 +3,9 @@
 
 #include <string>
 
-#include "read/pretty.hpp"
-#include "runtime/numbers.hpp"
-#include "runtime/port.hpp"
+#include "print/pretty.hpp"
+#include "data/numbers.hpp"
+#include "data/port.hpp"
 
 namespace ergo {
 

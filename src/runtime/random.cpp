@@ -1,7 +1,7 @@
 // random.cpp — the pseudo-random generator (L'Ecuyer's MRG32k3a, seeded as Racket does) and random/random-seed.
 #include <chrono>
 
-#include "runtime/number_util.hpp"
+#include "data/number_util.hpp"
 
 namespace ergo::num {
 

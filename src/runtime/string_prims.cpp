@@ -1,13 +1,13 @@
 // string_prims.cpp — strings, symbols and keywords, and racket/string (string-split, string-join, string-trim...).
 #include <algorithm>
 
-#include "read/printer.hpp"
+#include "print/printer.hpp"
 #include "runtime/format.hpp"
 #include "runtime/keyword_args.hpp"
-#include "runtime/numbers.hpp"
-#include "runtime/port.hpp"
-#include "runtime/regexp.hpp"
-#include "runtime/unicode.hpp"
+#include "data/numbers.hpp"
+#include "data/port.hpp"
+#include "data/regexp.hpp"
+#include "data/unicode.hpp"
 
 namespace ergo {
 
@@ -734,6 +734,8 @@ const PrimDef kStringPrims[] = {
 
 void register_char_primitives(Interp& I);
 void register_bytes_primitives(Interp& I);
+
+void register_regexp_primitives(Interp& I);  // regexp_prims.cpp
 
 void register_string_primitives(Interp& I) {
   I.define_primitives(kStringPrims);

@@ -1,8 +1,8 @@
 // vector_prims.cpp — vectors (including the book's functional vector-set), boxes, and immutable?.
-#include "read/printer.hpp"
-#include "runtime/equal.hpp"
-#include "runtime/hash.hpp"
-#include "runtime/numbers.hpp"
+#include "print/printer.hpp"
+#include "data/equal.hpp"
+#include "data/hash.hpp"
+#include "data/numbers.hpp"
 
 namespace ergo {
 

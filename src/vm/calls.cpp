@@ -8,7 +8,7 @@
 // a C++ error into a Scheme raise at the failing operation.
 #include <cstring>
 
-#include "read/printer.hpp"
+#include "print/printer.hpp"
 #include "vm/vm.hpp"
 
 namespace ergo {

@@ -1,8 +1,8 @@
 // vm.cpp — the dispatch loop: instructions, the two common calls, returns, inline primitives.
 #include "vm/vm.hpp"
 
-#include "runtime/equal.hpp"
-#include "runtime/numbers.hpp"
+#include "data/equal.hpp"
+#include "data/numbers.hpp"
 
 namespace ergo {
 

@@ -4,9 +4,9 @@
 #include <string>
 #include <vector>
 
-#include "compile/code.hpp"
+#include "core/code.hpp"
 #include "core/interp.hpp"
-#include "vm/opcodes.hpp"
+#include "compile/opcodes.hpp"
 
 namespace ergo {
 

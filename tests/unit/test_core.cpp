@@ -2,7 +2,7 @@
 #include <catch2/catch.hpp>
 
 #include "core/interp.hpp"
-#include "read/printer.hpp"
+#include "print/printer.hpp"
 #include "read/reader.hpp"
 #include "vm/vm.hpp"
 

@@ -3,9 +3,9 @@
 
 #include "compile/compiler.hpp"
 #include "expand/macro_util.hpp"
-#include "expand/sequences.hpp"
+#include "runtime/sequences.hpp"
 #include "expand/syntax_rules.hpp"
-#include "read/printer.hpp"
+#include "print/printer.hpp"
 #include "read/reader.hpp"
 
 using namespace ergo;

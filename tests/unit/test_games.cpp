@@ -6,8 +6,8 @@
 #include "core/interp.hpp"
 #include "ergo/bat.hpp"
 #include "ergo/game.hpp"
-#include "read/printer.hpp"
-#include "runtime/port.hpp"
+#include "print/printer.hpp"
+#include "data/port.hpp"
 
 using namespace ergo;
 

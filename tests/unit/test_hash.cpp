@@ -7,8 +7,8 @@
 #include <string>
 
 #include "core/interp.hpp"
-#include "runtime/equal.hpp"
-#include "runtime/hash.hpp"
+#include "data/equal.hpp"
+#include "data/hash.hpp"
 
 using namespace ergo;
 

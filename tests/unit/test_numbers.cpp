@@ -6,8 +6,8 @@
 #include <random>
 
 #include "core/interp.hpp"
-#include "runtime/bignum.hpp"
-#include "runtime/numbers.hpp"
+#include "data/bignum.hpp"
+#include "data/numbers.hpp"
 
 using namespace ergo;
 

@@ -7,11 +7,11 @@
 #include <fstream>
 
 #include "core/interp.hpp"
-#include "read/line_printer.hpp"
-#include "read/pretty.hpp"
-#include "read/printer.hpp"
-#include "runtime/hash.hpp"
-#include "runtime/structs.hpp"
+#include "print/line_printer.hpp"
+#include "print/pretty.hpp"
+#include "print/printer.hpp"
+#include "data/hash.hpp"
+#include "data/structs.hpp"
 
 using namespace ergo;
 

@@ -6,7 +6,7 @@
 #include "core/interp.hpp"
 #include "ergo/bat.hpp"
 #include "ergo/states.hpp"
-#include "read/printer.hpp"
+#include "print/printer.hpp"
 
 using namespace ergo;
 using states::ColumnKind;

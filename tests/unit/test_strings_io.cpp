@@ -6,9 +6,9 @@
 
 #include <cstring>
 
-#include "runtime/port.hpp"
-#include "runtime/regex_engine.hpp"
-#include "runtime/unicode.hpp"
+#include "data/port.hpp"
+#include "data/regex_engine.hpp"
+#include "data/unicode.hpp"
 
 using namespace ergo;
 
