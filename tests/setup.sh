@@ -14,6 +14,7 @@ libfmt-dev
 catch2
 tmux
 graphviz
+python3-pytest
 "
 missing=""
 for p in $PACKAGES; do
