@@ -1,0 +1,40 @@
+# brick.py -- which simulated world the ev3dev2 stand-in talks to, and the switch of time.sleep to simulated time.
+#
+# A real ev3dev2 finds its devices in the brick's /sys/class; the stand-in
+# finds them in the world attached here (one a process, as one program
+# runs on one brick).
+
+import time
+
+from ev3sim.clock import REAL_SLEEP
+
+_world = None
+
+
+class NoSimulatedBrick(RuntimeError):
+    pass
+
+
+def attach(world):
+    """Makes `world` the brick every ev3dev2 device of this process uses."""
+    global _world
+    _world = world
+
+
+def detach():
+    global _world
+    _world = None
+    time.sleep = REAL_SLEEP
+
+
+def current():
+    if _world is None:
+        raise NoSimulatedBrick('no simulated EV3 is running in this process: '
+                               'start the manager with servers/ev3/simulate.py')
+    return _world
+
+
+def use_simulated_time(clock):
+    """time.sleep now sleeps in simulated time, so a manager's own pauses
+    (between two sensor readings, say) keep step with the simulation."""
+    time.sleep = clock.sleep
