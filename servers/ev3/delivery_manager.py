@@ -53,17 +53,23 @@ TERRAIN_LIGHT = 48
 TAG_LIGHT = 88
 EDGE_LIGHT = (ROAD_LIGHT + TERRAIN_LIGHT) / 2.0      # the road's edge: half of each
 TAG_THRESHOLD = (TERRAIN_LIGHT + TAG_LIGHT) / 2.0
+ROAD_MIDDLE_LIGHT = (ROAD_LIGHT + EDGE_LIGHT) / 2.0  # well inside the road
+TAG_MARGIN = 6                # brighter than terrain by this much: the edge of a tag
 
 # --- driving --------------------------------------------------------------------
 CRUISE_SPEED = 30             # percent of the motors' top speed
 TURN_SPEED = 20
-STEERING_GAIN = 1.0           # percent of speed per unit of light off the edge
+STEERING_GAIN = 2.0           # percent of speed per unit of light off the edge
 SAMPLE_SECONDS = 0.01         # between two readings while following a road
 TAG_CONFIRMATIONS = 2         # readings in a row that must see a tag
 LEAVE_TAG_MM = 60.0           # travel before a tag can be the next location
+RECENT_READINGS = 100         # how many readings back the robot remembers its heading
+HEADING_BEFORE_TAG_MM = 40.0  # the heading this far before a tag is the road's ...
+STRAIGHT_BEFORE_TAG_MM = 120.0    # ... if it varied little from this far before it
+STRAIGHT_WITHIN_DEGREES = 4.0
 LONGEST_ROAD_MM = 3000.0      # no tag after this: stop, the robot is lost
 ADJUST_STEP_DEGREES = 4.0     # after a turn, sweep this much at a time for the road
-ADJUST_LIMIT_DEGREES = 30.0
+ADJUST_LIMIT_DEGREES = 40.0
 CUSTOMER_POLL_SECONDS = 0.02
 
 tank = MoveTank(OUTPUT_B, OUTPUT_C)
@@ -89,6 +95,13 @@ def travelled_mm():
     """How far the robot has rolled forward since the motors were reset (mm)."""
     degrees = (tank.left_motor.position + tank.right_motor.position) / 2.0
     return degrees * math.pi * WHEEL_DIAMETER_MM / 360.0
+
+
+def heading_degrees():
+    """How far the robot has turned anticlockwise since the motors were reset,
+    from how far each wheel has rolled (odometry)."""
+    return ((tank.right_motor.position - tank.left_motor.position)
+            * WHEEL_DIAMETER_MM / (2.0 * AXLE_TRACK_MM))
 
 
 def clamp(speed):
@@ -142,14 +155,19 @@ def do_leave_location():
 
 
 def follow_road(cancelled):
-    """Follows the road's left edge to the next tag, stops over its centre, signals arrival."""
+    """Follows the road's left edge to the next tag, stops over its centre
+    facing the way the road ran just before the tag, and signals arrival."""
     log('heading along the road')
     start = travelled_mm()
+    recent = []                 # (travelled, heading) of the latest readings
     seen_tag_at = None
     confirmations = 0
     while not cancelled.is_set():
         light = colour.reflected_light_intensity
         travelled = travelled_mm() - start
+        recent.append((travelled, heading_degrees()))
+        if len(recent) > RECENT_READINGS:
+            del recent[0]
         if light >= TAG_THRESHOLD and travelled >= LEAVE_TAG_MM:
             if confirmations == 0:
                 seen_tag_at = travelled
@@ -163,8 +181,10 @@ def follow_road(cancelled):
                 tank.off()
                 log('no tag after %.0f mm: the robot is lost and has stopped' % travelled)
                 return
-            error = max(-EDGE_LIGHT, min(EDGE_LIGHT, light - EDGE_LIGHT))
-            steer = STEERING_GAIN * error           # too bright: too far left of the edge
+            if light > TERRAIN_LIGHT + TAG_MARGIN:
+                steer = 0.0                         # brighter than terrain: a tag ahead
+            else:                                   # too bright: too far left of the edge
+                steer = STEERING_GAIN * (min(light, TERRAIN_LIGHT) - EDGE_LIGHT)
             tank.on(clamp(CRUISE_SPEED + steer), clamp(CRUISE_SPEED - steer))
         time.sleep(SAMPLE_SECONDS)
     if cancelled.is_set():
@@ -175,6 +195,12 @@ def follow_road(cancelled):
     if remaining > 0:
         tank.on_for_degrees(CRUISE_SPEED, CRUISE_SPEED, wheel_degrees_for(remaining))
     tank.off()
+    # the approach to the tag (brighter and brighter) pulls the robot off line:
+    # if the road ran straight before the tag, face the way it ran
+    before = [h for t, h in recent
+              if seen_tag_at - STRAIGHT_BEFORE_TAG_MM <= t <= seen_tag_at - HEADING_BEFORE_TAG_MM]
+    if before and max(before) - min(before) <= STRAIGHT_WITHIN_DEGREES:
+        spin(sum(before) / len(before) - heading_degrees())
     log('arrived at a location')
     signal_exogenous('arrive-at-location!', [])
 
@@ -201,19 +227,19 @@ def spin(degrees):
 
 
 def find_road():
-    """After a turn, the sensor should see the road ahead; if it does not, sweep
-    a little to either side (wider each time) until it does."""
-    if colour.reflected_light_intensity <= EDGE_LIGHT:
+    """After a turn, the sensor should see the middle of the road ahead; if it
+    does not, look a little to either side (further each time) until it does."""
+    if colour.reflected_light_intensity <= ROAD_MIDDLE_LIGHT:
         return
-    offset, step = 0.0, ADJUST_STEP_DEGREES
-    while step <= 2 * ADJUST_LIMIT_DEGREES + ADJUST_STEP_DEGREES:
-        target = step if int(step / ADJUST_STEP_DEGREES) % 2 else -step
-        spin(target - offset)
-        offset = target
-        if colour.reflected_light_intensity <= EDGE_LIGHT:
-            log('found the road %.0f degrees off' % offset)
-            return
-        step += ADJUST_STEP_DEGREES
+    offset, k = 0.0, 1
+    while k * ADJUST_STEP_DEGREES <= ADJUST_LIMIT_DEGREES:
+        for target in (k * ADJUST_STEP_DEGREES, -k * ADJUST_STEP_DEGREES):
+            spin(target - offset)
+            offset = target
+            if colour.reflected_light_intensity <= ROAD_MIDDLE_LIGHT:
+                log('found the road %.0f degrees off' % offset)
+                return
+        k += 1
     spin(-offset)
     log('no road ahead after the turn: leaving the robot as it is')
 

@@ -38,6 +38,16 @@ DEFAULT_PORT = 8123
 MAX_LINE = 65536
 ACCEPT_POLL_SECONDS = 0.2
 
+# Called (when set) by a session's threads just before they wait for ERGO.
+# Nothing sets it on a brick; the simulated EV3 sets it so that its clock
+# knows these threads are not busy with the robot while they wait.
+before_waiting_for_ergo = None
+
+
+def waiting_for_ergo():
+    if before_waiting_for_ergo is not None:
+        before_waiting_for_ergo()
+
 
 class ActionError(ValueError):
     """An action that cannot be performed as given (the message says why)."""
@@ -150,6 +160,7 @@ class Session(object):
 
     def write_loop(self):
         while True:
+            waiting_for_ergo()
             line = self.outgoing.get()
             if line is None:
                 return
@@ -181,6 +192,7 @@ class Session(object):
         discarding = False
         max_line = self.server.max_line
         while True:
+            waiting_for_ergo()
             try:
                 chunk = self.sock.recv(4096)
             except OSError as e:

@@ -2,7 +2,8 @@
 #
 # The ERGO side is the book's Projects/LEGO/test-manager1.scm:
 #   endogenous (run_motor! t)   run the large motor on output port A for t
-#                               milliseconds at speed 500 (degrees a second)
+#                               milliseconds at speed 500 (degrees a second);
+#                               the run goes on even if ERGO leaves meanwhile
 #   endogenous req_sensor!      answered with (reply_sensor! n), n the colour
 #                               sensor's reflected light, 0 (dark) to 100
 # Needs a large motor on port A and a colour sensor on any input port.
@@ -45,17 +46,13 @@ def initialize():
     sound.speak('Starting Manager One')
 
 
-def finalize():
-    motor.stop()
-
-
 ACTIONS = {'run_motor!': run_motor, 'req_sensor!': req_sensor}
 
 
 def main(argv=None):
     options = command_line('The test manager of the book\'s Section 8.2: '
                            'run_motor! and req_sensor!.', argv)
-    ergo_tcp_session(options.port, initialize, ACTIONS, finalize=finalize, host=options.host,
+    ergo_tcp_session(options.port, initialize, ACTIONS, host=options.host,
                      once=options.once, name='manager1')
 
 

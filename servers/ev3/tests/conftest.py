@@ -90,3 +90,67 @@ class ErgoPeer(object):
 @pytest.fixture
 def log():
     return LogCapture()
+
+
+class Simulation(object):
+    """A simulated world attached as this process's brick, on a clock that runs
+    as fast as it can (speed 0), with time.sleep on that clock."""
+
+    def __init__(self, **world_options):
+        from ev3sim import brick
+        from ev3sim.clock import VirtualClock
+        from ev3sim.world import World
+        self.brick = brick
+        self.clock = VirtualClock(speed=world_options.pop('speed', 0))
+        self.world = World(self.clock, **world_options)
+        brick.attach(self.world)
+        brick.use_simulated_time(self.clock)
+
+    def load(self, module_name):
+        """Imports (afresh) a manager module, so its devices belong to this world."""
+        import importlib
+        if module_name in sys.modules:
+            return importlib.reload(sys.modules[module_name])
+        return importlib.import_module(module_name)
+
+    def close(self):
+        self.clock.stop()
+        self.brick.detach()
+
+
+@pytest.fixture
+def simulation():
+    """simulation(**world options) -> a Simulation; all are closed after the test."""
+    made = []
+
+    def make(**options):
+        s = Simulation(**options)
+        made.append(s)
+        return s
+    yield make
+    for s in made:
+        s.close()
+
+
+class Signals(object):
+    """Stands in for signal_exogenous: keeps the actions a manager signals."""
+
+    def __init__(self):
+        self.actions = []
+        self.changed = threading.Condition()
+
+    def __call__(self, name, args):
+        with self.changed:
+            self.actions.append((name, list(args)))
+            self.changed.notify_all()
+        return True
+
+    def wait(self, count, timeout=WAIT_SECONDS):
+        deadline = time.monotonic() + timeout
+        with self.changed:
+            while len(self.actions) < count:
+                left = deadline - time.monotonic()
+                if left <= 0:
+                    pytest.fail('only %r signalled after %d s' % (self.actions, timeout))
+                self.changed.wait(left)
+            return self.actions[count - 1]

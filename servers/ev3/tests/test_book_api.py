@@ -10,7 +10,8 @@ import ergo_communication
 from ergo_communication import ergo_tcp_session, signal_exogenous
 
 # The files copied to the brick (see README.md); ev3dev's Python is 3.5.
-BRICK_FILES = ['sexp.py', 'ergo_manager.py', 'ergo_communication.py', 'manager1.py']
+BRICK_FILES = ['sexp.py', 'ergo_manager.py', 'ergo_communication.py', 'manager1.py',
+               'delivery_manager.py']
 
 
 @pytest.mark.parametrize('name', BRICK_FILES)

@@ -4,9 +4,13 @@
 # finds them in the world attached here (one a process, as one program
 # runs on one brick).
 
+import sys
+import threading
 import time
 
 from ev3sim.clock import REAL_SLEEP
+
+REAL_THREAD_START = threading.Thread.start
 
 _world = None
 
@@ -25,6 +29,9 @@ def detach():
     global _world
     _world = None
     time.sleep = REAL_SLEEP
+    threading.Thread.start = REAL_THREAD_START
+    if 'ergo_manager' in sys.modules:
+        sys.modules['ergo_manager'].before_waiting_for_ergo = None
 
 
 def current():
@@ -36,5 +43,19 @@ def current():
 
 def use_simulated_time(clock):
     """time.sleep now sleeps in simulated time, so a manager's own pauses
-    (between two sensor readings, say) keep step with the simulation."""
+    (between two sensor readings, say) keep step with the simulation; and
+    simulated time waits for a thread just started (until it first sleeps,
+    or the clock's busy timeout), so a manager's new thread never finds
+    that time has run on without it; and a manager's session threads,
+    waiting for ERGO, let time run on."""
     time.sleep = clock.sleep
+    try:
+        import ergo_manager
+        ergo_manager.before_waiting_for_ergo = clock.release
+    except ImportError:
+        pass
+
+    def start(thread):
+        REAL_THREAD_START(thread)
+        clock.hold(thread)
+    threading.Thread.start = start

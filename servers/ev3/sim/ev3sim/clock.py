@@ -8,9 +8,14 @@
 # every 10 ms however loaded the machine is and whatever the speed factor:
 # the simulation gives the same run at any speed.
 #
-# A thread takes part from its first sleep(). When woken, it counts as busy
-# until it sleeps again, ends, or `busy_timeout` wall seconds pass (a thread
-# that went back to waiting on a socket, say, stops holding time back then).
+# A thread takes part from its first sleep() or hold() (the simulated
+# devices call hold() for the thread that uses them, and so does a thread's
+# start under simulated time, see brick.py). When woken, or on
+# hold(), it counts as busy until it sleeps again, calls release() (before
+# waiting for something else, such as ERGO on a socket), ends, or
+# `busy_timeout` wall seconds pass. A manager must therefore wait with
+# time.sleep (as it should on a brick too, to share its processor): a loop
+# that polls a sensor without sleeping would see time stand still.
 #
 # Invariants: `now` never decreases; waiters wake in (time, arrival) order;
 # timers run on the clock's own thread, outside the lock.
@@ -27,7 +32,7 @@ MAX_LAG_SECONDS = 0.1     # further behind the wall clock than this, pacing rest
 
 
 class VirtualClock(object):
-    def __init__(self, speed=1.0, busy_timeout=0.25):
+    def __init__(self, speed=1.0, busy_timeout=0.5):
         if speed < 0:
             raise ValueError('the speed factor must be 0 (as fast as possible) or more')
         self.speed = float(speed)
@@ -38,6 +43,7 @@ class VirtualClock(object):
         self._seq = itertools.count()
         self._busy = {}                   # thread -> wall time it was woken
         self._anchor = None               # (wall, simulated) pacing reference
+        self._pacing_towards = None       # the wake-up the clock is waiting for, if any
         self._running = True
         self._driver = threading.Thread(target=self._drive, name='virtual-clock', daemon=True)
         self._driver.start()
@@ -45,7 +51,17 @@ class VirtualClock(object):
     def now(self):
         """Simulated seconds since the clock started."""
         with self._cond:
-            return self._now
+            return self._current()
+
+    def _current(self):
+        """While the clock waits on the wall clock for the next wake-up (every
+        taking part thread asleep), simulated time runs on smoothly towards it:
+        whoever looks meanwhile sees the time the wall clock says."""
+        if self._pacing_towards is not None and self._anchor is not None:
+            anchor_wall, anchor_sim = self._anchor
+            t = anchor_sim + (REAL_MONOTONIC() - anchor_wall) * self.speed
+            self._now = max(self._now, min(self._pacing_towards, t))
+        return self._now
 
     def sleep(self, seconds):
         """Blocks the calling thread for `seconds` of simulated time."""
@@ -54,15 +70,33 @@ class VirtualClock(object):
         entry = {'thread': threading.current_thread(), 'woken': False}
         with self._cond:
             self._busy.pop(entry['thread'], None)
-            heapq.heappush(self._queue, (self._now + seconds, next(self._seq), entry))
+            heapq.heappush(self._queue, (self._current() + seconds, next(self._seq), entry))
             self._cond.notify_all()
             while not entry['woken']:
                 self._cond.wait()
 
+    def hold(self, thread=None):
+        """The thread (by default, the calling one) is working with the
+        simulation: it touched a device, or has just been started. Time waits
+        for it until it sleeps, as for a woken thread."""
+        thread = thread or threading.current_thread()
+        if thread is self._driver:
+            return
+        with self._cond:
+            if thread not in self._busy:
+                self._busy[thread] = REAL_MONOTONIC()
+
+    def release(self):
+        """The calling thread is about to wait for something outside the
+        simulation (a socket, say): time need not wait for it any more."""
+        with self._cond:
+            if self._busy.pop(threading.current_thread(), None) is not None:
+                self._cond.notify_all()
+
     def call_at(self, when, function):
         """Runs function() on the clock's thread when simulated time reaches `when`."""
         with self._cond:
-            heapq.heappush(self._queue, (max(when, self._now), next(self._seq), {'call': function}))
+            heapq.heappush(self._queue, (max(when, self._current()), next(self._seq), {'call': function}))
             self._cond.notify_all()
 
     def stop(self):
@@ -115,7 +149,10 @@ class VirtualClock(object):
                     if deadline is not None:
                         left = deadline - REAL_MONOTONIC()
                         if left > 0:
+                            self._pacing_towards = target
                             self._cond.wait(left)
+                            self._current()
+                            self._pacing_towards = None
                             continue                 # something may have changed: look again
                     break
                 self._now = max(self._now, target)

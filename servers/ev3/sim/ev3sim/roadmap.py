@@ -33,9 +33,14 @@ POSITIONS = {
     10: (GRID, -GRID), 11: (3 * GRID, -GRID),
 }
 
-# Roads that are not straight: (from, to) -> Bezier control points between the ends.
-CURVES = {(8, 9): [(4 * GRID, 0.3 * GRID), (5 * GRID, 0.7 * GRID)]}
-CURVE_SEGMENTS = 32
+# Roads that are not straight: (from, to) -> an S-bend that leaves `from` in
+# the direction `leaves` (degrees) and enters `to` in that same direction:
+# a straight run of `straight` mm, an arc of `radius` mm bending `bend`
+# degrees towards `to`, a straight diagonal, the same arc bending back, and
+# a last straight run. The straight ends let the sensor of a robot standing
+# on either tag see the road's centre ahead of it.
+CURVES = {(8, 9): {'leaves': 270.0, 'straight': 60.0, 'radius': 150.0, 'bend': 80.0}}
+ARC_STEP_DEGREES = 5.0
 
 ROAD_HALF_WIDTH = 10.0    # black tape 20 mm wide
 TAG_RADIUS = 30.0         # a bright disc 60 mm across at each location
@@ -47,6 +52,47 @@ def bezier(points, t):
     while len(pts) > 1:
         pts = [((1 - t) * a[0] + t * b[0], (1 - t) * a[1] + t * b[1]) for a, b in zip(pts, pts[1:])]
     return pts[0]
+
+
+def s_bend(start, end, leaves, straight, radius, bend):
+    """The points of an S-bend road from start to end (see CURVES)."""
+    h = math.radians(leaves)
+    forward, left = (math.cos(h), math.sin(h)), (-math.sin(h), math.cos(h))
+    dx, dy = end[0] - start[0], end[1] - start[1]
+    ahead, aside = dx * forward[0] + dy * forward[1], dx * left[0] + dy * left[1]
+    side = 1.0 if aside > 0 else -1.0
+    a = math.radians(bend)
+    diagonal = (abs(aside) - 2 * radius * (1 - math.cos(a))) / math.sin(a)
+    last = ahead - straight - 2 * radius * math.sin(a) - diagonal * math.cos(a)
+    if diagonal < 0 or last < 0:
+        raise ValueError('no S-bend with these measures fits between %s and %s' % (start, end))
+    points = [start]
+    pos, heading = start, leaves
+
+    def go(distance):
+        r = math.radians(heading)
+        return pos[0] + distance * math.cos(r), pos[1] + distance * math.sin(r)
+
+    def arc(turn):
+        # turn > 0: anticlockwise; the centre lies `radius` to that side
+        nonlocal pos, heading
+        steps = int(math.ceil(abs(turn) / ARC_STEP_DEGREES))
+        r = math.radians(heading + (90.0 if turn > 0 else -90.0))
+        centre = (pos[0] + radius * math.cos(r), pos[1] + radius * math.sin(r))
+        start_angle = math.degrees(math.atan2(pos[1] - centre[1], pos[0] - centre[0]))
+        for i in range(1, steps + 1):
+            angle = math.radians(start_angle + turn * i / steps)
+            points.append((centre[0] + radius * math.cos(angle), centre[1] + radius * math.sin(angle)))
+        pos, heading = points[-1], heading + turn
+
+    pos = go(straight)
+    points.append(pos)
+    arc(side * bend)
+    pos = go(diagonal)
+    points.append(pos)
+    arc(-side * bend)
+    points.append(end)
+    return points
 
 
 def heading_of(a, b):
@@ -71,6 +117,15 @@ class Road(object):
         self.segments = list(zip(points, points[1:]))
         self.lengths = [math.hypot(q[0] - p[0], q[1] - p[1]) for p, q in self.segments]
         self.length = sum(self.lengths)
+        xs, ys = [q[0] for q in points], [q[1] for q in points]
+        self.box = (min(xs), min(ys), max(xs), max(ys))
+
+    def box_distance(self, p):
+        """A lower bound of the distance from p to the road (0 inside its bounding box)."""
+        x0, y0, x1, y1 = self.box
+        dx = max(x0 - p[0], 0.0, p[0] - x1)
+        dy = max(y0 - p[1], 0.0, p[1] - y1)
+        return math.hypot(dx, dy)
 
     def nearest(self, p):
         """(distance from p to the road, fraction of the way from a to b of the nearest point)."""
@@ -101,13 +156,10 @@ class RoadMap(object):
         self.exit_headings = dict((x, self.exits_of(x)) for x in self.adjacency)
 
     def make_road(self, x, y, curves):
-        if (x, y) in curves or (y, x) in curves:
-            a, b = (x, y) if (x, y) in curves else (y, x)
-            controls = [self.positions[a]] + list(curves[(a, b)]) + [self.positions[b]]
-            points = [bezier(controls, i / float(CURVE_SEGMENTS)) for i in range(CURVE_SEGMENTS + 1)]
-            tangents = (heading_of(controls[0], controls[1]), heading_of(controls[-1], controls[-2]))
-            return Road(a, b, points, tangents)
-        return Road(x, y, [self.positions[x], self.positions[y]])
+        if (x, y) not in curves and (y, x) not in curves:
+            return Road(x, y, [self.positions[x], self.positions[y]])
+        a, b = (x, y) if (x, y) in curves else (y, x)
+        return Road(a, b, s_bend(self.positions[a], self.positions[b], **curves[(a, b)]))
 
     def road(self, x, y):
         return self.roads.get(frozenset((x, y)))
@@ -141,7 +193,11 @@ class RoadMap(object):
     # --- what the floor looks like at a point ------------------------------------
 
     def distance_to_road(self, p):
-        return min(road.nearest(p)[0] for road in self.roads.values())
+        best = float('inf')
+        for road in self.roads.values():
+            if road.box_distance(p) < best:
+                best = min(best, road.nearest(p)[0])
+        return best
 
     def nearest_road(self, p):
         """(road, distance, fraction of the way from road.a to road.b)."""

@@ -13,7 +13,8 @@
 # steps of at most MAX_STEP simulated seconds, and split exactly where a
 # motor's run ends or a customer acts. Every access holds the world's lock,
 # so the robot's threads, the clock and the display see one consistent
-# world. What happens is appended to `trace` (events with their simulated
+# world. A thread that uses a device holds simulated time until it sleeps
+# (see clock.py); snapshot() (for displays and tests) does not. What happens is appended to `trace` (events with their simulated
 # time) and passed to the listeners (the display).
 
 import math
@@ -40,6 +41,7 @@ BACK_ON_ROAD = 20.0
 MAX_STEP = 0.02
 FLAG_UP = 60.0             # degrees: the flag motor this far round shows the flag
 PRESS_SECONDS = 0.5         # how long a customer holds the touch sensor
+TICK_SECONDS = 0.05         # how often the world moves on while a motor runs
 POSITION_EVERY = 1.0        # simulated seconds between position reports while moving
 
 
@@ -114,6 +116,7 @@ class World(object):
         self.off_road = False
         self.next_position_report = 0.0
         self.flag_moving = False
+        self.ticking = False
         self.leds = {}                  # set by ev3dev2.led
         self.buttons_held = set()       # the brick's buttons held down (by a test)
 
@@ -208,6 +211,7 @@ class World(object):
 
     def sound(self, description, seconds):
         """The robot makes a sound lasting `seconds` (it goes in the trace)."""
+        self.clock.hold()
         with self.lock:
             self.advance()
             self.emit('sound', description)
@@ -246,19 +250,34 @@ class World(object):
 
     def run_motors(self, commands):
         """Starts motors at one instant: each command is (port, speed, duration or None)."""
+        self.clock.hold()
         with self.lock:
             self.advance()
             for port, speed, duration in commands:
                 self.motors[port].run(speed, self.time, duration)
             self.observe()
             ends = [self.motors[port].until for port, _, _ in commands]
+            start_ticking = not self.ticking and any(m.running() for m in self.motors.values())
+            self.ticking = self.ticking or start_ticking
         for until in set(e for e in ends if e is not None):
             self.clock.call_at(until, self.advance)
+        if start_ticking:
+            self.clock.call_at(self.time + TICK_SECONDS, self.tick)
+
+    def tick(self):
+        """While a motor runs, simulated time flows even if no thread sleeps."""
+        with self.lock:
+            self.advance()
+            self.ticking = any(m.running() for m in self.motors.values())
+            when = self.time + TICK_SECONDS
+        if self.ticking:
+            self.clock.call_at(when, self.tick)
 
     def stop_motor(self, port):
         self.stop_motors([port])
 
     def stop_motors(self, ports):
+        self.clock.hold()
         with self.lock:
             self.advance()
             for port in ports:
@@ -267,27 +286,32 @@ class World(object):
 
     def motor_state(self, port):
         """(position, speed, running, until) of a motor, now."""
+        self.clock.hold()
         with self.lock:
             self.advance()
             m = self.motors[port]
             return m.position, m.speed, m.running(), m.until
 
     def set_motor_position(self, port, position):
+        self.clock.hold()
         with self.lock:
             self.advance()
             self.motors[port].position = float(position)
 
     def reflected_light(self):
+        self.clock.hold()
         with self.lock:
             self.advance()
             return self.floor.reflectance(self.body.point_ahead(SENSOR_AHEAD))
 
     def colour(self):
+        self.clock.hold()
         with self.lock:
             self.advance()
             return self.floor.colour(self.body.point_ahead(SENSOR_AHEAD))
 
     def touch_pressed(self):
+        self.clock.hold()
         with self.lock:
             self.advance()
             return any(start <= self.time < end for start, end in self.presses)
