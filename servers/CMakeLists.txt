@@ -1,4 +1,4 @@
-# servers/CMakeLists.txt — the robot managers (generic action server, elevator, sonar robot).
+# servers/CMakeLists.txt — the robot managers (generic action server, elevator, sonar robot, Squirrel World).
 # They are separate programs: they speak to ERGO only through pipes and TCP and
 # do not link the interpreter. Built into build/servers/.
 find_package(fmt REQUIRED)
@@ -10,7 +10,9 @@ add_library(servers_common STATIC
   common/datum_reader.cpp
   common/line_splitter.cpp
   common/options.cpp
-  common/server_options.cpp)
+  common/seed.cpp
+  common/server_options.cpp
+  common/terminal.cpp)
 target_include_directories(servers_common PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/common")
 target_link_libraries(servers_common PUBLIC fmt::fmt Boost::boost Threads::Threads)
 target_compile_options(servers_common PRIVATE -Wall -Wextra)
@@ -31,16 +33,44 @@ target_include_directories(sonar_logic PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/sonar
 target_link_libraries(sonar_logic PUBLIC servers_common)
 target_compile_options(sonar_logic PRIVATE -Wall -Wextra)
 
+# The Squirrel World: its rules (a library the unit tests use too) and its views.
+set(SW_PAGE_CPP "${CMAKE_CURRENT_BINARY_DIR}/generated/web_page.cpp")
+set(SW_DIR "${CMAKE_CURRENT_SOURCE_DIR}/squirrel-world")
+add_custom_command(
+  OUTPUT "${SW_PAGE_CPP}"
+  COMMAND ${CMAKE_COMMAND} -E make_directory "${CMAKE_CURRENT_BINARY_DIR}/generated"
+  COMMAND ${CMAKE_COMMAND} "-DIN=${SW_DIR}/page/index.html" "-DOUT=${SW_PAGE_CPP}" -P "${SW_DIR}/embed_page.cmake"
+  DEPENDS "${SW_DIR}/page/index.html" "${SW_DIR}/embed_page.cmake"
+  COMMENT "Embedding the Squirrel World's browser page"
+  VERBATIM)
+add_library(squirrel_logic STATIC
+  squirrel-world/world.cpp
+  squirrel-world/game.cpp
+  squirrel-world/snapshot.cpp
+  squirrel-world/board_text.cpp
+  squirrel-world/world_server.cpp)
+target_include_directories(squirrel_logic PUBLIC "${SW_DIR}")
+target_link_libraries(squirrel_logic PUBLIC servers_common)
+target_compile_options(squirrel_logic PRIVATE -Wall -Wextra)
+
+add_executable(squirrel-world
+  squirrel-world/main.cpp
+  squirrel-world/terminal_view.cpp
+  squirrel-world/web_view.cpp
+  "${SW_PAGE_CPP}")
+target_include_directories(squirrel-world PRIVATE "${SW_DIR}")
+target_link_libraries(squirrel-world PRIVATE squirrel_logic)
+
 add_executable(generic-action-server generic-action-server/main.cpp)
 target_link_libraries(generic-action-server PRIVATE servers_common)
 
-add_executable(elevator-server elevator-server/main.cpp elevator-server/terminal.cpp)
+add_executable(elevator-server elevator-server/main.cpp)
 target_link_libraries(elevator-server PRIVATE elevator_logic)
 
 add_executable(sonar-robot-server sonar-robot-server/main.cpp)
 target_link_libraries(sonar-robot-server PRIVATE sonar_logic)
 
-foreach(server generic-action-server elevator-server sonar-robot-server)
+foreach(server generic-action-server elevator-server sonar-robot-server squirrel-world)
   target_compile_options(${server} PRIVATE -Wall -Wextra)
   set_target_properties(${server} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/servers")
 endforeach()
@@ -50,7 +80,7 @@ target_link_libraries(servers-roundtrip PRIVATE servers_common)
 target_compile_options(servers-roundtrip PRIVATE -Wall -Wextra)
 set_target_properties(servers-roundtrip PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/servers")
 
-install(TARGETS generic-action-server elevator-server sonar-robot-server RUNTIME DESTINATION bin)
+install(TARGETS generic-action-server elevator-server sonar-robot-server squirrel-world RUNTIME DESTINATION bin)
 
 if(ERGO_BUILD_TESTS)
   add_subdirectory(tests)

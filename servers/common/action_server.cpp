@@ -1,11 +1,13 @@
-// action_server.cpp — run_action_server, on Boost.Asio with one thread.
+// action_server.cpp — ActionServer and run_action_server, on Boost.Asio with one thread.
 #include "action_server.hpp"
 
 #include <array>
 #include <csignal>
 #include <deque>
+#include <map>
 #include <memory>
 #include <optional>
+#include <utility>  // before Asio, whose C++20 parts use std::exchange
 
 #include <boost/asio.hpp>
 
@@ -28,26 +30,49 @@ std::string endpoint_text(const tcp::endpoint& e) {
   return e.address().to_string() + ":" + std::to_string(e.port());
 }
 
-class Server;
+}  // namespace
+
+class Session;
+
+struct ActionServer::Impl : std::enable_shared_from_this<ActionServer::Impl> {
+  Impl(asio::io_context& io, const ServerConfig& config, ActionHandler& handler, Logger& log)
+      : io(io), config(config), handler(handler), log(log), acceptor(io), retry(io) {}
+
+  void accept();
+  void session_ended(const Session& s);
+  void shutdown(std::string how);
+
+  asio::io_context& io;
+  const ServerConfig config;
+  ActionHandler& handler;
+  Logger& log;
+  tcp::acceptor acceptor;
+  asio::steady_timer retry;
+  std::map<int, std::shared_ptr<Session>> active;   // by session number
+  std::function<void()> on_stopped;
+  int sessions = 0;
+  bool stopping = false;
+};
 
 // One client connection. Invariants: at most one asynchronous operation
 // (read, timer or write) is pending at a time; lines are served strictly in
 // order; end() runs finalize exactly once.
 class Session : public std::enable_shared_from_this<Session> {
  public:
-  Session(Server& server, tcp::socket socket, SessionInfo info);
+  Session(std::shared_ptr<ActionServer::Impl> server, tcp::socket socket, SessionInfo info);
   void start();
-  void stop(std::string_view how);   // ends the session from outside (shutdown)
+  void end(std::string how);
+  void resume();
   const SessionInfo& info() const { return info_; }
 
  private:
   void read_more();
   void serve_next();
-  void respond(std::chrono::milliseconds delay, std::string text);
-  void write(std::string text);
-  void end(std::string how);
+  void respond(Response r);
+  void write(std::string text, Response r);
+  void finish(Response r);
 
-  Server& server_;
+  std::shared_ptr<ActionServer::Impl> server_;
   tcp::socket socket_;
   asio::steady_timer timer_;
   SessionInfo info_;
@@ -56,45 +81,39 @@ class Session : public std::enable_shared_from_this<Session> {
   std::array<char, 8192> buffer_{};
   bool eof_ = false;
   bool ended_ = false;
+  bool held_ = false;   // waiting for ActionHandler::ready
 };
 
-class Server {
- public:
-  Server(const ServerConfig& config, ActionHandler& handler, Logger& log)
-      : config_(config), handler_(handler), log_(log), acceptor_(io_), signals_(io_), retry_(io_) {}
+namespace {
 
-  int run();
-  void session_ended(const Session& s);
+std::string joined_lines(const std::vector<std::string>& replies) {
+  std::string text;
+  for (const std::string& reply : replies) {
+    text += reply;
+    text += '\n';
+  }
+  return text;
+}
 
-  const ServerConfig& config_;
-  ActionHandler& handler_;
-  Logger& log_;
+}  // namespace
 
- private:
-  void accept();
-  void shutdown();
-
-  asio::io_context io_;
-  tcp::acceptor acceptor_;
-  asio::signal_set signals_;
-  asio::steady_timer retry_;
-  std::shared_ptr<Session> active_;
-  int sessions_ = 0;
-  bool stopping_ = false;
-};
-
-Session::Session(Server& server, tcp::socket socket, SessionInfo info)
-    : server_(server),
+Session::Session(std::shared_ptr<ActionServer::Impl> server, tcp::socket socket, SessionInfo info)
+    : server_(std::move(server)),
       socket_(std::move(socket)),
       timer_(socket_.get_executor()),
       info_(std::move(info)),
-      splitter_(server.config_.max_line) {}
+      splitter_(server_->config.max_line) {}
 
 void Session::start() {
   error_code ec;
   socket_.set_option(tcp::no_delay(true), ec);
-  server_.handler_.initialize(info_);
-  read_more();
+  server_->handler.initialize(info_);
+  if (ended_) return;
+  std::string hello = joined_lines(server_->handler.greeting(info_));
+  if (hello.empty())
+    read_more();
+  else
+    write(std::move(hello), Response{});
 }
 
 void Session::read_more() {
@@ -120,8 +139,12 @@ void Session::read_more() {
 }
 
 void Session::serve_next() {
-  ActionHandler& h = server_.handler_;
+  ActionHandler& h = server_->handler;
   while (!ended_ && !lines_.empty()) {
+    if (!h.ready(info_)) {
+      held_ = true;
+      return;
+    }
     LineSplitter::Line line = std::move(lines_.front());
     lines_.pop_front();
     Response r;
@@ -138,13 +161,9 @@ void Session::serve_next() {
       else
         r = h.service(parsed.action, info_);
     }
-    std::string text;
-    for (const std::string& reply : r.replies) {
-      text += reply;
-      text += '\n';
-    }
-    if (r.delay.count() <= 0 && text.empty()) continue;
-    respond(r.delay, std::move(text));   // calls serve_next again when done
+    if (ended_) return;
+    if (r.delay.count() <= 0 && r.replies.empty() && !r.after && !r.close_after) continue;
+    respond(std::move(r));   // calls serve_next again when done
     return;
   }
   if (ended_) return;
@@ -155,34 +174,54 @@ void Session::serve_next() {
   read_more();
 }
 
-void Session::respond(std::chrono::milliseconds delay, std::string text) {
-  if (delay.count() <= 0) {
-    write(std::move(text));
+void Session::resume() {
+  if (!held_ || ended_) return;
+  held_ = false;
+  serve_next();
+}
+
+void Session::respond(Response r) {
+  if (r.delay.count() <= 0) {
+    std::string text = joined_lines(r.replies);
+    if (text.empty())
+      finish(std::move(r));
+    else
+      write(std::move(text), std::move(r));
     return;
   }
   auto self = shared_from_this();
-  timer_.expires_after(delay);
-  timer_.async_wait([this, self, text = std::move(text)](error_code ec) mutable {
+  timer_.expires_after(r.delay);
+  timer_.async_wait([this, self, r = std::move(r)](error_code ec) mutable {
     if (ended_ || ec) return;
-    if (text.empty())
-      serve_next();
-    else
-      write(std::move(text));
+    r.delay = std::chrono::nanoseconds(0);
+    respond(std::move(r));
   });
 }
 
 // text is not empty.
-void Session::write(std::string text) {
+void Session::write(std::string text, Response r) {
   auto self = shared_from_this();
   auto data = std::make_shared<std::string>(std::move(text));
-  asio::async_write(socket_, asio::buffer(*data), [this, self, data](error_code ec, std::size_t) {
-    if (ended_) return;
-    if (ec) {
-      end("could not answer the client: " + ec.message());
-      return;
-    }
-    serve_next();
-  });
+  asio::async_write(socket_, asio::buffer(*data),
+                    [this, self, data, r = std::move(r)](error_code ec, std::size_t) mutable {
+                      if (ended_) return;
+                      if (ec) {
+                        end("could not answer the client: " + ec.message());
+                        return;
+                      }
+                      finish(std::move(r));
+                    });
+}
+
+// The replies of r are sent: its follow-ups, then the next line.
+void Session::finish(Response r) {
+  if (r.after) r.after();
+  if (ended_) return;
+  if (r.close_after) {
+    end(*r.close_after);
+    return;
+  }
+  serve_next();
 }
 
 void Session::end(std::string how) {
@@ -192,106 +231,161 @@ void Session::end(std::string how) {
   timer_.cancel();
   socket_.shutdown(tcp::socket::shutdown_both, ignored);
   socket_.close(ignored);
-  server_.handler_.finalize(info_, how);
-  server_.log_.info("client {} ({}) is gone: {}", info_.number, info_.peer, how);
-  server_.session_ended(*this);
+  server_->handler.finalize(info_, how);
+  server_->log.info("client {} ({}) is gone: {}", info_.number, info_.peer, how);
+  server_->session_ended(*this);
 }
 
-void Session::stop(std::string_view how) { end(std::string(how)); }
-
-int Server::run() {
-  error_code ec;
-  asio::ip::address address = asio::ip::make_address(config_.host, ec);
-  if (ec) {
-    log_.error("cannot listen on {}: not an IP address", config_.host);
-    return 1;
-  }
-  tcp::endpoint where(address, config_.port);
-  const std::string place = fmt::format("{}:{}", config_.host, config_.port);
-  acceptor_.open(where.protocol(), ec);
-  if (!ec) acceptor_.set_option(tcp::acceptor::reuse_address(true), ec);
-  if (!ec) acceptor_.bind(where, ec);
-  if (!ec) acceptor_.listen(asio::socket_base::max_listen_connections, ec);
-  if (ec) {
-    std::string why = ec == asio::error::address_in_use
-                          ? "the port is already taken (is another server running?)"
-                          : ec.message();
-    log_.error("cannot listen on {}: {}", place, why);
-    return 1;
-  }
-  log_.notice("listening on {}", endpoint_text(acceptor_.local_endpoint(ec)));
-
-  signals_.add(SIGINT);
-  signals_.add(SIGTERM);
-  signals_.async_wait([this](error_code e, int sig) {
-    if (e) return;
-    log_.info("stopping ({})", sig == SIGINT ? "interrupted" : "terminated");
-    shutdown();
-  });
-  accept();
-  io_.run();
-  return 0;
-}
-
-void Server::accept() {
-  acceptor_.async_accept([this](error_code ec, tcp::socket socket) {
-    if (stopping_) return;
+void ActionServer::Impl::accept() {
+  auto self = shared_from_this();
+  acceptor.async_accept([this, self](error_code ec, tcp::socket socket) {
+    if (stopping) return;
     if (ec) {
       if (ec == asio::error::operation_aborted) return;
       // Out of descriptors, say: try again a little later rather than spin.
-      log_.warn("accepting a connection failed: {}", ec.message());
-      retry_.expires_after(std::chrono::milliseconds(100));
-      retry_.async_wait([this](error_code e) {
-        if (!e && !stopping_) accept();
+      log.warn("accepting a connection failed: {}", ec.message());
+      retry.expires_after(std::chrono::milliseconds(100));
+      retry.async_wait([this, self](error_code e) {
+        if (!e && !stopping) accept();
       });
       return;
     }
     error_code e;
     std::string peer = endpoint_text(socket.remote_endpoint(e));
     if (e) peer = "an unknown peer";
-    if (active_) {
-      log_.warn("refusing a connection from {}: already serving client {} ({})", peer,
-                active_->info().number, active_->info().peer);
+    SessionInfo info{sessions + 1, peer};
+    std::optional<std::string> refused;
+    if (static_cast<int>(active.size()) >= config.max_clients) {
+      const SessionInfo& first = active.begin()->second->info();
+      refused = config.max_clients == 1
+                    ? fmt::format("already serving client {} ({})", first.number, first.peer)
+                    : fmt::format("already serving {} clients", active.size());
+    } else {
+      refused = handler.refusal(info);
+    }
+    if (refused) {
+      log.warn("refusing a connection from {}: {}", peer, *refused);
       socket.shutdown(tcp::socket::shutdown_both, e);
       socket.close(e);
     } else {
-      SessionInfo info{++sessions_, peer};
-      log_.info("client {} connected from {}", info.number, peer);
-      active_ = std::make_shared<Session>(*this, std::move(socket), info);
-      active_->start();
+      ++sessions;
+      log.info("client {} connected from {}", info.number, peer);
+      auto s = std::make_shared<Session>(shared_from_this(), std::move(socket), info);
+      active[info.number] = s;
+      s->start();
     }
-    accept();
+    if (!stopping) accept();
   });
 }
 
-void Server::session_ended(const Session& s) {
-  if (active_.get() == &s) active_.reset();
-  if (config_.once && !stopping_) {
-    log_.info("stopping after one session (--once)");
-    shutdown();
+void ActionServer::Impl::session_ended(const Session& s) {
+  auto it = active.find(s.info().number);
+  if (it != active.end() && it->second.get() == &s) active.erase(it);
+  if (config.once && !stopping) {
+    log.info("stopping after one session (--once)");
+    shutdown("the server is stopping");
   }
 }
 
-void Server::shutdown() {
-  if (stopping_) return;
-  stopping_ = true;
+void ActionServer::Impl::shutdown(std::string how) {
+  if (stopping) return;
+  stopping = true;
   error_code ignored;
-  acceptor_.close(ignored);
-  signals_.cancel(ignored);
-  retry_.cancel();
-  if (active_) {
-    std::shared_ptr<Session> s = active_;
-    s->stop("the server is stopping");
+  acceptor.close(ignored);
+  retry.cancel();
+  std::map<int, std::shared_ptr<Session>> ending = active;   // end() edits `active`
+  for (auto& [number, s] : ending) s->end(how);
+  if (on_stopped) {
+    std::function<void()> f = std::move(on_stopped);
+    f();
   }
 }
 
-}  // namespace
+ActionServer::ActionServer(asio::io_context& io, const ServerConfig& config,
+                           ActionHandler& handler, Logger& log)
+    : impl_(std::make_shared<Impl>(io, config, handler, log)) {
+  handler.log = &log;
+}
+
+ActionServer::~ActionServer() {
+  impl_->on_stopped = nullptr;
+  impl_->shutdown("the server is stopping");
+}
+
+bool ActionServer::listen() {
+  Impl& m = *impl_;
+  error_code ec;
+  asio::ip::address address = asio::ip::make_address(m.config.host, ec);
+  if (ec) {
+    m.log.error("cannot listen on {}: not an IP address", m.config.host);
+    return false;
+  }
+  tcp::endpoint where(address, m.config.port);
+  const std::string place = fmt::format("{}:{}", m.config.host, m.config.port);
+  m.acceptor.open(where.protocol(), ec);
+  if (!ec) m.acceptor.set_option(tcp::acceptor::reuse_address(true), ec);
+  if (!ec) m.acceptor.bind(where, ec);
+  if (!ec) m.acceptor.listen(asio::socket_base::max_listen_connections, ec);
+  if (ec) {
+    std::string why = ec == asio::error::address_in_use
+                          ? "the port is already taken (is another server running?)"
+                          : ec.message();
+    m.log.error("cannot listen on {}: {}", place, why);
+    return false;
+  }
+  m.log.notice("listening on {}", endpoint_text(m.acceptor.local_endpoint(ec)));
+  m.accept();
+  return true;
+}
+
+std::uint16_t ActionServer::port() const {
+  error_code ec;
+  tcp::endpoint e = impl_->acceptor.local_endpoint(ec);
+  return ec ? 0 : e.port();
+}
+
+void ActionServer::close_session(int number, std::string how) {
+  auto it = impl_->active.find(number);
+  if (it == impl_->active.end()) return;
+  std::shared_ptr<Session> s = it->second;
+  s->end(std::move(how));
+}
+
+void ActionServer::resume_all() {
+  std::map<int, std::shared_ptr<Session>> waiting = impl_->active;
+  for (auto& [number, s] : waiting) {
+    std::weak_ptr<Session> w = s;
+    asio::post(impl_->io, [w] {
+      if (auto live = w.lock()) live->resume();
+    });
+  }
+}
+
+void ActionServer::shutdown(std::string how) { impl_->shutdown(std::move(how)); }
+
+void ActionServer::on_stopped(std::function<void()> f) { impl_->on_stopped = std::move(f); }
+
+int ActionServer::active_sessions() const { return static_cast<int>(impl_->active.size()); }
 
 int run_action_server(const ServerConfig& config, ActionHandler& handler, Logger& log) {
-  handler.log = &log;
   std::signal(SIGPIPE, SIG_IGN);   // a vanished peer is an error code, not a signal
-  Server server(config, handler, log);
-  return server.run();
+  asio::io_context io;
+  ActionServer server(io, config, handler, log);
+  asio::signal_set signals(io);
+  server.on_stopped([&signals] {
+    error_code ignored;
+    signals.cancel(ignored);
+  });
+  if (!server.listen()) return 1;
+  signals.add(SIGINT);
+  signals.add(SIGTERM);
+  signals.async_wait([&](error_code e, int sig) {
+    if (e) return;
+    log.info("stopping ({})", sig == SIGINT ? "interrupted" : "terminated");
+    server.shutdown("the server is stopping");
+  });
+  io.run();
+  return 0;
 }
 
 }  // namespace servers

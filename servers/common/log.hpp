@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdio>
+#include <functional>
 #include <string>
 
 #include <fmt/format.h>
@@ -17,6 +18,9 @@ class Logger {
   explicit Logger(std::string program) : program_(std::move(program)) {}
 
   void set_quiet(bool quiet) { quiet_ = quiet; }
+  // While set, lines go to `sink` (without the program's name) instead of
+  // stderr: a full-screen view that owns the terminal shows them itself.
+  void set_sink(std::function<void(const std::string&)> sink) { sink_ = std::move(sink); }
   const std::string& program() const { return program_; }
 
   template <class... Args>
@@ -38,11 +42,16 @@ class Logger {
 
  private:
   void write(const char* level, const std::string& message) {
+    if (sink_) {
+      sink_(level + message);
+      return;
+    }
     fmt::print(stderr, "{}: {}{}\n", program_, level, message);
     std::fflush(stderr);
   }
 
   std::string program_;
+  std::function<void(const std::string&)> sink_;
   bool quiet_ = false;
 };
 

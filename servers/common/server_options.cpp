@@ -8,13 +8,14 @@
 namespace servers {
 
 OptionSpec server_option_spec(std::string program, std::string summary,
-                              const std::function<void(OptionSpec&)>& own) {
+                              const std::function<void(OptionSpec&)>& own, bool with_once) {
   OptionSpec s(std::move(program), std::move(summary));
   s.positional("[PORT]", 0, 1, "the TCP port to listen on (default 8123; 0: any free port)")
+      .value("--port", "PORT", "the same as PORT")
       .value("--host", "ADDRESS", "the address to bind (default 127.0.0.1)");
   own(s);
-  s.flag("--once", "exit when the first client leaves")
-      .value("--max-line", "BYTES", "the longest line accepted (default 65536)")
+  if (with_once) s.flag("--once", "exit when the first client leaves");
+  s.value("--max-line", "BYTES", "the longest line accepted (default 65536)")
       .flag("--quiet", "log only warnings and errors");
   return s;
 }
@@ -22,8 +23,12 @@ OptionSpec server_option_spec(std::string program, std::string summary,
 Result<ServerConfig> server_config(const ParsedOptions& o) {
   using R = Result<ServerConfig>;
   ServerConfig config;
-  if (!o.positionals.empty()) {
-    Result<std::uint16_t> port = parse_port(o.positionals[0], "PORT");
+  if (!o.positionals.empty() && o.has("--port"))
+    return R::failure("give the port once: as PORT or with --port, not both");
+  if (!o.positionals.empty() || o.has("--port")) {
+    const bool positional = !o.positionals.empty();
+    Result<std::uint16_t> port =
+        parse_port(positional ? o.positionals[0] : o.get("--port", ""), positional ? "PORT" : "--port");
     if (!port) return R::failure(port.error());
     config.port = *port;
   }

@@ -10,14 +10,15 @@
 
 namespace servers {
 
-// The option spec of a TCP robot manager: [PORT] and --host, then the
-// server's own options (added by `own`), then --once, --max-line and --quiet.
+// The option spec of a TCP robot manager: [PORT], --port and --host, then
+// the server's own options (added by `own`), then --once (unless the server
+// has no use for it), --max-line and --quiet.
 OptionSpec server_option_spec(std::string program, std::string summary,
-                              const std::function<void(OptionSpec&)>& own);
+                              const std::function<void(OptionSpec&)>& own, bool with_once = true);
 
-// The ServerConfig given by the shared options (PORT, --host, --once,
-// --max-line); unset ones keep ServerConfig's defaults. An error names the
-// offending option.
+// The ServerConfig given by the shared options (PORT or --port, --host,
+// --once, --max-line); unset ones keep ServerConfig's defaults. An error
+// names the offending option.
 Result<ServerConfig> server_config(const ParsedOptions& o);
 
 }  // namespace servers

@@ -27,9 +27,4 @@ double Noise::gaussian(double mean, double sd) {
   return mean + sd * z;
 }
 
-std::uint64_t random_seed() {
-  std::random_device rd;
-  return (static_cast<std::uint64_t>(rd()) << 32) ^ rd();
-}
-
 }  // namespace servers

@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <random>
 
+#include "seed.hpp"
+
 namespace servers {
 
 // Gaussian samples from a 64-bit Mersenne Twister (whose output the C++
@@ -24,8 +26,5 @@ class Noise {
   double spare_ = 0;
   bool has_spare_ = false;
 };
-
-// A seed from the system's entropy source, for runs that need not repeat.
-std::uint64_t random_seed();
 
 }  // namespace servers

@@ -2,7 +2,7 @@
 find_package(Catch2 REQUIRED)
 file(GLOB SERVERS_UNIT_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp")
 add_executable(servers_unit_tests ${SERVERS_UNIT_SOURCES})
-target_link_libraries(servers_unit_tests PRIVATE elevator_logic sonar_logic Catch2::Catch2)
+target_link_libraries(servers_unit_tests PRIVATE elevator_logic sonar_logic squirrel_logic Catch2::Catch2)
 add_test(NAME servers-unit COMMAND servers_unit_tests)
 
 # End-to-end tests: the servers as programs, on pipes, terminals and loopback sockets.
@@ -34,3 +34,9 @@ add_test(NAME servers-ergo-ack
          COMMAND bash ${SERVERS_CLI}/ergo-ack.sh $<TARGET_FILE:ergo> $<TARGET_FILE:generic-action-server> ${CMAKE_SOURCE_DIR})
 set_tests_properties(servers-ergo-sonar servers-ergo-ack PROPERTIES
                      TIMEOUT 400 SKIP_RETURN_CODE 77 RESOURCE_LOCK tcp-port-8123)
+
+# The Squirrel World (servers/squirrel-world): its protocol and clock over loopback,
+# on ports the system chooses (port 0), so no lock is needed.
+add_test(NAME servers-squirrel-tcp
+         COMMAND bash ${SERVERS_CLI}/squirrel-world-tcp.sh $<TARGET_FILE:squirrel-world>)
+set_tests_properties(servers-squirrel-tcp PROPERTIES TIMEOUT 120)

@@ -113,7 +113,7 @@ TEST_CASE("the manager answers sonar requests after the action's time, and moves
 
   Response r = m.service(action("sonar-request!"), s);
   REQUIRE(r.replies.size() == 1);
-  CHECK(r.delay.count() == 500);
+  CHECK(r.delay == std::chrono::milliseconds(500));
   ActionLine reply = parse_action_line(r.replies[0]);
   REQUIRE(reply.kind == ActionLine::Kind::Action);
   CHECK(reply.action.name == "sonar-response!");
@@ -123,7 +123,7 @@ TEST_CASE("the manager answers sonar requests after the action's time, and moves
 
   r = m.service(action("(move! 2.26)"), s);
   CHECK(r.replies.empty());
-  CHECK(r.delay.count() == 500);
+  CHECK(r.delay == std::chrono::milliseconds(500));
   CHECK(std::abs(robot.distance() - 5.0) < 5 * 0.226);
 
   CHECK(m.service(action("(move!)"), s).replies.empty());

@@ -1,4 +1,4 @@
-// terminal.hpp — the terminal the elevator is drawn on: raw keys, full-screen drawing.
+// terminal.hpp — a full-screen terminal to draw on: raw keys, an alternate screen, redraws.
 #pragma once
 
 #include <string>
