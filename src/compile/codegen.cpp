@@ -182,7 +182,7 @@ class Emitter {
       }
     } else {
       int idx = lam->free_index(v);
-      if (v->boxed()) {
+      if (v->boxed() && !captured_as_self(v)) {
         if (v->letrec) {
           emit(encode(OP_FREF_UNBOX_CHECK, idx));
           emit(konst(identifier_name(v)));
@@ -197,6 +197,11 @@ class Emitter {
   }
 
   static Value identifier_name(Var* v) { return identifier_symbol(v->name); }
+
+  // Inside its own lambda a self variable is the running procedure (OP_SELF),
+  // so every lambda nested in it captures that closure itself, never the box
+  // that other references use when the variable is also captured elsewhere.
+  bool captured_as_self(Var* v) const { return v->self_valid() && is_ancestor(v->self_lambda, lam); }
 
   void done(Ctx ctx) {
     // the node left one value on the stack

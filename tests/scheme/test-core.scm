@@ -33,3 +33,11 @@
 (test-error "undefined variable" (an-undefined-variable))
 (test "define-syntax hygiene" 5 (let () (define-syntax swap! (syntax-rules () ((_ a b) (let ((tmp a)) (set! a b) (set! b tmp)))))
                                   (let ((tmp 5) (other 6)) (swap! tmp other) other)))
+;; A procedure that calls itself from a nested lambda while a sibling also
+;; refers to it (the earley benchmark's deriv-trees): the nested lambda must
+;; capture the procedure, not the box the sibling reads it through.
+(test "self call from a nested lambda, procedure also used by a sibling" 'done
+      (let ()
+        (define (f n) (if (= n 0) 'done ((lambda () (f (- n 1))))))
+        (define (g) (f 3))
+        (g)))
