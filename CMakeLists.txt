@@ -19,20 +19,15 @@ find_path(GMP_INCLUDE_DIR gmp.h REQUIRED)
 find_package(Threads REQUIRED)
 find_package(Boost 1.74 REQUIRED)
 
-# --- the Scheme libraries of lib/ergo, compiled into the binary -------------
-# Load order matters: each file may use what the earlier ones define.
-set(ERGO_SCHEME_LIBS
-  ergo/prelude.scm
-  ergo/lists.scm
-  ergo/vectors.scm
-  ergo/hashes.scm
-  ergo/arrays.scm
-  ergo/structs.scm
-  ergo/ports.scm
-  ergo/states.scm
-  ergo/online.scm
-)
-list(TRANSFORM ERGO_SCHEME_LIBS PREPEND "${CMAKE_SOURCE_DIR}/lib/" OUTPUT_VARIABLE ERGO_SCHEME_LIB_PATHS)
+# --- the Scheme files of lib/ergo, compiled into the binary -------------------
+# Which files a program loads, and in what order, is its installer table's
+# business (core/install.hpp); every file is embedded.
+file(GLOB ERGO_SCHEME_LIB_PATHS CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/lib/ergo/*.scm")
+set(ERGO_SCHEME_LIBS)
+foreach(path ${ERGO_SCHEME_LIB_PATHS})
+  file(RELATIVE_PATH rel "${CMAKE_SOURCE_DIR}/lib" "${path}")
+  list(APPEND ERGO_SCHEME_LIBS "${rel}")
+endforeach()
 set(ERGO_EMBEDDED_CPP "${CMAKE_BINARY_DIR}/generated/embedded_libraries.cpp")
 add_custom_command(
   OUTPUT "${ERGO_EMBEDDED_CPP}"
@@ -79,21 +74,47 @@ foreach(entry ${ERGO_LAYERS})
   list(APPEND ERGO_LAYER_TARGETS layer_${layer})
 endforeach()
 
-# The whole interpreter as one static library (the ergo program, the unit tests).
-set(ERGO_LAYER_OBJECTS)
-foreach(t ${ERGO_LAYER_TARGETS})
-  list(APPEND ERGO_LAYER_OBJECTS $<TARGET_OBJECTS:${t}>)
-endforeach()
-add_library(ergo_core STATIC ${ERGO_LAYER_OBJECTS} "${ERGO_EMBEDDED_CPP}")
-target_include_directories(ergo_core
-  PUBLIC "${CMAKE_SOURCE_DIR}/include"
-  PRIVATE "${CMAKE_SOURCE_DIR}/src" ${GMP_INCLUDE_DIR})
-target_link_libraries(ergo_core PUBLIC Threads::Threads PRIVATE PkgConfig::LIBEDIT ${GMP_LIBRARY} Boost::boost)
-target_compile_options(ergo_core PRIVATE -Wall -Wextra -Wno-unused-parameter -fno-strict-aliasing)
+target_sources(layer_core PRIVATE "${ERGO_EMBEDDED_CPP}")
 
+# The objects of the layers up to `last` (a layer name of ERGO_LAYERS).
+function(ergo_layer_objects out last)
+  set(objs)
+  foreach(t ${ERGO_LAYER_TARGETS})
+    list(APPEND objs $<TARGET_OBJECTS:${t}>)
+    if(t STREQUAL "layer_${last}")
+      break()
+    endif()
+  endforeach()
+  set(${out} ${objs} PARENT_SCOPE)
+endfunction()
+
+# A program: the objects of some layers, its installer table
+# (src/api/programs/<table>.cpp) and main.cpp. The interpreter library of
+# the ergo program holds every layer (the unit tests link it too).
+function(ergo_program_library name table)
+  add_library(${name} STATIC ${ARGN} "${CMAKE_SOURCE_DIR}/src/api/programs/${table}.cpp")
+  target_include_directories(${name}
+    PUBLIC "${CMAKE_SOURCE_DIR}/include"
+    PRIVATE "${CMAKE_SOURCE_DIR}/src" ${GMP_INCLUDE_DIR})
+  target_link_libraries(${name} PUBLIC Threads::Threads PkgConfig::LIBEDIT ${GMP_LIBRARY} PRIVATE Boost::boost)
+  target_compile_options(${name} PRIVATE -Wall -Wextra -Wno-unused-parameter -fno-strict-aliasing)
+endfunction()
+
+ergo_layer_objects(ERGO_ALL_OBJECTS app)
+ergo_program_library(ergo_core ergo ${ERGO_ALL_OBJECTS})
 add_executable(ergo "${CMAKE_SOURCE_DIR}/src/app/main.cpp")
 target_link_libraries(ergo PRIVATE ergo_core)
 target_compile_options(ergo PRIVATE -Wall -Wextra)
+
+# The plain Scheme program, without the ERGO and online layers: the proof
+# that the layers below ERGO stand on their own. Same objects, no second
+# compilation.
+ergo_layer_objects(ERGO_SCHEME_OBJECTS vm)
+ergo_program_library(ergo_scheme_core scheme ${ERGO_SCHEME_OBJECTS}
+  $<TARGET_OBJECTS:layer_api> $<TARGET_OBJECTS:layer_app>)
+add_executable(ergo-scheme "${CMAKE_SOURCE_DIR}/src/app/main.cpp")
+target_link_libraries(ergo-scheme PRIVATE ergo_scheme_core)
+target_compile_options(ergo-scheme PRIVATE -Wall -Wextra)
 
 # --- tests ------------------------------------------------------------------------
 if(ERGO_BUILD_TESTS)

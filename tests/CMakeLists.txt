@@ -8,15 +8,27 @@ if(ERGO_UNIT_SOURCES)
   add_test(NAME unit COMMAND ergo_unit_tests)
 endif()
 
-# Scheme-level tests: each tests/scheme/*.scm prints "ok N" lines and fails
-# with a nonzero status (see tests/scheme/harness.scm).
-file(GLOB ERGO_SCHEME_TESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/scheme/test-*.scm")
-foreach(t ${ERGO_SCHEME_TESTS})
-  get_filename_component(name ${t} NAME_WE)
-  add_test(NAME scheme-${name}
-           COMMAND $<TARGET_FILE:ergo> -f ${CMAKE_CURRENT_SOURCE_DIR}/scheme/harness.scm -f ${t} -e "(test-summary)"
-           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/scheme)
-endforeach()
+# Scheme-level tests: each test-*.scm prints "ok N" lines and fails with a
+# nonzero status (see tests/scheme/harness.scm). tests/scheme/ tests the
+# Scheme system: it runs on the ergo program and on the plain Scheme one
+# (ergo-scheme, without the ERGO and online layers); tests/ergo/ and the
+# Scheme tests of tests/online/ run on the ergo program.
+function(ergo_scheme_tests prefix program dir)
+  file(GLOB tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/test-*.scm")
+  foreach(t ${tests})
+    get_filename_component(name ${t} NAME_WE)
+    add_test(NAME ${prefix}-${name}
+             COMMAND $<TARGET_FILE:${program}> -f ${CMAKE_CURRENT_SOURCE_DIR}/scheme/harness.scm -f ${t} -e "(test-summary)"
+             WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${dir})
+  endforeach()
+endfunction()
+ergo_scheme_tests(scheme ergo scheme)
+ergo_scheme_tests(plain-scheme ergo-scheme scheme)
+ergo_scheme_tests(ergo ergo ergo)
+ergo_scheme_tests(online ergo online)
+
+# No include runs up the layers (the order of ERGO_LAYERS in CMakeLists.txt).
+add_test(NAME layers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check-layers.sh ${CMAKE_SOURCE_DIR})
 
 # The book's conformance corpus, when ../shared/conformance is present. The
 # cases listed in conformance/must-pass.txt must pass; the rest are reported.

@@ -1,21 +1,21 @@
 // engine.cpp — the public Engine API on top of Interp.
 #include "ergo/engine.hpp"
 
+#include "api/boot.hpp"
+#include "compile/eval.hpp"
 #include "core/interp.hpp"
-#include "print/pretty.hpp"
-#include "read/reader.hpp"
-#include "data/port.hpp"
-#include "runtime/print_prims.hpp"
-#include "data/structs.hpp"
-#include "vm/vm.hpp"
 #include "core/interrupts.hpp"
-#include "online/threads.hpp"
+#include "data/port.hpp"
+#include "print/printer.hpp"
+#include "read/reader.hpp"
+#include "runtime/print_prims.hpp"
+#include "vm/vm.hpp"
 
 namespace ergo {
 
 const char* version() { return "1.0.0"; }
 
-Engine::Engine() : interp_(std::make_unique<Interp>()) {}
+Engine::Engine() : interp_(std::make_unique<Interp>()) { boot(*interp_); }
 
 Engine::~Engine() { flush(); }
 
@@ -29,9 +29,9 @@ bool Engine::guarded(const std::function<void()>& f) {
     f();
     return true;
   } catch (UncaughtException& e) {
-    last_error_ = I.describe_uncaught(e.payload);
+    last_error_ = describe_uncaught(I, e.payload);
   } catch (SchemeError& e) {
-    last_error_ = I.describe_uncaught(e.payload);
+    last_error_ = describe_uncaught(I, e.payload);
   } catch (ContinuationJump&) {
     last_error_ = "continuation application: attempt to jump into a finished computation";
   } catch (OutOfMemory&) {
@@ -40,8 +40,8 @@ bool Engine::guarded(const std::function<void()>& f) {
     last_error_ = "the main thread was killed";
   }
   // The dynamic state of the failed evaluation is gone.
-  I.vm().handlers = kNull;
-  I.vm().winders = kNull;
+  vm_of(I).handlers = kNull;
+  vm_of(I).winders = kNull;
   I.inflight.set(kFalse);
   return false;
 }
@@ -53,7 +53,7 @@ bool Engine::guarded(const std::function<void()>& f) {
 static void print_result(Interp& I, Value v) { print_results(I, v, false); }
 
 bool Engine::load_file(const std::string& path) {
-  return guarded([&] { interp_->load_file(path); });
+  return guarded([&] { ergo::load_file(*interp_, path); });
 }
 
 bool Engine::eval(std::string_view text, bool print) {
@@ -64,7 +64,7 @@ bool Engine::eval(std::string_view text, bool print) {
     for (;;) {
       Value d = r.read();
       if (d.is_eof()) break;
-      Value v = I.eval(d);
+      Value v = ergo::eval(I, d);
       if (print) print_result(I, v);
     }
   });
@@ -79,7 +79,7 @@ bool Engine::eval_to_string(std::string_view text, std::string* result) {
     for (;;) {
       Value d = r.read();
       if (d.is_eof()) break;
-      v = I.eval(d);
+      v = ergo::eval(I, d);
     }
     *result = print_to_string(I, v, PrintStyle::Write);
   });

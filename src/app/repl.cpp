@@ -2,6 +2,7 @@
 #include <editline/readline.h>
 #include <unistd.h>
 
+#include "compile/eval.hpp"
 #include "core/interp.hpp"
 #include "ergo/engine.hpp"
 #include "print/pretty.hpp"
@@ -26,8 +27,8 @@ void report_error(Interp& I, const std::string& msg) {
     if (nl == std::string::npos) break;
     start = nl + 1;
   }
-  I.error_port().write(out);
-  I.error_port().flush();
+  error_port(I).write(out);
+  error_port(I).flush();
 }
 
 void fresh_line(Port& p) {
@@ -46,22 +47,22 @@ void protect(Interp& I, F&& f) {
     f();
   } catch (UncaughtException& e) {
     port_of(I.stdout_port)->flush();
-    report_error(I, I.describe_uncaught(e.payload));
+    report_error(I, describe_uncaught(I, e.payload));
   } catch (SchemeError& e) {
     port_of(I.stdout_port)->flush();
-    report_error(I, I.describe_uncaught(e.payload));
+    report_error(I, describe_uncaught(I, e.payload));
   } catch (ContinuationJump&) {
     report_error(I, "continuation application: attempt to jump into a finished computation");
   } catch (OutOfMemory&) {
     report_error(I, "out of memory");
   }
-  I.vm().handlers = kNull;
-  I.vm().winders = kNull;
+  vm_of(I).handlers = kNull;
+  vm_of(I).winders = kNull;
 }
 
 int repl_pipe(Interp& I) {
   Port& in = *port_of(I.stdin_port);
-  Port& out = I.output_port();
+  Port& out = output_port(I);
   Reader reader(I, in, 0);
   for (;;) {
     fresh_line(out);
@@ -84,7 +85,7 @@ int repl_pipe(Interp& I) {
     if (d.is_eof()) break;
     out.reset_column();
     RootedValue keep(I.heap, d);
-    protect(I, [&] { show(I, I.eval(keep.get())); });
+    protect(I, [&] { show(I, eval(I, keep.get())); });
     port_of(I.stdout_port)->flush();
   }
   out.write("\n");
@@ -93,7 +94,7 @@ int repl_pipe(Interp& I) {
 }
 
 int repl_terminal(Interp& I) {
-  Port& out = I.output_port();
+  Port& out = output_port(I);
   std::string buffer;
   using_history();
   for (;;) {
@@ -119,13 +120,13 @@ int repl_terminal(Interp& I) {
       }
     } catch (SchemeError& e) {
       if (struct_is_a(e.payload, I.exn_type(ExnKind::ReadEof))) incomplete = true;
-      else error = I.describe_uncaught(e.payload);
+      else error = describe_uncaught(I, e.payload);
     }
     if (incomplete) continue;
     buffer.clear();
     out.reset_column();
     for (Value d : data.vec()) {
-      protect(I, [&] { show(I, I.eval(d)); });
+      protect(I, [&] { show(I, eval(I, d)); });
       out.flush();
     }
     if (!error.empty()) report_error(I, error);

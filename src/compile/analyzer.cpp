@@ -1,6 +1,7 @@
 // analyzer.cpp — identifier resolution, bodies with internal definitions, lambda lists.
 #include "compile/analyzer.hpp"
 
+#include "compile/eval.hpp"
 #include "expand/macros.hpp"
 #include "print/printer.hpp"
 
@@ -234,7 +235,7 @@ Value Analyzer::expand_head(Value form, Scope* s, bool* expanded) {
   Resolution r = resolve(car(form), s);
   if (r.kind != Resolution::LocalMacro && r.kind != Resolution::GlobalMacro) return form;
   *expanded = true;
-  Value out = I.expand_macro(r.macro, form, r.kind == Resolution::GlobalMacro);
+  Value out = expand_macro_use(I, r.macro, form);
   // Keep the use's location on the expansion when it has none.
   if (is_pair(out) && !out.as_object()->has(kPairHasLoc) && form.as_object()->has(kPairHasLoc)) {
     out.as_object()->set_payload(form.as_object()->payload());
@@ -349,7 +350,7 @@ Node* Analyzer::analyze_body(Value forms, Scope* outer, Value whole) {
       bool is_include = refers_to(h, s, sym_include);
       if (refers_to(h, s, sym_begin) || is_include) {
         // (begin form ...) and (include "file" ...) splice their forms into the body
-        Value spliced = is_include ? root(I.include_forms(f)) : cdr(f);
+        Value spliced = is_include ? root(include_forms(I, f)) : cdr(f);
         std::vector<Value> sub;
         for (Value l = spliced; is_pair(l); l = cdr(l)) sub.push_back(car(l));
         for (auto it = sub.rbegin(); it != sub.rend(); ++it) pending.push_back(*it);
@@ -399,7 +400,7 @@ Node* Analyzer::analyze_body(Value forms, Scope* outer, Value whole) {
       if (refers_to(h, s, sym_define_syntax) || refers_to(h, s, sym_define_syntax_rule) ||
           refers_to(h, s, sym_define_macro)) {
         // Local macro: bind it in this body's scope.
-        auto [name, macro] = I.local_macro_definition(f, *this, s);
+        auto [name, macro] = macro_definition(I, *this, f, s);
         s->bindings.push_back(Binding{root(name), nullptr, root(macro)});
         continue;
       }

@@ -328,7 +328,7 @@ class Emitter {
             done(ctx);
             return;
           }
-          Op op = Op(I.inline_op_for(cell, argc));
+          Op op = Op(I.compiler().inline_op_for(cell, argc));
           if (op != OP_NOP) {
             for (Node* a : c->args) gen(a, Ctx::Value);
             // room for the procedure slot if the instruction falls back to a call

@@ -4,11 +4,41 @@
 #include "compile/analyzer.hpp"
 #include "core/code.hpp"
 #include "compile/codegen.hpp"
+#include "compile/opcodes.hpp"
 #include "print/printer.hpp"
 
 namespace ergo {
 
-Compiler::Compiler(Interp& interp) : I(interp) { register_core_forms(*this); }
+Compiler::Compiler(Interp& interp) : I(interp) {
+  I.heap.add_root_scanner(this);
+  register_core_forms(*this);
+}
+
+Compiler::~Compiler() { I.heap.remove_root_scanner(this); }
+
+void Compiler::scan_roots(Heap& heap) {
+  for (Value v : inline_originals_) heap.mark_value(v);
+}
+
+void install_compiler(Interp& I) {
+  auto c = std::make_unique<Compiler>(I);
+  I.set_compiler(c.get());
+  I.own_extension(std::move(c));
+}
+
+void Compiler::bind_inline_primitives() {
+  for (auto& ip : kInlinePrims) {
+    inline_originals_[ip.op] = I.builtin(ip.name);
+    inline_by_symbol_[I.intern(ip.name).bits()] = {uint8_t(ip.op), ip.nargs};
+  }
+}
+
+uint8_t Compiler::inline_op_for(Value cell, int argc) const {
+  auto it = inline_by_symbol_.find(cell_symbol(cell).bits());
+  if (it == inline_by_symbol_.end() || it->second.second != argc) return OP_NOP;
+  if (cell_value(cell) != inline_originals_[it->second.first]) return OP_NOP;
+  return it->second.first;
+}
 
 SrcLoc Compiler::location_of(Value form) {
   if (is_pair(form) && form.as_object()->has(kPairHasLoc)) return SrcLoc::unpack(form.as_object()->payload());

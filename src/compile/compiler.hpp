@@ -24,9 +24,12 @@ enum class MacroKind : int {
 // A special form handled by the analyzer itself: builds the tree for `form`.
 using SpecialFormFn = Node* (*)(Analyzer& A, Value form, Scope* scope);
 
-class Compiler {
+// The front end of one Interp: it owns the table of special forms and the
+// inline-primitive table; install_compiler makes it, and the Interp owns it.
+class Compiler : public Interp::Extension, public RootScanner {
  public:
   explicit Compiler(Interp& I);
+  ~Compiler() override;
 
   // Compile one top-level form (already known not to be a top-level begin)
   // into a closure of no arguments.
@@ -55,10 +58,30 @@ class Compiler {
   // Scheme-visible gensym counter for macro renaming.
   uint64_t alias_counter = 0;
 
+  // --- inline primitives (kInlinePrims in opcodes.hpp) ---
+  // Record the builtins the inline instructions stand for (once every
+  // primitive is defined).
+  void bind_inline_primitives();
+  // The inline opcode for a call of this global cell with argc arguments,
+  // or OP_NOP: the cell must still hold the builtin.
+  uint8_t inline_op_for(Value cell, int argc) const;
+  // The builtin each inline opcode stands for, by opcode (the VM's guard).
+  const Value* inline_originals() const { return inline_originals_; }
+
+  void scan_roots(Heap& heap) override;
+
  private:
   Interp& I;
   std::unordered_map<uint64_t, SpecialFormFn> special_forms_;
+  std::unordered_map<uint64_t, std::pair<uint8_t, int>> inline_by_symbol_;
+  Value inline_originals_[256]{};
 };
+
+// The front end's families (the installer table, core/install.hpp): the
+// compiler with the core special forms, and the native macro families.
+void install_compiler(Interp& I);
+void register_require_forms(Compiler& C);
+void register_struct_forms(Interp& I);
 
 // Identifiers: a symbol, or an Alias introduced by a hygienic macro.
 bool is_identifier(Value v);

@@ -1,10 +1,8 @@
 // forms.cpp — the core special forms: quote, lambda, define, if, let family, cond, case...
 #include "compile/analyzer.hpp"
-#include "expand/expand_prims.hpp"
-#include "expand/for_macros.hpp"
 #include "expand/macro_util.hpp"
+#include "compile/eval.hpp"
 #include "expand/macros.hpp"
-#include "runtime/sequences.hpp"
 #include "print/printer.hpp"
 #include "read/reader.hpp"
 #include "data/port.hpp"
@@ -670,7 +668,7 @@ Node* f_let_star_values(Analyzer& A, Value form, Scope* s) { return let_values(A
 // directory of the including file.
 Node* f_include(Analyzer& A, Value form, Scope* s) {
   Interp& I = A.I;
-  Value forms = I.include_forms(form);
+  Value forms = include_forms(I, form);
   A.root(forms);
   Value seq = with_loc(I.heap.cons(kw(A, "begin"), forms), form);
   if (at_toplevel(A, form, s)) A.toplevel_form = seq;  // the included forms are top-level forms
@@ -720,9 +718,6 @@ void register_core_forms(Compiler& C) {
   C.define_special_form("let-values", f_let_values);
   C.define_special_form("let*-values", f_let_star_values);
   C.define_special_form("include", f_include);
-  register_for_forms(C);
-  register_sequence_primitives(C.interp());
-  register_expand_primitives(C.interp());
 }
 
 }  // namespace ergo

@@ -1,6 +1,8 @@
 // code.hpp — the Code object: one compiled lambda body (bytecode + constants).
 #pragma once
 
+#include <string>
+
 #include "core/object.hpp"
 
 namespace ergo {
@@ -48,5 +50,20 @@ inline Value code_name(Value code) { return as_generic(code)->vals[kCodeName]; }
 // Closure: vals[0] = code, vals[1..] = free variable values (or boxes).
 inline Value closure_code(Value c) { return as_generic(c)->vals[0]; }
 inline Value* closure_free(Value c) { return as_generic(c)->vals + 1; }
+
+// A procedure's name for messages (#<procedure:name>), or empty: closures
+// by their code's name, primitives and case-lambdas by vals[0].
+inline std::string procedure_name(Value f) {
+  if (is_closure(f)) {
+    Value n = code_name(closure_code(f));
+    if (is_symbol(n)) return std::string(symbol_name(n));
+    return {};
+  }
+  if (is_primitive(f) || is_type(f, Type::CaseLambda)) {
+    Value n = as_generic(f)->vals[0];
+    if (is_symbol(n)) return std::string(symbol_name(n));
+  }
+  return {};
+}
 
 }  // namespace ergo

@@ -1,16 +1,13 @@
-// embedded.hpp — the Scheme libraries of lib/ergo compiled into the binary.
+// embedded.hpp — the Scheme files of lib/ compiled into the binary.
 #pragma once
 
-#include <vector>
+#include <string_view>
 
 namespace ergo {
 
-struct EmbeddedLibrary {
-  const char* name;  // path relative to lib/, shown in error locations
-  const char* text;
-};
-
-// In load order (generated at build time from lib/ergo/*.scm; see cmake/embed.cmake).
-const std::vector<EmbeddedLibrary>& embedded_libraries();
+// The text of lib/<name> (such as "ergo/prelude.scm"), or null when it is
+// not embedded (generated at build time from lib/ergo/*.scm; see
+// cmake/embed.cmake).
+const char* embedded_file(std::string_view name);
 
 }  // namespace ergo

@@ -1,9 +1,8 @@
 // error.cpp — building Racket-worded error messages and raising them.
 #include "core/error.hpp"
 
+#include "core/code.hpp"
 #include "core/interp.hpp"
-#include "print/printer.hpp"
-#include "vm/vm.hpp"
 
 namespace ergo {
 
@@ -19,6 +18,11 @@ std::string ordinal(int n) {
 }
 }  // namespace
 
+std::string show_value(Interp& I, Value v, PrintStyle style) {
+  if (I.hooks.show_value) return I.hooks.show_value(I, v, style);
+  return "#<value>";
+}
+
 void throw_raise(Interp& I, Value payload, bool continuable) {
   I.inflight.set(payload);
   throw SchemeError{payload, continuable};
@@ -33,7 +37,7 @@ void throw_wrong_type(Interp& I, std::string_view who, std::string_view expected
   msg += ": contract violation\n  expected: ";
   msg += expected;
   msg += "\n  given: ";
-  msg += print_to_string(I, given, PrintStyle::Print);
+  msg += show_value(I, given, PrintStyle::Print);
   throw_exn(I, ExnKind::Contract, msg);
 }
 
@@ -44,13 +48,13 @@ void throw_wrong_type_at(Interp& I, std::string_view who, std::string_view expec
   msg += ": contract violation\n  expected: ";
   msg += expected;
   msg += "\n  given: ";
-  msg += print_to_string(I, args[index], PrintStyle::Print);
+  msg += show_value(I, args[index], PrintStyle::Print);
   msg += "\n  argument position: " + ordinal(index + 1);
   msg += "\n  other arguments...:";
   for (int i = 0; i < argc; ++i) {
     if (i == index) continue;
     msg += "\n   ";
-    msg += print_to_string(I, args[i], PrintStyle::Print);
+    msg += show_value(I, args[i], PrintStyle::Print);
   }
   throw_exn(I, ExnKind::Contract, msg);
 }
@@ -61,23 +65,23 @@ void throw_index_range(Interp& I, std::string_view who, std::string_view kind, V
   if (length == 0) {
     msg += ": index is out of range for empty ";
     msg += kind;
-    msg += "\n  index: " + print_to_string(I, index, PrintStyle::Print);
+    msg += "\n  index: " + show_value(I, index, PrintStyle::Print);
     msg += "\n  ";
     msg += kind;
-    msg += ": " + print_to_string(I, object, PrintStyle::Print);
+    msg += ": " + show_value(I, object, PrintStyle::Print);
   } else {
-    msg += ": index is out of range\n  index: " + print_to_string(I, index, PrintStyle::Print);
+    msg += ": index is out of range\n  index: " + show_value(I, index, PrintStyle::Print);
     msg += "\n  valid range: [0, " + std::to_string(length - 1) + "]";
     msg += "\n  ";
     msg += kind;
-    msg += ": " + print_to_string(I, object, PrintStyle::Print);
+    msg += ": " + show_value(I, object, PrintStyle::Print);
   }
   throw_exn(I, ExnKind::Contract, msg);
 }
 
 void throw_arity(Interp& I, Value procedure, const Value* args, int argc) {
   (void)args;
-  std::string name = Vm::procedure_name(procedure);
+  std::string name = procedure_name(procedure);
   std::string msg = name.empty() ? "arity mismatch;" : name + ": arity mismatch;";
   msg += "\n the expected number of arguments does not match the given number";
   std::string expected = I.arity_description(procedure);

@@ -12,7 +12,7 @@
 namespace ergo {
 
 class Interp;
-class Vm;
+class Evaluator;
 
 // Concurrency model. Each Scheme thread is an OS thread with its own Vm (its
 // own Scheme stack). One lock per Interp, the GIL, admits one thread at a
@@ -33,10 +33,13 @@ class Vm;
 // rendezvous, the end of a thread) reserves the woken thread's place in the
 // lock's FIFO queue at that moment (Gil::reserve), so the woken thread runs
 // before any thread that asks for the lock later, whatever the OS scheduler
-// does. Blocking waits are interruptible (see online/interrupts.hpp): a
+// does. Blocking waits are interruptible (see core/interrupts.hpp): a
 // kill-thread request, or a break for the main thread, ends them.
+// Thrown in a thread that kill-thread stopped; unwinds it quietly.
+struct ThreadKilled {};
+
 struct ThreadContext {
-  Vm* vm = nullptr;
+  Evaluator* evaluator = nullptr;  // the thread's VM (vm/vm.hpp)
   ThreadStack stack;
   std::atomic<bool> kill_requested{false};  // set by kill-thread
   bool is_main = false;                     // breaks (Ctrl-C) go to the main thread

@@ -9,20 +9,21 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "core/gil.hpp"
 #include "core/heap.hpp"
 #include "core/symbols.hpp"
-#include "core/gil.hpp"
 
 namespace ergo {
 
 class Vm;
 class Compiler;
-class Analyzer;
-class Port;
-struct Scope;
-enum class PrintStyle;
+// Racket's three printing styles (the printer is print/printer.hpp).
+enum class PrintStyle {
+  Display,  // (display v): strings and characters raw
+  Write,    // (write v): readable data
+  Print,    // (print v): the REPL style, quoting data that needs it: '(a "b")
+};
 using PrintHook = std::function<void(Interp&, std::string&, Value, PrintStyle)>;
-struct ErgoState;
 
 // State of the pseudo-random generator behind `random` (runtime/random.cpp:
 // MRG32k3a, two components of three 32-bit values each).
@@ -31,8 +32,6 @@ struct RandomState {
   int64_t x2[3] = {0, 0, 0};
   bool seeded = false;  // false until the first use or random-seed
 };
-struct OnlineState;
-
 // Signature of a primitive written in C++. The VM checks the arity against
 // PrimitiveInfo before calling, so fn may assume min <= argc <= max.
 // args points into the VM stack; it stays valid until the primitive returns.
@@ -70,6 +69,31 @@ struct WellKnown {
   Value syntax_quote;
 };
 
+// What the core asks of the evaluator that runs a thread's Scheme code. The
+// VM (vm/vm.hpp) is the one implementation; the core names no layer above it.
+class Evaluator {
+ public:
+  virtual ~Evaluator() = default;
+  // Call proc with args from C++; its value (a Values object for several).
+  virtual Value apply(Value proc, const Value* args, int argc) = 0;
+};
+
+// How the layers above attach to the core. The core calls these; the
+// installers of the layers set them (see core/install.hpp):
+//   store_hook     set! of a global cell flagged kCellStoreHook goes here
+//                  instead of the plain store (ERGO: fluent changes go on
+//                  the trail of the search, to be undone on backtracking)
+//   exn_annotators run, in order, on every exn the VM raises from C++
+//                  before handlers see it (the VM: where it was raised;
+//                  ERGO: the action being evaluated)
+//   show_value     how error messages show a value (the printer's print
+//                  style; Racket's error value->string handler)
+struct CoreHooks {
+  void (*store_hook)(Interp& I, Value cell, Value v) = nullptr;
+  std::vector<void (*)(Interp& I, Value exn)> exn_annotators;
+  std::string (*show_value)(Interp& I, Value v, PrintStyle style) = nullptr;
+};
+
 class Interp : public RootScanner {
  public:
   Interp();
@@ -80,9 +104,6 @@ class Interp : public RootScanner {
   Heap heap;
   SymbolTable symbols;
   WellKnown sym{};
-
-  // --- the running thread's VM ---
-  Vm& vm() { return *current_->vm; }
 
   // --- threads (see online/gil.hpp) ---
   Gil gil;
@@ -98,13 +119,36 @@ class Interp : public RootScanner {
   // Called by the VM at a safe point when another thread waits for the GIL
   // or a break is pending.
   void safe_point();
+
+  // --- the layers above: hooks, the compiler, extensions ---
+  CoreHooks hooks;
+  // The front end's compiler (compile/compiler.hpp), set by its installer.
   Compiler& compiler() { return *compiler_; }
+  void set_compiler(Compiler* c) { compiler_ = c; }
+  // State a layer above keeps in the Interp: an Extension in a slot that
+  // the layer numbers in its own header, after the slots of the layers
+  // below it (kFirstExtensionSlot here). The Interp owns it and destroys
+  // the extensions in the reverse order of their installation, before the
+  // heap.
+  struct Extension {
+    virtual ~Extension() = default;
+  };
+  static constexpr int kFirstExtensionSlot = 0;
+  static constexpr int kExtensionSlots = 16;
+  Extension* extension(int slot) const { return extension_slots_[slot]; }
+  // Install e in a free slot (an error if taken) and own it.
+  void install_extension(int slot, std::unique_ptr<Extension> e);
+  // Own e without a slot (state reached otherwise, such as the compiler).
+  void own_extension(std::unique_ptr<Extension> e) { extensions_.push_back(std::move(e)); }
 
   // --- globals ---
   Value intern(std::string_view name) { return symbols.intern(name); }
   Value global_cell(std::string_view name) { return symbols.global_cell(intern(name)); }
   void define_global(std::string_view name, Value v);
   Value global_value(std::string_view name);  // kUndefined when unbound
+  // Define a builtin: a primitive bound to the global `name` and recorded
+  // as the builtin of that name. A name is defined once: a second definition
+  // is an error in debug builds (two layers or families claiming one name).
   Value define_primitive(std::string_view name, PrimFn fn, int min_args, int max_args, uint16_t flags = 0,
                          uint16_t vm_op = 0);
   // A primitive object not bound to any global.
@@ -117,6 +161,7 @@ class Interp : public RootScanner {
   Value builtin(std::string_view name) const;
   // Store into a global cell (define: may replace a macro; set!: plain store).
   void define_global_cell(Value cell, Value v);
+  // set!: the plain store, or hooks.store_hook for a kCellStoreHook cell.
   void set_global(Value cell, Value v);
   [[noreturn]] void throw_undefined_global(Value symbol);
   void define_primitives(const PrimDef* defs, size_t n);
@@ -124,18 +169,11 @@ class Interp : public RootScanner {
   void define_primitives(const PrimDef (&defs)[N]) { define_primitives(defs, N); }
 
   // --- evaluation ---
-  // Compile and run one datum at top level (a top-level begin is spliced, so
-  // macros it defines apply to its later forms).
-  Value eval(Value datum);
-  // Apply a procedure from C++ (nests a VM run).
-  Value apply(Value proc, const Value* args, int argc);
+  // Apply a procedure from C++ (nests a run of the current thread's evaluator).
+  Value apply(Value proc, const Value* args, int argc) { return current_->evaluator->apply(proc, args, argc); }
   Value call0(Value proc) { return apply(proc, nullptr, 0); }
   Value call1(Value proc, Value a) { return apply(proc, &a, 1); }
   Value call2(Value proc, Value a, Value b) { Value v[2] = {a, b}; return apply(proc, v, 2); }
-  // Read and evaluate every datum of a file; the value of the last one.
-  Value load_file(const std::string& path);
-  // Read and evaluate every datum of a string.
-  Value eval_string(std::string_view text, std::string_view source_name = "string");
 
   // --- source files (for SrcLoc) ---
   uint32_t file_id(const std::string& path);
@@ -148,8 +186,6 @@ class Interp : public RootScanner {
   Value current_output();
   Value current_error();
   Value current_input();
-  Port& output_port();  // the C++ Port behind current_output()
-  Port& error_port();
   Value stdout_port, stderr_port, stdin_port;  // rooted via interp roots
   Value param_current_output, param_current_error, param_current_input;  // Parameter objects
 
@@ -165,20 +201,6 @@ class Interp : public RootScanner {
   Value list_from(const Value* xs, size_t n, Value tail = kNull);
   Value make_native(void* ptr, void (*finalize)(void*), const char* kind, uint32_t nvals = 0, Type type = Type::Native);
 
-  // --- macros and the compiler's needs ---
-  Value expand_macro(Value macro, Value form, bool global);
-  // (define-syntax name rhs) / (define-syntax-rule ...) / (define-macro ...):
-  // the name and the Macro object.
-  std::pair<Value, Value> local_macro_definition(Value form, Analyzer& A, Scope* s);
-  // The forms of the files named by (include "file" ...).
-  Value include_forms(Value form);
-  // The inline opcode for a call of this global cell with argc arguments,
-  // or OP_NOP (see vm/opcodes.hpp).
-  uint8_t inline_op_for(Value cell, int argc) const;
-  const Value* inline_originals() const { return inline_originals_; }
-  Value make_regexp(Value source, bool pregexp);
-  Value make_hash_literal(const std::string& kind, Value pairs);
-
   // --- printing hooks for extension types (ERGO programs...) ---
   PrintHook& print_hook(Type t) { return print_hooks_[size_t(t)]; }
 
@@ -186,27 +208,15 @@ class Interp : public RootScanner {
   Value exn_type(ExnKind k) const { return exn_types_[int(k)]; }
   void set_exn_type(ExnKind k, Value t) { exn_types_[int(k)] = t; }
   Value make_exn(ExnKind k, std::string_view message);
-  // Record where an exn was raised (its continuation-marks field) if unset.
+  // Run hooks.exn_annotators on a raised value.
   void annotate_exn(Value exn);
-  // The procedure to call when a struct instance is applied, or #f.
-  Value struct_procedure(Value s);
-  // Message and location of an uncaught raised value, as the top level prints it.
-  std::string describe_uncaught(Value payload);
   // "2", "at least 1", or "" when Racket shows no expectation (ranges).
   std::string arity_description(Value proc);
-
-  // --- subsystems owned by the Interp (the ERGO engine, online state) ---
-  struct Extension {
-    virtual ~Extension() = default;
-  };
-  std::vector<std::unique_ptr<Extension>> extensions;  // destroyed before the heap
 
   // --- misc state ---
   std::vector<std::string> command_line_args;
   uint64_t gensym_counter = 0;
   RandomState random_state;       // see runtime/random.cpp
-  ErgoState* ergo = nullptr;      // owned, see ergo/
-  OnlineState* online = nullptr;  // owned, see online/
   // Values held by the Interp itself (ports, parameters, struct types...).
   RootedValues roots;
 
@@ -217,23 +227,22 @@ class Interp : public RootScanner {
   void scan_roots(Heap& heap) override;
 
  private:
-  std::unique_ptr<Vm> vm_;  // the main thread's
   ThreadContext main_thread_;
   ThreadContext* current_ = &main_thread_;
   std::unordered_map<std::string, Value> builtins_;  // values also rooted via roots
-  std::unordered_map<uint64_t, std::pair<uint8_t, int>> inline_by_symbol_;
-  Value inline_originals_[256]{};
   PrintHook print_hooks_[size_t(Type::kCount)];
-  std::unique_ptr<Compiler> compiler_;
+  Compiler* compiler_ = nullptr;  // owned as an extension
+  Extension* extension_slots_[kExtensionSlots]{};
+  std::vector<std::unique_ptr<Extension>> extensions_;  // in installation order
   std::vector<std::string> files_;
   std::unordered_map<std::string, uint32_t> file_ids_;
   Value exn_types_[int(ExnKind::Break) + 1]{};
 };
 
+// v as error messages show it (hooks.show_value; "#<value>" without a printer).
+std::string show_value(Interp& I, Value v, PrintStyle style = PrintStyle::Print);
+
 // The i-th data Value of the primitive being called (args as given to PrimFn).
 inline Value primitive_data(const Value* args, int i) { return as_generic(args[-1])->vals[1 + i]; }
-
-// Registration functions, one per runtime family (runtime/*.cpp).
-void register_core_primitives(Interp& I);
 
 }  // namespace ergo

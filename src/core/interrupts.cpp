@@ -8,7 +8,6 @@
 #include <cerrno>
 
 #include "core/interp.hpp"
-#include "online/threads.hpp"
 
 namespace ergo {
 

@@ -32,7 +32,7 @@ enum class Type : uint8_t {
   Pair,
   Flonum,
   // generic layout from here on
-  Symbol,       // vals: [global cell or empty, ERGO action or #f]; raw: u64 hash, utf-8 name
+  Symbol,       // vals: [global cell or empty]; raw: u64 hash, utf-8 name
   Keyword,      // vals: []; raw: utf-8 name (without "#:")
   String,       // vals: []; raw: char32_t code points (the length is nraw/4)
   Bytes,        // raw: bytes
@@ -59,17 +59,12 @@ enum class Type : uint8_t {
   Port,         // raw: NativeSlot whose ptr is a Port (runtime/port.hpp)
   Regexp,       // raw: NativeSlot whose ptr is a compiled regexp; vals: [source string]
   Environment,
-  ProgramNode,  // an ERGO program: see ergo/program.hpp
-  Action,       // an ERGO action definition: see ergo/bat.hpp
-  ErgoFrame,    // a success or failure continuation of the ERGO machine: see ergo/machine.cpp
-  StateSet,     // an immutable set of possible states: see ergo/states.hpp
-  StateColumn,  // the values of one fluent in every state of a StateSet: see ergo/states.hpp
-  StateScan,    // scratch object of a loop over states (accumulator, effects builder): ergo/states_forms.cpp
-  Channel,
-  Thread,
-  Semaphore,
   Other,
-  kCount
+  // The object kinds of the layers above the core: each layer numbers its
+  // own in its header from the end of the layer below's, starting here
+  // (ERGO: ergo/types.hpp; threads and channels: online/types.hpp).
+  kFirstExtension,
+  kCount = 64
 };
 
 constexpr uint64_t kLogged = uint64_t(1) << 8;
@@ -169,9 +164,8 @@ inline Value car(Value v) { return as_pair(v)->car; }
 inline Value cdr(Value v) { return as_pair(v)->cdr; }
 inline double flonum_value(Value v) { return static_cast<Flonum*>(v.as_object())->value; }
 
-// Symbol: vals[0] is its global Cell (empty until first needed), vals[1] the
-// ERGO action defined under this name (#f if none); raw = u64 hash followed by
-// the utf-8 name.
+// Symbol: vals[0] is its global Cell (empty until first needed); raw = u64
+// hash followed by the utf-8 name.
 inline std::string_view symbol_name(Value sym) {
   auto g = as_generic(sym);
   return std::string_view(reinterpret_cast<const char*>(g->raw() + 8), g->nraw - 8);
@@ -201,8 +195,10 @@ constexpr uint64_t kVectorImmutable = kFlagA;
 inline Value& cell_value(Value c) { return as_generic(c)->vals[0]; }
 inline Value cell_symbol(Value c) { return as_generic(c)->vals[1]; }
 // Cell flags.
-constexpr uint64_t kCellFluent = kFlagA;    // defined by define-fluent(s)
-constexpr uint64_t kCellConstant = kFlagB;  // a builtin that the compiler may inline
+// kCellStoreHook: set! stores through Interp::hooks.store_hook (ERGO marks
+// its fluents so). kCellConstant: a builtin that the compiler may inline.
+constexpr uint64_t kCellStoreHook = kFlagA;
+constexpr uint64_t kCellConstant = kFlagB;
 
 // Box: one mutable slot.
 inline Value& box_value(Value b) { return as_generic(b)->vals[0]; }

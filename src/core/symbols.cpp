@@ -26,8 +26,7 @@ uint64_t symbol_name_hash(std::string_view s) {
 }  // namespace
 
 Value SymbolTable::make_symbol(std::string_view name) {
-  Generic* g = heap_.make_generic(Type::Symbol, 2, uint32_t(8 + name.size()));
-  g->vals[1] = kFalse;
+  Generic* g = heap_.make_generic(Type::Symbol, 1, uint32_t(8 + name.size()));
   uint64_t h = symbol_name_hash(name);
   std::memcpy(g->raw(), &h, 8);
   std::memcpy(g->raw() + 8, name.data(), name.size());

@@ -617,6 +617,16 @@ void hash_entries(Value h, std::vector<std::pair<Value, Value>>& out, HashOrder 
   std::stable_sort(first, out.end(), [](const auto& a, const auto& b) { return orderable_less(a.first, b.first); });
 }
 
+Value make_hash_literal(Interp& I, const std::string& kind, Value pairs) {
+  HashKind k = kind == "hasheq" ? HashKind::Eq : kind == "hasheqv" ? HashKind::Eqv : HashKind::Equal;
+  Value h = make_hash_table(I, k, false);
+  for (Value l = pairs; is_pair(l); l = cdr(l)) {
+    Value p = car(l);
+    if (is_pair(p)) hash_put(I, h, car(p), cdr(p));
+  }
+  return h;
+}
+
 Value hash_copy(Interp& I, Value h, bool is_mutable) {
   HashInfo* info = hash_info(h);
   std::vector<std::pair<Value, Value>> entries;  // reachable through h, which stays unchanged

@@ -57,6 +57,9 @@ void hash_clear(Interp& I, Value h);              // a mutable table only
 Value hash_with(Interp& I, Value h, Value key, Value val);
 Value hash_without(Interp& I, Value h, Value key);
 Value hash_copy(Interp& I, Value h, bool is_mutable);
+// The table a literal #hash(...) / #hasheq(...) / #hasheqv(...) reads as:
+// kind is "hash", "hasheq" or "hasheqv"; pairs a list of (key . value).
+Value make_hash_literal(Interp& I, const std::string& kind, Value pairs);
 size_t hash_count(Value h);
 
 // The orders in which Racket lists the entries of a table.

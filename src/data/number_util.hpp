@@ -56,7 +56,4 @@ inline bool double_is_integer(double d) { return std::isfinite(d) && d == std::t
 // An exact integer Value from a double that holds an integer.
 Value integral_double_to_exact(Interp& I, double d);
 
-// random and random-seed (random.cpp), registered by register_primitives.
-void register_random_primitives(Interp& I);
-
 }  // namespace ergo::num

@@ -155,6 +155,4 @@ uint64_t random_below(Interp& I, uint64_t n);  // uniform in [0, n); Racket's se
 void random_seed(Interp& I, uint32_t seed);    // seed < 2^31
 constexpr uint64_t kRandomMax = 4294967087;
 
-void register_primitives(Interp& I);
-
 }  // namespace ergo::num

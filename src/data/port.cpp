@@ -12,57 +12,6 @@
 
 namespace ergo {
 
-void utf8_append(std::string& out, char32_t c) {
-  if (c < 0x80) {
-    out.push_back(char(c));
-  } else if (c < 0x800) {
-    out.push_back(char(0xc0 | (c >> 6)));
-    out.push_back(char(0x80 | (c & 0x3f)));
-  } else if (c < 0x10000) {
-    out.push_back(char(0xe0 | (c >> 12)));
-    out.push_back(char(0x80 | ((c >> 6) & 0x3f)));
-    out.push_back(char(0x80 | (c & 0x3f)));
-  } else {
-    out.push_back(char(0xf0 | (c >> 18)));
-    out.push_back(char(0x80 | ((c >> 12) & 0x3f)));
-    out.push_back(char(0x80 | ((c >> 6) & 0x3f)));
-    out.push_back(char(0x80 | (c & 0x3f)));
-  }
-}
-
-std::u32string utf8_decode(std::string_view s) {
-  std::u32string out;
-  out.reserve(s.size());
-  for (size_t i = 0; i < s.size();) {
-    unsigned char c = static_cast<unsigned char>(s[i]);
-    char32_t cp;
-    size_t n;
-    if (c < 0x80) { cp = c; n = 1; }
-    else if ((c >> 5) == 6) { cp = c & 0x1f; n = 2; }
-    else if ((c >> 4) == 14) { cp = c & 0x0f; n = 3; }
-    else if ((c >> 3) == 30) { cp = c & 0x07; n = 4; }
-    else { out.push_back(0xfffd); ++i; continue; }
-    if (i + n > s.size()) { out.push_back(0xfffd); break; }
-    bool ok = true;
-    for (size_t k = 1; k < n; ++k) {
-      unsigned char d = static_cast<unsigned char>(s[i + k]);
-      if ((d >> 6) != 2) { ok = false; break; }
-      cp = (cp << 6) | (d & 0x3f);
-    }
-    if (!ok) { out.push_back(0xfffd); ++i; continue; }
-    out.push_back(cp);
-    i += n;
-  }
-  return out;
-}
-
-std::string utf8_encode(std::u32string_view s) {
-  std::string out;
-  out.reserve(s.size());
-  for (char32_t c : s) utf8_append(out, c);
-  return out;
-}
-
 // ---------------------------------------------------------------------------
 // Port
 // ---------------------------------------------------------------------------
@@ -330,6 +279,41 @@ void flush_all_output_ports(Interp& I) {
   if (is_port(I.current_output())) port_of(I.current_output())->flush();
   port_of(I.stdout_port)->flush();
   port_of(I.stderr_port)->flush();
+}
+
+// ---------------------------------------------------------------------------
+// The standard ports
+// ---------------------------------------------------------------------------
+
+namespace {
+// Flushes the standard output and error ports when the Interp goes.
+struct StandardPortsFlusher : Interp::Extension {
+  Interp& I;
+  explicit StandardPortsFlusher(Interp& interp) : I(interp) {}
+  ~StandardPortsFlusher() override {
+    if (I.stdout_port.is_object()) port_of(I.stdout_port)->flush();
+    if (I.stderr_port.is_object()) port_of(I.stderr_port)->flush();
+  }
+};
+}  // namespace
+
+void install_standard_ports(Interp& I) {
+  // Standard ports.
+  I.stdout_port = make_port_object(I, new FdPort("stdout", 1, Port::kOutput, false));
+  I.stderr_port = make_port_object(I, new FdPort("stderr", 2, Port::kOutput, false, true));
+  I.stdin_port = make_port_object(I, new FdPort("stdin", 0, Port::kInput, false));
+  for (Value p : {I.stdout_port, I.stderr_port, I.stdin_port}) port_of(p)->set_blocking(&I);
+  auto make_param = [&](Value v) {
+    Generic* g = I.heap.make_generic(Type::Parameter, 2, 0);
+    g->vals[0] = v;
+    g->vals[1] = kFalse;
+    return Value::object(g);
+  };
+  I.param_current_output = make_param(I.stdout_port);
+  I.param_current_error = make_param(I.stderr_port);
+  I.param_current_input = make_param(I.stdin_port);
+
+  I.own_extension(std::make_unique<StandardPortsFlusher>(I));
 }
 
 }  // namespace ergo

@@ -7,6 +7,7 @@
 #include <string_view>
 
 #include "core/interp.hpp"
+#include "core/utf8.hpp"
 
 namespace ergo {
 
@@ -190,10 +191,6 @@ Port* port_of(Value v);  // v must be a port object
 inline bool is_input_port(Value v) { return is_port(v) && port_of(v)->is_input(); }
 inline bool is_output_port(Value v) { return is_port(v) && port_of(v)->is_output(); }
 
-void utf8_append(std::string& out, char32_t c);
-std::u32string utf8_decode(std::string_view s);
-std::string utf8_encode(std::u32string_view s);
-
 // File output ports that are still open are flushed when the process exits,
 // as Racket's plumber does: opening one adds it to a list of the Interp,
 // closing it removes it.
@@ -204,6 +201,12 @@ Value open_file_output_ports(Interp& I);  // a list of ports
 // every file output port still open, as the process does when it exits.
 void flush_all_output_ports(Interp& I);
 
-void register_port_primitives(Interp& I);
+// The C++ Port behind (current-output-port) and (current-error-port).
+inline Port& output_port(Interp& I) { return *port_of(I.current_output()); }
+inline Port& error_port(Interp& I) { return *port_of(I.current_error()); }
+
+// The data layer's installer (core/install.hpp): the standard ports and the
+// current-port parameters of the Interp; they are flushed when it is destroyed.
+void install_standard_ports(Interp& I);
 
 }  // namespace ergo

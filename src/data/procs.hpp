@@ -3,8 +3,19 @@
 
 #include "core/code.hpp"
 #include "core/interp.hpp"
+#include "data/structs.hpp"
 
 namespace ergo {
+
+// The procedure to call when a struct instance is applied (its type's or an
+// ancestor's prop:procedure), or #f.
+inline Value struct_procedure(Value s) {
+  for (Value st = struct_type_of(s); is_type(st, Type::StructType); st = as_generic(st)->vals[kStSuper]) {
+    Value p = as_generic(st)->vals[kStProcedure];
+    if (!p.is_false() && !p.is_empty_slot()) return p;
+  }
+  return kFalse;
+}
 
 // procedure?: closures, primitives, case-lambdas, continuations, parameters,
 // and structs whose type has prop:procedure.
@@ -17,7 +28,7 @@ inline bool is_procedure_value(Interp& I, Value f) {
     case Type::Continuation:
     case Type::EscapeCont:
     case Type::Parameter: return true;
-    case Type::Struct: return !I.struct_procedure(f).is_false();
+    case Type::Struct: return !struct_procedure(f).is_false();
     default: return false;
   }
 }
@@ -43,7 +54,7 @@ inline bool accepts_args(Interp& I, Value f, int n) {
     }
     case Type::Parameter: return n <= 1;
     case Type::Struct: {
-      Value p = I.struct_procedure(f);
+      Value p = struct_procedure(f);
       return is_procedure_value(I, p) ? accepts_args(I, p, n + 1) : true;
     }
     default: return true;

@@ -3,7 +3,6 @@
 
 #include <cstring>
 
-#include "print/printer.hpp"
 #include "data/regex_engine.hpp"
 
 namespace ergo {
@@ -26,7 +25,7 @@ Value compile_regexp(Interp& I, Value source, bool pregexp, const char* who) {
   try {
     prog = rx::compile(view(source), pregexp);
   } catch (rx::CompileError& e) {
-    std::string msg = std::string(who) + ": " + e.message + "\n  pattern: " + print_to_string(I, source, PrintStyle::Write);
+    std::string msg = std::string(who) + ": " + e.message + "\n  pattern: " + show_value(I, source, PrintStyle::Write);
     throw_exn(I, std::string_view(who) == "read" ? ExnKind::Read : ExnKind::Contract, msg);
   }
   Value src = I.make_string(view(source));
@@ -36,8 +35,6 @@ Value compile_regexp(Interp& I, Value source, bool pregexp, const char* who) {
   if (pregexp) rx.as_object()->set(kRegexpPregexp);
   return rx;
 }
-
-Value Interp::make_regexp(Value source, bool pregexp) { return compile_regexp(*this, source, pregexp, "read"); }
 
 bool regexp_search(Interp&, Value rx, std::u32string_view s, size_t from, size_t* mstart, size_t* mend) {
   std::vector<ptrdiff_t> spans;

@@ -13,7 +13,7 @@ ErgoState::ErgoState(Interp& interp) : I(interp), trail_(interp.heap) { I.heap.a
 
 ErgoState::~ErgoState() { I.heap.remove_root_scanner(this); }
 
-ErgoState& ergo_state(Interp& I) { return *I.ergo; }
+ErgoState& ergo_state(Interp& I) { return *static_cast<ErgoState*>(I.extension(kErgoStateSlot)); }
 
 void ErgoState::scan_roots(Heap& heap) {
   for (Value c : fluents) heap.mark_value(c);
@@ -93,7 +93,8 @@ void ErgoState::undo_to(size_t mark) {
 Value ErgoState::action_definition(Value action) {
   Value name = is_pair(action) ? car(action) : action;
   if (!is_symbol(name)) return kFalse;
-  return as_generic(name)->vals[1];
+  auto it = actions.find(name.bits());
+  return it == actions.end() ? kFalse : it->second;
 }
 
 Value ErgoState::call_with_args(Value proc, Value action, std::initializer_list<Value> before) {
@@ -112,7 +113,7 @@ Value ErgoState::call_with_args(Value proc, Value action, std::initializer_list<
 }
 
 // An error raised while a prerequisite or an effect of an action runs names
-// the action: Interp::annotate_exn calls add_context below for the
+// the action: the exn annotator installed by register_bat calls add_context for the
 // innermost action being evaluated.
 namespace {
 struct ActionScope {
@@ -281,7 +282,7 @@ Value p_register_fluent(Interp& I, Value* a, int) {
 //                      multi-prereq multi-sensing multi-effects)
 Value p_define_action(Interp& I, Value* a, int) {
   ErgoState& E = ergo_state(I);
-  Generic* g = I.heap.make_generic(Type::Action, kActValCount, sizeof(ActionInfo));
+  Generic* g = I.heap.make_generic(kTypeAction, kActValCount, sizeof(ActionInfo));
   g->vals[kActName] = a[0];
   g->vals[kActPrereq] = a[1];
   g->vals[kActSensing] = a[2];
@@ -291,8 +292,6 @@ Value p_define_action(Interp& I, Value* a, int) {
   g->vals[kActMultiEffects] = a[7];
   reinterpret_cast<ActionInfo*>(g->raw())->sequential = a[3].is_true();
   E.actions[a[0].bits()] = Value::object(g);
-  Generic* sym = as_generic(a[0]);
-  I.heap.store(sym, &sym->vals[1], Value::object(g));
   return kVoid;
 }
 
@@ -338,7 +337,7 @@ Value p_save_state_excursion(Interp& I, Value* a, int) {
 Value p_display_execution(Interp& I, Value* a, int) {
   ErgoState& E = ergo_state(I);
   Value show = a[0], acts = a[1];
-  Port& out = I.output_port();
+  Port& out = output_port(I);
   if (acts.is_false()) {
     out.write("No list of actions given.\n");
     return kVoid;
@@ -349,18 +348,18 @@ Value p_display_execution(Interp& I, Value* a, int) {
     RootedValues& s;
     ~Restore() { E.restore_snapshot(s); }
   } restore{E, saved};
-  I.output_port().write("    The first state is:\n");
+  output_port(I).write("    The first state is:\n");
   I.call0(show);
   for (Value l = acts; is_pair(l); l = cdr(l)) {
     std::string line = "\n    Executing action ";
     print_value(I, line, car(l), PrintStyle::Display);
     line += ".";
-    I.output_port().write(line);
+    output_port(I).write(line);
     E.change_state(car(l));
-    I.output_port().write("  The resulting state is:\n");
+    output_port(I).write("  The resulting state is:\n");
     I.call0(show);
   }
-  I.output_port().write("\n    That was the final state.\n");
+  output_port(I).write("\n    That was the final state.\n");
   return kVoid;
 }
 
@@ -385,15 +384,14 @@ const PrimDef kBatPrims[] = {
 
 }  // namespace
 
-void register_bat_forms(Interp& I);
-
 void register_bat(Interp& I) {
-  auto state = std::make_unique<ErgoState>(I);
-  I.ergo = state.get();
-  I.extensions.push_back(std::move(state));
+  I.install_extension(kErgoStateSlot, std::make_unique<ErgoState>(I));
+  // set! of a fluent during a search is undone on backtracking, like any
+  // change of the state; an error in an action's prerequisite, effects or
+  // sensing names the action.
+  I.hooks.store_hook = [](Interp& I, Value cell, Value v) { ergo_state(I).set_fluent(cell, v); };
+  I.hooks.exn_annotators.push_back([](Interp& I, Value exn) { ergo_state(I).add_context(exn); });
   I.define_primitives(kBatPrims);
-  register_bat_forms(I);
-  register_states(I);
 }
 
 }  // namespace ergo

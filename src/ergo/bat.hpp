@@ -8,11 +8,12 @@
 #include <vector>
 
 #include "core/interp.hpp"
+#include "ergo/types.hpp"
 #include "ergo/states.hpp"
 
 namespace ergo {
 
-// An Action object (Type::Action) is the definition made by define-action:
+// An Action object (kTypeAction) is the definition made by define-action:
 //   vals [name (symbol), prerequisite procedure or #f, sensing procedure or #f,
 //         effects: Vector of (fluent cell, procedure) pairs laid out flat]
 //   raw  ActionInfo

@@ -66,7 +66,7 @@ void draw_plan(Interp& I, Value plan) {
   out += "{rank=min; GO}";
   out += "}\n";
   std::string path = dot_path(I);
-  I.error_port().write("Writing plan in file tmp.dot\n");
+  error_port(I).write("Writing plan in file tmp.dot\n");
   std::ofstream f(path, std::ios::binary | std::ios::trunc);
   if (f) f << out;
   if (!f) {

@@ -87,7 +87,7 @@ Value read_move(Interp& I, Value acts) {
   std::string menu = "The following actions are now possible:\n";
   for (size_t i = 0; i < len; ++i) menu += "  " + std::to_string(i) + "  " + display(I, poss[i]) + "\n";
   menu += "Enter a number from 0 to " + std::to_string(int64_t(len) - 1) + " to choose one: ";
-  Port& out = I.output_port();
+  Port& out = output_port(I);
   out.write(menu);
   out.flush();
 
@@ -116,7 +116,7 @@ Value p_ergo_play_game(Interp& I, Value* a, int n) {
   Value show = pos[2];
   ErgoState& E = ergo_state(I);
 
-  I.output_port().write(std::string("--------------   Playing an entire game   ------------------\n") +
+  output_port(I).write(std::string("--------------   Playing an entire game   ------------------\n") +
                         "Player " + (first ? "1" : "2") + " moves will be generated (endogenous).\n" +
                         "Player " + (first ? "2" : "1") + " moves must be entered (exogenous).\n");
 
@@ -136,7 +136,7 @@ Value p_ergo_play_game(Interp& I, Value* a, int n) {
 
   // Player 1 moves first; the generated player is player 1 when first?.
   for (bool player1 = true;; player1 = !player1) {
-    I.output_port().write("The current state is as follows:\n");
+    output_port(I).write("The current state is as follows:\n");
     I.call0(show);
     Value w = I.call0(spec.winner);
     const char* over = nullptr;
@@ -144,11 +144,11 @@ Value p_ergo_play_game(Interp& I, Value* a, int n) {
     else if (w == Value::fixnum(-1)) over = "The game is over and the winner is Player 2.\n";
     else if (w == Value::fixnum(0)) over = "The game is over in a tie.\n";
     if (over) {
-      I.output_port().write(over);
+      output_port(I).write(over);
       return kVoid;
     }
     Value move = player1 == first ? best_game_move(I, spec, first) : read_move(I, spec.acts);
-    I.output_port().write("Action " + display(I, move) + " is chosen.\n");
+    output_port(I).write("Action " + display(I, move) + " is chosen.\n");
     E.change_state(move);
   }
 }

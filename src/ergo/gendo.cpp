@@ -294,7 +294,7 @@ Value p_ergo_gendo(Interp& I, Value* a, int argc) {
   GendoBranches branches(I);
   Value chains = run_program(I, program, DoMode::Branching, nullptr, &branches);
   RootedValue keep_chains(I.heap, chains);
-  Port& err = I.error_port();
+  Port& err = error_port(I);
   if (chains.is_false()) {
     err.write("Program was not successful\n");
     return kFalse;

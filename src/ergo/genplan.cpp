@@ -318,7 +318,7 @@ Value p_ergo_genplan(Interp& I, Value* a, int argc) {
   int32_t start = sets.belief_of(ergo_state(I).states);
 
   int64_t t0 = plan_clock_ms();
-  Port& err = I.error_port();
+  Port& err = error_port(I);
   err.write("Searching for a plan of size ");
   GenPlanner planner(I, scope, sets, goal, acts, o, wt, start);
   bool found = false;

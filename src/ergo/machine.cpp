@@ -70,7 +70,7 @@ class Machine {
 
  private:
   Value frame(FrameKind k, Value flag, std::initializer_list<Value> ops) {
-    Generic* g = I.heap.make_generic(Type::ErgoFrame, uint32_t(2 + ops.size()), 0);
+    Generic* g = I.heap.make_generic(kTypeErgoFrame, uint32_t(2 + ops.size()), 0);
     g->vals[0] = Value::fixnum(k);
     g->vals[1] = flag;
     uint32_t i = 2;
@@ -238,7 +238,7 @@ Machine::Next Machine::final() {
       return Next::Fail;
     case DoMode::Online:
       result_ = kVoid;
-      I.error_port().write("Online program complete\n");
+      error_port(I).write("Online program complete\n");
       return Next::Done;
     case DoMode::Offline: {
       Value acts = I.list_from(hist_.data(), hist_.size());
@@ -246,7 +246,7 @@ Machine::Next Machine::final() {
       std::string s = "\n";
       print_value(I, s, acts, PrintStyle::Display);
       s += "\nOK? (y or n) ";
-      Port& out = I.output_port();
+      Port& out = output_port(I);
       out.write(s);
       out.flush();
       Port& in = *port_of(I.current_input());
@@ -515,7 +515,7 @@ Value Machine::run(Value program) {
         switch (frame_kind(f)) {
           case kFailBottom:
             if (online_) {
-              I.error_port().write("WARNING: Online program failure\n");
+              error_port(I).write("WARNING: Online program failure\n");
               return kFalse;
             }
             if (mode_ == DoMode::Count) return Value::fixnum(count_);

@@ -8,7 +8,7 @@
 namespace ergo {
 
 Value make_program(Interp& I, ProgKind kind, Value name, std::initializer_list<Value> ops) {
-  Generic* g = I.heap.make_generic(Type::ProgramNode, uint32_t(2 + ops.size()), 0);
+  Generic* g = I.heap.make_generic(kTypeProgramNode, uint32_t(2 + ops.size()), 0);
   g->vals[0] = Value::fixnum(int(kind));
   g->vals[1] = name;
   uint32_t i = 2;
@@ -151,7 +151,7 @@ void register_program_primitives(Interp& I) {
   I.define_global("%ergo-fail", fail);
   I.define_global(":nil", nil);
   I.define_global(":fail", fail);
-  I.print_hook(Type::ProgramNode) = print_program;
+  I.print_hook(kTypeProgramNode) = print_program;
 }
 
 }  // namespace ergo

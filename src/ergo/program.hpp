@@ -2,6 +2,7 @@
 #pragma once
 
 #include "core/interp.hpp"
+#include "ergo/types.hpp"
 
 namespace ergo {
 
@@ -41,7 +42,7 @@ enum class ProgKind : int {
   kCount
 };
 
-inline bool is_program(Value v) { return is_type(v, Type::ProgramNode); }
+inline bool is_program(Value v) { return is_type(v, kTypeProgramNode); }
 inline ProgKind prog_kind(Value p) { return ProgKind(as_generic(p)->vals[0].as_fixnum()); }
 inline Value prog_op(Value p, int i) { return as_generic(p)->vals[2 + i]; }
 

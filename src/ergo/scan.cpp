@@ -51,7 +51,7 @@ Entry* entries_of(Value sc) {
 }
 
 Value scan_of(Interp& I, Value sc, const char* who) {
-  if (!is_type(sc, Type::StateScan) || !sc.as_object()->has(kScanLoop)) throw_wrong_type(I, who, "state scan", sc);
+  if (!is_type(sc, kTypeStateScan) || !sc.as_object()->has(kScanLoop)) throw_wrong_type(I, who, "state scan", sc);
   return sc;
 }
 
@@ -73,7 +73,7 @@ Value p_scan(Interp& I, Value* a, int) {
       if (states::kind(states::column(s, k)) != states::ColumnKind::kConst) ++nvar;
   }
   size_t head = (sizeof(ScanRaw) + 7) & ~size_t(7);
-  Generic* g = I.heap.make_generic(Type::StateScan, 1, uint32_t(head + nvar * sizeof(Entry)));
+  Generic* g = I.heap.make_generic(kTypeStateScan, 1, uint32_t(head + nvar * sizeof(Entry)));
   g->set(kScanLoop);
   g->vals[0] = s;
   Value sc = Value::object(g);

@@ -157,7 +157,7 @@ Value Planner::plan() {
     Value p = search(n);
     if (!p.is_false()) {
       long ms = long(std::chrono::duration_cast<std::chrono::milliseconds>(clock::now() - start).count());
-      I.output_port().write("Plan found after " + std::to_string(ms) + " ms.\n");
+      output_port(I).write("Plan found after " + std::to_string(ms) + " ms.\n");
       return p;
     }
     if (n >= steps_) return kFalse;

@@ -13,10 +13,10 @@ namespace ergo {
 
 namespace states {
 
-// Column layout (Type::StateColumn, see states.hpp):
+// Column layout (kTypeStateColumn, see states.hpp):
 //   vals  kConst: [v]; kCodes: the code table; kValues: the rows; kDoubles: none
 //   raw   uint64 kind, uint64 rows, then kDoubles: rows doubles, kCodes: rows bytes
-// StateSet layout (Type::StateSet): vals = columns, raw = uint64 count.
+// StateSet layout (kTypeStateSet): vals = columns, raw = uint64 count.
 namespace {
 
 constexpr size_t kColumnHeader = 16;
@@ -33,7 +33,7 @@ uint8_t* column_codes(Value c) { return as_generic(c)->raw() + kColumnHeader; }
 Generic* new_column(Interp& I, ColumnKind kind, size_t rows, uint32_t nvals, size_t data_bytes) {
   if (data_bytes > (size_t(1) << 31) || nvals > (uint32_t(1) << 30))
     throw_exn(I, ExnKind::Fail, "define-states: too many states");
-  Generic* g = I.heap.make_generic(Type::StateColumn, nvals, uint32_t(kColumnHeader + data_bytes));
+  Generic* g = I.heap.make_generic(kTypeStateColumn, nvals, uint32_t(kColumnHeader + data_bytes));
   auto* r = reinterpret_cast<ColumnRaw*>(g->raw());
   r->kind = uint64_t(kind);
   r->rows = rows;
@@ -52,7 +52,7 @@ bool same_value(Value a, Value b) {
 }  // namespace
 
 Value make_set(Interp& I, const Value* columns, size_t w, size_t n) {
-  Generic* g = I.heap.make_generic(Type::StateSet, uint32_t(w), 8);
+  Generic* g = I.heap.make_generic(kTypeStateSet, uint32_t(w), 8);
   for (size_t k = 0; k < w; ++k) g->vals[k] = columns[k];
   uint64_t n64 = n;
   std::memcpy(g->raw(), &n64, 8);

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/interp.hpp"
+#include "ergo/types.hpp"
 
 namespace ergo {
 
@@ -14,7 +15,7 @@ namespace ergo {
 //
 // ErgoState::states is #f while there is one state (the values in the
 // fluent cells, as define-fluents makes it), or a StateSet after
-// define-states. A StateSet is an immutable heap object (Type::StateSet):
+// define-states. A StateSet is an immutable heap object (kTypeStateSet):
 //
 //   vals  [column of fluent 0, column of fluent 1, ...]
 //         in ErgoState::fluents order (definition order)
@@ -26,7 +27,7 @@ namespace ergo {
 // column: its one value, in its cell, holds in every state (width(set) <
 // number of fluents).
 //
-// A Column (Type::StateColumn) is immutable too, and has one of four kinds:
+// A Column (kTypeStateColumn) is immutable too, and has one of four kinds:
 //   kConst    vals [v]: v in every state
 //   kDoubles  raw  count doubles: every value is a flonum (boxed on reading)
 //   kCodes    vals [table of at most kMaxCodes distinct values];
@@ -74,8 +75,8 @@ namespace states {
 enum class ColumnKind : uint8_t { kConst = 0, kDoubles = 1, kCodes = 2, kValues = 3 };
 constexpr size_t kMaxCodes = 16;
 
-inline bool is_set(Value v) { return is_type(v, Type::StateSet); }
-inline bool is_column(Value v) { return is_type(v, Type::StateColumn); }
+inline bool is_set(Value v) { return is_type(v, kTypeStateSet); }
+inline bool is_column(Value v) { return is_type(v, kTypeStateColumn); }
 
 // --- sets ---
 inline size_t count(Value set) { return size_t(*reinterpret_cast<const uint64_t*>(as_generic(set)->raw())); }

@@ -179,7 +179,7 @@ Value m_define_states(Interp& I, Value* a, int) {
 // --- ScanPuts ------------------------------------------------------------------
 
 Value make_scan_puts(Interp& I, ScanPuts* p) {
-  Generic* g = I.heap.make_generic(Type::StateScan, 0, sizeof(ScanPuts*));
+  Generic* g = I.heap.make_generic(kTypeStateScan, 0, sizeof(ScanPuts*));
   g->set(kScanPuts);
   std::memcpy(g->raw(), &p, sizeof p);
   return Value::object(g);
@@ -191,7 +191,7 @@ void close_scan_puts(Value b) {
 }
 
 ScanPuts* scan_puts_of(Interp& I, Value b) {
-  if (!is_type(b, Type::StateScan) || !b.as_object()->has(kScanPuts))
+  if (!is_type(b, kTypeStateScan) || !b.as_object()->has(kScanPuts))
     throw_wrong_type(I, "%ergo-put!", "effects builder", b);
   ScanPuts* p;
   std::memcpy(&p, as_generic(b)->raw(), sizeof p);
@@ -199,11 +199,8 @@ ScanPuts* scan_puts_of(Interp& I, Value b) {
   return p;
 }
 
-void register_scan_primitives(Interp& I);
-
 void register_states(Interp& I) {
   I.define_primitives(kStatePrims);
-  register_scan_primitives(I);
   I.compiler().define_native_macro("define-states", m_define_states);
 }
 

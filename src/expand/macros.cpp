@@ -1,6 +1,7 @@
 // macros.cpp — defining macros (define-syntax, define-syntax-rule, define-macro) and expanding their uses.
 #include "expand/macros.hpp"
 
+#include "compile/eval.hpp"
 #include "compile/analyzer.hpp"
 #include "expand/macro_util.hpp"
 #include "expand/syntax_rules.hpp"
@@ -46,7 +47,7 @@ std::pair<Value, Value> define_macro_definition(Interp& I, Analyzer& A, Value fo
     name = target;
     proc_form = car(cdr(rest));
   }
-  Value proc = I.eval(strip_aliases(I, proc_form));
+  Value proc = eval(I, strip_aliases(I, proc_form));
   return {name, I.compiler().make_macro(proc, MacroKind::Procedure, name)};
 }
 
@@ -73,7 +74,7 @@ std::pair<Value, Value> define_syntax_definition(Interp& I, Analyzer& A, Value f
   if (head_is(rhs, "er-macro-transformer") || head_is(rhs, "syntax-case") || head_is(rhs, "syntax-id-rules"))
     macro_syntax_error(I, form, "unsupported transformer (only syntax-rules and procedures of the form)", rhs);
   // A procedure of the whole form (a datum in, a datum out).
-  Value proc = I.eval(strip_aliases(I, rhs));
+  Value proc = eval(I, strip_aliases(I, rhs));
   return {name, I.compiler().make_macro(proc, MacroKind::FormProcedure, name)};
 }
 

@@ -18,6 +18,7 @@
 #include "print/printer.hpp"
 #include "runtime/format.hpp"
 #include "data/numbers.hpp"
+#include "online/types.hpp"
 
 namespace ergo {
 
@@ -33,13 +34,10 @@ struct TcpState : Interp::Extension {
   asio::io_context io;
 };
 
+// Made at the first use of a socket.
 TcpState& tcp_state(Interp& I) {
-  for (auto& e : I.extensions)
-    if (auto* t = dynamic_cast<TcpState*>(e.get())) return *t;
-  auto t = std::make_unique<TcpState>();
-  TcpState* p = t.get();
-  I.extensions.push_back(std::move(t));
-  return *p;
+  if (!I.extension(kTcpStateSlot)) I.install_extension(kTcpStateSlot, std::make_unique<TcpState>());
+  return *static_cast<TcpState*>(I.extension(kTcpStateSlot));
 }
 
 // A listener object (Type::Native, kind kListenerKind) owns a Listener.

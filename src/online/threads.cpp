@@ -12,6 +12,7 @@
 #include "print/printer.hpp"
 #include "data/numbers.hpp"
 #include "data/port.hpp"
+#include "online/types.hpp"
 #include "vm/vm.hpp"
 
 namespace ergo {
@@ -53,9 +54,9 @@ ThreadRecord* record_of(Value t) {
 
 // Report an uncaught error of a thread as Racket does, on standard error.
 void report_thread_error(Interp& I, Value payload) {
-  std::string msg = I.describe_uncaught(payload);
-  I.error_port().write(msg + "\n");
-  I.error_port().flush();
+  std::string msg = describe_uncaught(I, payload);
+  error_port(I).write(msg + "\n");
+  error_port(I).flush();
 }
 
 void* thread_main(void* arg) {
@@ -74,8 +75,8 @@ void* thread_main(void* arg) {
   I.gil.acquire(I, rec->ctx);
   I.heap.add_thread_stack(&rec->ctx.stack);
   rec->vm = std::make_unique<Vm>(I, kThreadSchemeStack);
-  rec->vm->raise_proc = I.main_thread().vm->raise_proc;  // C++ errors raise through Scheme handlers
-  rec->ctx.vm = rec->vm.get();
+  rec->vm->raise_proc = vm_of(I.main_thread()).raise_proc;  // C++ errors raise through Scheme handlers
+  rec->ctx.evaluator = rec->vm.get();
   try {
     I.call0(rec->thunk);
   } catch (UncaughtException& e) {
@@ -86,7 +87,7 @@ void* thread_main(void* arg) {
   } catch (ContinuationJump&) {
   }
   rec->vm.reset();
-  rec->ctx.vm = nullptr;
+  rec->ctx.evaluator = nullptr;
   I.heap.remove_thread_stack(&rec->ctx.stack);
   online_state(I).forget(rec.get());
   {
@@ -125,7 +126,7 @@ struct ChannelImpl {
 void delete_channel(void* p) { delete static_cast<ChannelImpl*>(p); }
 
 ChannelImpl* channel_of(Interp& I, const char* who, Value c) {
-  if (!is_type(c, Type::Channel)) throw_wrong_type(I, who, "channel?", c);
+  if (!is_type(c, kTypeChannel)) throw_wrong_type(I, who, "channel?", c);
   return static_cast<ChannelImpl*>(reinterpret_cast<NativeSlot*>(as_generic(c)->raw())->ptr);
 }
 
@@ -209,7 +210,7 @@ Value p_thread(Interp& I, Value* a, int) {
     throw_wrong_type(I, "thread", "(-> any)", thunk);
   auto rec = std::make_shared<ThreadRecord>(I);
   rec->thunk = thunk;
-  Value obj = I.make_native(new ThreadHandle{rec}, delete_thread_handle, "thread", 1, Type::Thread);
+  Value obj = I.make_native(new ThreadHandle{rec}, delete_thread_handle, "thread", 1, kTypeThread);
   as_generic(obj)->vals[0] = thunk;
   online_state(I).remember(rec.get(), obj);
   pthread_attr_t attr;
@@ -237,10 +238,10 @@ Value p_thread(Interp& I, Value* a, int) {
   return obj;
 }
 
-Value p_thread_p(Interp&, Value* a, int) { return Value::boolean(is_type(a[0], Type::Thread)); }
+Value p_thread_p(Interp&, Value* a, int) { return Value::boolean(is_type(a[0], kTypeThread)); }
 
 Value p_thread_wait(Interp& I, Value* a, int) {
-  if (!is_type(a[0], Type::Thread)) throw_wrong_type(I, "thread-wait", "thread?", a[0]);
+  if (!is_type(a[0], kTypeThread)) throw_wrong_type(I, "thread-wait", "thread?", a[0]);
   ThreadRecord* rec = record_of(a[0]);
   std::unique_lock<std::mutex> lk(I.gil.mutex());
   wait_interruptible(I, rec->done_cv, lk, nullptr, [&] { return rec->done; });
@@ -248,18 +249,18 @@ Value p_thread_wait(Interp& I, Value* a, int) {
 }
 
 Value p_thread_running_p(Interp& I, Value* a, int) {
-  if (!is_type(a[0], Type::Thread)) throw_wrong_type(I, "thread-running?", "thread?", a[0]);
+  if (!is_type(a[0], kTypeThread)) throw_wrong_type(I, "thread-running?", "thread?", a[0]);
   return Value::boolean(!record_of(a[0])->done);
 }
 
 Value p_thread_dead_p(Interp& I, Value* a, int) {
-  if (!is_type(a[0], Type::Thread)) throw_wrong_type(I, "thread-dead?", "thread?", a[0]);
+  if (!is_type(a[0], kTypeThread)) throw_wrong_type(I, "thread-dead?", "thread?", a[0]);
   return Value::boolean(record_of(a[0])->done);
 }
 
 // (kill-thread t): the thread stops at its next safe point or blocking wait.
 Value p_kill_thread(Interp& I, Value* a, int) {
-  if (!is_type(a[0], Type::Thread)) throw_wrong_type(I, "kill-thread", "thread?", a[0]);
+  if (!is_type(a[0], kTypeThread)) throw_wrong_type(I, "kill-thread", "thread?", a[0]);
   ThreadRecord* rec = record_of(a[0]);
   if (rec->done || rec->ctx.kill_requested) return kVoid;
   rec->ctx.kill_requested = true;
@@ -271,24 +272,10 @@ Value p_kill_thread(Interp& I, Value* a, int) {
 
 Value p_current_thread(Interp& I, Value*, int) { return online_state(I).current_thread_object(); }
 
-// (sleep [secs]): give other threads the lock for at least secs seconds.
-Value p_sleep(Interp& I, Value* a, int n) {
-  double secs = n > 0 ? seconds_arg(I, "sleep", a[0]) : 0.0;
-  if (secs <= 0) {
-    I.gil.yield(I, I.current_thread());
-    return kVoid;
-  }
-  Clock::time_point until = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(secs));
-  std::condition_variable cv;  // only interruptions notify it
-  std::unique_lock<std::mutex> lk(I.gil.mutex());
-  wait_interruptible(I, cv, lk, &until, [&] { return Clock::now() >= until; });
-  return kVoid;
-}
-
 Value p_make_channel(Interp& I, Value*, int) {
-  return I.make_native(new ChannelImpl(), delete_channel, "channel", 0, Type::Channel);
+  return I.make_native(new ChannelImpl(), delete_channel, "channel", 0, kTypeChannel);
 }
-Value p_channel_p(Interp&, Value* a, int) { return Value::boolean(is_type(a[0], Type::Channel)); }
+Value p_channel_p(Interp&, Value* a, int) { return Value::boolean(is_type(a[0], kTypeChannel)); }
 
 Value p_channel_put(Interp& I, Value* a, int) {
   channel_put(I, channel_of(I, "channel-put", a[0]), a[1], nullptr);
@@ -319,7 +306,7 @@ Value p_sync_timeout(Interp& I, Value* a, int) {
   double t = a[0].is_false() ? -1 : seconds_arg(I, "sync/timeout", a[0]);
   const double* tp = t < 0 ? nullptr : &t;
   Value evt = a[1];
-  if (is_type(evt, Type::Channel)) {
+  if (is_type(evt, kTypeChannel)) {
     Value v = channel_get(I, channel_of(I, "sync/timeout", evt), tp);
     return v.is_undefined() ? kFalse : v;
   }
@@ -327,7 +314,7 @@ Value p_sync_timeout(Interp& I, Value* a, int) {
     bool ok = channel_put(I, channel_of(I, "sync/timeout", as_generic(evt)->vals[1]), as_generic(evt)->vals[2], tp);
     return ok ? evt : kFalse;
   }
-  if (is_type(evt, Type::Thread)) {
+  if (is_type(evt, kTypeThread)) {
     ThreadRecord* rec = record_of(evt);
     std::unique_lock<std::mutex> lk(I.gil.mutex());
     Clock::time_point until = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(tp ? t : 0));
@@ -345,7 +332,6 @@ const PrimDef kThreadPrims[] = {
     {"thread-dead?", p_thread_dead_p, 1, 1},
     {"kill-thread", p_kill_thread, 1, 1},
     {"current-thread", p_current_thread, 0, 0},
-    {"sleep", p_sleep, 0, 1},
     {"make-channel", p_make_channel, 0, 0},
     {"channel?", p_channel_p, 1, 1},
     {"channel-put", p_channel_put, 2, 2},
@@ -361,7 +347,7 @@ const PrimDef kThreadPrims[] = {
 // OnlineState
 // ---------------------------------------------------------------------------
 
-OnlineState& online_state(Interp& I) { return *I.online; }
+OnlineState& online_state(Interp& I) { return *static_cast<OnlineState*>(I.extension(kOnlineStateSlot)); }
 
 OnlineState::OnlineState(Interp& interp) : I(interp), threads_(interp.heap) {}
 
@@ -387,7 +373,7 @@ Value OnlineState::current_thread_object() {
   if (main_thread_object_.is_empty_slot()) {
     // the main thread: an object for identity only
     auto rec = std::make_shared<ThreadRecord>(I);
-    Value obj = I.make_native(new ThreadHandle{rec}, delete_thread_handle, "thread", 1, Type::Thread);
+    Value obj = I.make_native(new ThreadHandle{rec}, delete_thread_handle, "thread", 1, kTypeThread);
     main_thread_object_ = obj;
     I.roots.push_back(obj);
   }
@@ -395,9 +381,7 @@ Value OnlineState::current_thread_object() {
 }
 
 void register_thread_primitives(Interp& I) {
-  auto state = std::make_unique<OnlineState>(I);
-  I.online = state.get();
-  I.extensions.push_back(std::move(state));
+  I.install_extension(kOnlineStateSlot, std::make_unique<OnlineState>(I));
   I.define_primitives(kThreadPrims);
 }
 

@@ -7,9 +7,6 @@
 
 namespace ergo {
 
-// Thrown in a thread that kill-thread stopped; unwinds it quietly.
-struct ThreadKilled {};
-
 // Threads that are running, kept alive (with their thunks) until they end.
 class OnlineState : public Interp::Extension {
  public:

@@ -1,9 +1,6 @@
 // pretty.cpp — the pretty-printer: Racket's pretty-print layout, driven by an explicit stack.
 #include "print/pretty.hpp"
 
-#include "data/port.hpp"
-#include "runtime/print_prims.hpp"
-
 #include <string_view>
 #include <vector>
 
@@ -508,23 +505,6 @@ void pretty_print(Interp& I, std::string& out, Value v, PrintStyle style, size_t
   PrintOut o(out, start_col);
   PrettyPrinter p(I, graph, style, width);
   p.print(o, v, quoting ? Quoting::Unquoted : Quoting::Off);
-}
-
-void print_results(Interp& I, Value v, bool from_current_column) {
-  Port& out = I.output_port();
-  auto one = [&](Value x) {
-    if (x.is_void()) return;
-    std::string s;
-    pretty_print(I, s, x, PrintStyle::Print, pretty_print_width(I), from_current_column ? out.column() : 0);
-    s += '\n';
-    out.write(s);
-  };
-  if (is_type(v, Type::Values)) {
-    auto g = as_generic(v);
-    for (uint32_t i = 0; i < g->nvals; ++i) one(g->vals[i]);
-  } else {
-    one(v);
-  }
 }
 
 }  // namespace ergo

@@ -23,10 +23,4 @@ inline constexpr size_t kPrettyUnlimited = static_cast<size_t>(-1);
 // same way; 'x and friends stay abbreviated.
 void pretty_print(Interp& I, std::string& out, Value v, PrintStyle style, size_t width = 79, size_t start_col = 0);
 
-// Print a result as the REPL does: each value of (values ...) that is not
-// void on a line of its own, pretty-printed in print style. The REPL lays a
-// result out from the current column of the output port; -e and -m start at
-// column 0, as Racket's standard output does.
-void print_results(Interp& I, Value v, bool from_current_column);
-
 }  // namespace ergo

@@ -12,7 +12,6 @@
 #include "data/numbers.hpp"
 #include "data/port.hpp"
 #include "data/structs.hpp"
-#include "vm/vm.hpp"
 
 namespace ergo {
 
@@ -290,10 +289,10 @@ std::string source_location_name(Interp& I, SrcLoc loc) {
 namespace {
 
 std::string procedure_label(Value f) {
-  std::string n = Vm::procedure_name(f);
+  std::string n = procedure_name(f);
   if (n.empty() && is_type(f, Type::CaseLambda)) {
     auto g = as_generic(f);
-    if (g->nvals > 1) n = Vm::procedure_name(g->vals[1]);
+    if (g->nvals > 1) n = procedure_name(g->vals[1]);
   }
   if (n.empty()) return "#<procedure>";
   return "#<procedure:" + n + ">";
@@ -729,7 +728,7 @@ void LinePrinter::write_atom(PrintOut& out, Value v, Quoting q) {
         out.put(t);
         out.put(">");
       } else {
-        std::string n = Vm::procedure_name(g->vals[1]);
+        std::string n = procedure_name(g->vals[1]);
         out.put(n.empty() ? "#<promise>" : "#<promise:" + n + ">");
       }
       return;

@@ -8,12 +8,6 @@
 
 namespace ergo {
 
-enum class PrintStyle {
-  Display,  // (display v): strings and characters raw
-  Write,    // (write v): readable data
-  Print,    // (print v): the REPL style, quoting data that needs it: '(a "b")
-};
-
 // Append the printed form of v to out, as Racket's built-in display, write
 // and print do (one line, no width limit). Cycles print with #n= labels.
 void print_value(Interp& I, std::string& out, Value v, PrintStyle style);

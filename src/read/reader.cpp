@@ -1,8 +1,10 @@
 // reader.cpp — tokens and data: lists, strings, characters, numbers, # syntax.
 #include "read/reader.hpp"
 
+#include "data/hash.hpp"
 #include "data/numbers.hpp"
 #include "data/port.hpp"
+#include "data/regexp.hpp"
 
 namespace ergo {
 
@@ -338,14 +340,14 @@ Value Reader::read_hash(uint32_t line, uint32_t col) {
   if ((tok == "rx" || tok == "px") && in.peek_char() == '"') {
     in.read_char();
     Value src = read_string_body();
-    return I.make_regexp(src, tok == "px");
+    return compile_regexp(I, src, tok == "px", "read");
   }
   if (tok.rfind("rx#", 0) == 0 || tok.rfind("px#", 0) == 0) fail("byte regexps are not supported");
   if (tok == "hash" || tok == "hasheq" || tok == "hasheqv") {
     int32_t o = in.read_char();
     if (o != '(' && o != '[') fail("expected `(` after `#" + tok + "`");
     Value lst = read_list(char32_t(o), line, col);
-    return I.make_hash_literal(tok, lst);
+    return make_hash_literal(I, tok, lst);
   }
   if (!tok.empty() && (tok[0] == 'x' || tok[0] == 'X' || tok[0] == 'o' || tok[0] == 'O' || tok[0] == 'b' ||
                        tok[0] == 'B' || tok[0] == 'e' || tok[0] == 'E' || tok[0] == 'i' || tok[0] == 'I' ||

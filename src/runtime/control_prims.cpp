@@ -1,59 +1,18 @@
-// control_prims.cpp — procedures of control: apply, values, continuations, errors, parameters.
+// control_prims.cpp — procedures of control: errors, parameters, promises, arity, exit, time.
 #include <chrono>
 
 #include "core/code.hpp"
-#include "compile/compiler.hpp"
 #include "print/printer.hpp"
 #include "runtime/format.hpp"
 #include "data/hash.hpp"
+#include "data/procs.hpp"
 #include "data/numbers.hpp"
 #include "data/port.hpp"
 #include "data/structs.hpp"
-#include "vm/vm.hpp"
 
 namespace ergo {
 
-void register_list_primitives(Interp& I);
-void register_string_primitives(Interp& I);
-void register_vector_primitives(Interp& I);
-void register_io_primitives(Interp& I);
-void register_misc_primitives(Interp& I);
-void register_print_primitives(Interp& I);
-void register_hash_primitives(Interp& I);
-void register_struct_primitives(Interp& I);
-void register_struct_forms(Interp& I);
-
 namespace {
-
-Value p_vm_placeholder(Interp&, Value*, int) { return kVoid; }
-
-// (%case-lambda clause-closure ...)
-Value p_case_lambda(Interp& I, Value* a, int n) {
-  Generic* g = I.heap.make_generic(Type::CaseLambda, uint32_t(n + 1), 0);
-  g->vals[0] = kFalse;
-  for (int i = 0; i < n; ++i) g->vals[1 + i] = a[i];
-  return Value::object(g);
-}
-
-Value p_handlers(Interp& I, Value*, int) { return I.vm().handlers; }
-Value p_set_handlers(Interp& I, Value* a, int) {
-  I.vm().handlers = a[0];
-  return kVoid;
-}
-Value p_winders(Interp& I, Value*, int) { return I.vm().winders; }
-Value p_set_winders(Interp& I, Value* a, int) {
-  I.vm().winders = a[0];
-  return kVoid;
-}
-Value p_set_raise(Interp& I, Value* a, int) {
-  I.vm().raise_proc = a[0];
-  return kVoid;
-}
-
-[[noreturn]] Value p_uncaught(Interp& I, Value* a, int) {
-  I.inflight.set(a[0]);
-  throw UncaughtException{a[0]};
-}
 
 Value p_void(Interp&, Value*, int) { return kVoid; }
 
@@ -72,7 +31,7 @@ bool is_procedure(Value v) {
 }
 
 Value p_procedure_p(Interp& I, Value* a, int) {
-  if (is_type(a[0], Type::Struct)) return Value::boolean(!I.struct_procedure(a[0]).is_false());
+  if (is_type(a[0], Type::Struct)) return Value::boolean(!struct_procedure(a[0]).is_false());
   return Value::boolean(is_procedure(a[0]));
 }
 
@@ -182,15 +141,6 @@ Value p_force(Interp& I, Value* a, int) {
 }
 Value p_promise_p(Interp&, Value* a, int) { return Value::boolean(is_type(a[0], Type::Promise)); }
 
-Value p_eval(Interp& I, Value* a, int) { return I.eval(a[0]); }
-
-Value p_load(Interp& I, Value* a, int) {
-  if (!is_string(a[0])) throw_wrong_type(I, "load", "path-string?", a[0]);
-  std::string path = string_utf8(a[0]);
-  if (!path.empty() && path[0] != '/' && !I.load_dirs.empty()) path = I.load_dirs.back() + "/" + path;
-  return I.load_file(path);
-}
-
 Value p_procedure_arity(Interp& I, Value* a, int) {
   Value f = a[0];
   if (is_closure(f)) {
@@ -274,7 +224,7 @@ Value p_time_thunk(Interp& I, Value* a, int) {
   long real = long(std::chrono::duration<double, std::milli>(t1 - t0).count());
   long cpu = long(double(c1 - c0) * 1000.0 / CLOCKS_PER_SEC);
   long gc = long(gc1 - gc0);
-  I.output_port().write("cpu time: " + std::to_string(cpu) + " real time: " + std::to_string(real) +
+  output_port(I).write("cpu time: " + std::to_string(cpu) + " real time: " + std::to_string(real) +
                         " gc time: " + std::to_string(gc) + "\n");
   return r;
 }
@@ -296,13 +246,6 @@ void define_exn_types(Interp& I) {
 }
 
 const PrimDef kControlPrims[] = {
-    {"%case-lambda", p_case_lambda, 0, -1},
-    {"%handlers", p_handlers, 0, 0},
-    {"%set-handlers!", p_set_handlers, 1, 1},
-    {"%winders", p_winders, 0, 0},
-    {"%set-winders!", p_set_winders, 1, 1},
-    {"%set-raise-procedure!", p_set_raise, 1, 1},
-    {"%uncaught", p_uncaught, 1, 1},
     {"void", p_void, 0, -1},
     {"procedure?", p_procedure_p, 1, 1},
     {"error", p_error, 1, -1},
@@ -316,8 +259,6 @@ const PrimDef kControlPrims[] = {
     {"make-promise", p_make_promise, 1, 1},
     {"force", p_force, 1, 1},
     {"promise?", p_promise_p, 1, 1},
-    {"eval", p_eval, 1, 2},
-    {"load", p_load, 1, 1},
     {"procedure-arity", p_procedure_arity, 1, 1},
     {"procedure-arity-includes?", p_procedure_arity_includes, 2, 2},
     {"exit", p_exit, 0, 1},
@@ -327,23 +268,9 @@ const PrimDef kControlPrims[] = {
 
 }  // namespace
 
-void register_core_primitives(Interp& I) {
+void register_control_primitives(Interp& I) {
   define_exn_types(I);
-  I.define_primitive("apply", p_vm_placeholder, 2, -1, kPrimKeywords, VM_APPLY);
-  I.define_primitive("values", p_vm_placeholder, 0, -1, 0, VM_VALUES);
-  I.define_primitive("%apply-values", p_vm_placeholder, 2, 2, 0, VM_APPLY_VALUES);
-  I.define_primitive("%call/cc", p_vm_placeholder, 1, 1, 0, VM_CALLCC);
   I.define_primitives(kControlPrims);
-  num::register_primitives(I);
-  register_list_primitives(I);
-  register_string_primitives(I);
-  register_vector_primitives(I);
-  register_hash_primitives(I);
-  register_struct_primitives(I);
-  register_struct_forms(I);
-  register_io_primitives(I);
-  register_misc_primitives(I);
-  register_print_primitives(I);
 }
 
 }  // namespace ergo

@@ -15,7 +15,4 @@ std::string format_directives(Interp& I, const char* who, Value fmt, const Value
 // The string contents of a Scheme string as UTF-8.
 std::string string_utf8(Value s);
 
-// ~a ~s ~v ~e ~r and ~.a ~.s ~.v of racket/format.
-void register_format_primitives(Interp& I);
-
 }  // namespace ergo

@@ -817,7 +817,6 @@ void register_io_primitives(Interp& I) {
     I.heap.store(p.param.as_object(), &as_generic(p.param)->vals[1], guard);
     I.define_global(p.name, p.param);
   }
-  register_format_primitives(I);
   I.define_global("eof", kEof);
   // Reading the standard input first shows what was written to the standard output.
   port_of(I.stdin_port)->set_flush_before_input(port_of(I.stdout_port));

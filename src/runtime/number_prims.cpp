@@ -407,7 +407,6 @@ const PrimDef kNumberPrims[] = {
 void register_primitives(Interp& I) {
   I.define_primitives(kNumberPrims);
   I.define_global("pi", make_flonum(I, 3.141592653589793));
-  register_random_primitives(I);
 }
 
 }  // namespace ergo::num

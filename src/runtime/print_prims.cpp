@@ -124,4 +124,21 @@ void register_print_primitives(Interp& I) {
   I.define_global("pretty-print-columns", Value::object(param));
 }
 
+void print_results(Interp& I, Value v, bool from_current_column) {
+  Port& out = output_port(I);
+  auto one = [&](Value x) {
+    if (x.is_void()) return;
+    std::string s;
+    pretty_print(I, s, x, PrintStyle::Print, pretty_print_width(I), from_current_column ? out.column() : 0);
+    s += '\n';
+    out.write(s);
+  };
+  if (is_type(v, Type::Values)) {
+    auto g = as_generic(v);
+    for (uint32_t i = 0; i < g->nvals; ++i) one(g->vals[i]);
+  } else {
+    one(v);
+  }
+}
+
 }  // namespace ergo

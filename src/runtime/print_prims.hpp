@@ -12,7 +12,10 @@ namespace ergo {
 // 'infinity).
 size_t pretty_print_width(Interp& I);
 
-// pretty-print, pretty-write, pretty-display, pretty-format, pretty-print-columns.
-void register_print_primitives(Interp& I);
+// Print a result as the REPL does: each value of (values ...) that is not
+// void on a line of its own, pretty-printed in print style. The REPL lays a
+// result out from the current column of the output port; -e and -m start at
+// column 0, as Racket's standard output does.
+void print_results(Interp& I, Value v, bool from_current_column);
 
 }  // namespace ergo

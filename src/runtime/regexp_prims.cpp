@@ -12,8 +12,6 @@
 
 namespace ergo {
 
-void register_regexp_primitives(Interp& I);
-
 namespace {
 
 const rx::Program& program_of(Value rx) { return regexp_program(rx); }

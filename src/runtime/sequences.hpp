@@ -36,6 +36,4 @@ bool is_sequence_object(Value v);
 // identifier for the "expected a sequence" error.
 void sequence_elements(Interp& I, Value seq, RootedValues& out, const std::string& who);
 
-void register_sequence_primitives(Interp& I);
-
 }  // namespace ergo

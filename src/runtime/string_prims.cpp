@@ -732,16 +732,8 @@ const PrimDef kStringPrims[] = {
 
 }  // namespace
 
-void register_char_primitives(Interp& I);
-void register_bytes_primitives(Interp& I);
-
-void register_regexp_primitives(Interp& I);  // regexp_prims.cpp
-
 void register_string_primitives(Interp& I) {
   I.define_primitives(kStringPrims);
-  register_char_primitives(I);
-  register_bytes_primitives(I);
-  register_regexp_primitives(I);
 }
 
 }  // namespace ergo

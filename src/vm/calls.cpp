@@ -8,6 +8,7 @@
 // a C++ error into a Scheme raise at the failing operation.
 #include <cstring>
 
+#include "data/procs.hpp"
 #include "print/printer.hpp"
 #include "vm/vm.hpp"
 
@@ -250,7 +251,7 @@ Vm::Then Vm::call_other(Call& c, Value& r) {
   }
 
   if (is_type(f, Type::Struct)) {
-    Value proc = I.struct_procedure(f);
+    Value proc = struct_procedure(f);
     if (!proc.is_false()) {
       // call (proc f args...) or the field's procedure
       if (slot + argc + 64 > stack_limit_) check_stack(slot + argc + 64);
@@ -277,19 +278,6 @@ void Vm::throw_not_procedure(Value f, Value* args, int argc) {
 // ---------------------------------------------------------------------------
 // Names, and calls that need no run
 // ---------------------------------------------------------------------------
-
-std::string Vm::procedure_name(Value f) {
-  if (is_closure(f)) {
-    Value n = code_name(closure_code(f));
-    if (is_symbol(n)) return std::string(symbol_name(n));
-    return {};
-  }
-  if (is_primitive(f) || is_type(f, Type::CaseLambda)) {
-    Value n = as_generic(f)->vals[0];
-    if (is_symbol(n)) return std::string(symbol_name(n));
-  }
-  return {};
-}
 
 bool Vm::trivial_thunk_value(Value thunk, Value* out) {
   if (!is_closure(thunk)) return false;

@@ -1,6 +1,7 @@
 // vm.cpp — the dispatch loop: instructions, the two common calls, returns, inline primitives.
 #include "vm/vm.hpp"
 
+#include "compile/compiler.hpp"
 #include "data/equal.hpp"
 #include "data/numbers.hpp"
 
@@ -42,7 +43,7 @@ Value Vm::run(Value* entry_slot, int entry_argc) {
   Value pending_raise;  // set by the catch clauses below (a C++ error to raise)
   bool pending_continuable = false;
 
-  const Value* orig = I.inline_originals();
+  const Value* orig = I.compiler().inline_originals();
   uint32_t fb_word = 0;  // the inline-primitive instruction being turned into a call
 
 #define SYNC() (sp_ = sp, fp_ = fp, pc_ = pc)

@@ -41,7 +41,7 @@ struct UncaughtException {
 //
 // The collector scans [stack_base, sp) precisely. Invariant: the dispatch
 // loop stores its sp into sp_ before anything that may allocate.
-class Vm : public RootScanner {
+class Vm final : public Evaluator, public RootScanner {
  public:
   Vm(Interp& I, size_t stack_bytes);
   ~Vm() override;
@@ -50,7 +50,7 @@ class Vm : public RootScanner {
 
   // Call proc with args from C++; returns its value (a Values object for
   // several values).
-  Value apply(Value proc, const Value* args, int argc);
+  Value apply(Value proc, const Value* args, int argc) override;
 
   void scan_roots(Heap& heap) override;
 
@@ -74,8 +74,6 @@ class Vm : public RootScanner {
   size_t depth_slots() const { return size_t(sp_ - stack_base_); }
   int level() const { return level_; }
 
-  // A procedure's name for messages (#<procedure:name>), or empty.
-  static std::string procedure_name(Value proc);
 
  private:
   friend class Interp;
@@ -151,5 +149,19 @@ class Vm : public RootScanner {
   int level_ = 0;
   Value* level_base_ = nullptr;  // sp at the start of the innermost run
 };
+
+// The VM of a thread, and of the thread running now.
+inline Vm& vm_of(ThreadContext& t) { return static_cast<Vm&>(*t.evaluator); }
+inline Vm& vm_of(Interp& I) { return vm_of(I.current_thread()); }
+
+// The VM layer's families (the installer table, core/install.hpp).
+// install_machine: the main thread's Vm (stack size from ERGO_STACK_MB), and
+// the exn annotator that records where an exn was raised.
+void install_machine(Interp& I);
+// apply, values, call/cc, case-lambda, and the handler and winder stacks.
+void register_vm_primitives(Interp& I);
+
+// Message and location of an uncaught raised value, as the top level prints it.
+std::string describe_uncaught(Interp& I, Value payload);
 
 }  // namespace ergo

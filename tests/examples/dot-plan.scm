@@ -2,5 +2,5 @@
 (define-states ((start '(() (red) (blue) (red blue))))
   hand 'empty
   stacks (hasheq 'A start 'B '() 'C '()))
-(include "../scheme/fixture-blocks.scm")
+(include "../ergo/fixture-blocks.scm")
 (define (plan) (ergo-genplan towers? (list (pick! 'A) (put! 'B) (put! 'C))))

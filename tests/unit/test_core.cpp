@@ -1,6 +1,8 @@
 // test_core.cpp — unit tests of the heap, the reader and evaluation through Interp.
 #include <catch2/catch.hpp>
 
+#include "api/boot.hpp"
+#include "compile/eval.hpp"
 #include "core/interp.hpp"
 #include "print/printer.hpp"
 #include "read/reader.hpp"
@@ -10,7 +12,7 @@ using namespace ergo;
 
 namespace {
 std::string eval_print(Interp& I, const std::string& text) {
-  Value v = I.eval_string(text, "test");
+  Value v = eval_string(I, text, "test");
   return print_to_string(I, v, PrintStyle::Print);
 }
 }  // namespace
@@ -26,7 +28,8 @@ TEST_CASE("fixnums and immediates are tagged distinctly", "[value]") {
 
 TEST_CASE("the heap keeps reachable objects across collections", "[heap]") {
   Interp I;
-  Value keep = I.eval_string("(define keep (list 1 2 3)) keep", "test");
+  boot(I);
+  Value keep = eval_string(I, "(define keep (list 1 2 3)) keep", "test");
   for (int i = 0; i < 5; ++i) I.heap.collect(i % 2 == 0);
   CHECK(print_to_string(I, I.global_value("keep"), PrintStyle::Write) == "(1 2 3)");
   (void)keep;
@@ -34,16 +37,18 @@ TEST_CASE("the heap keeps reachable objects across collections", "[heap]") {
 
 TEST_CASE("garbage is reclaimed", "[heap]") {
   Interp I;
-  I.eval_string("(define (churn n) (if (= n 0) 0 (begin (list n n n) (churn (- n 1)))))", "test");
+  boot(I);
+  eval_string(I, "(define (churn n) (if (= n 0) 0 (begin (list n n n) (churn (- n 1)))))", "test");
   I.heap.collect(true);
   size_t before = I.heap.stats().heap_bytes;
-  I.eval_string("(churn 2000000)", "test");
+  eval_string(I, "(churn 2000000)", "test");
   I.heap.collect(true);
   CHECK(I.heap.stats().heap_bytes < before + (size_t(64) << 20));
 }
 
 TEST_CASE("reader keeps source locations on lists", "[reader]") {
   Interp I;
+  boot(I);
   Value v = read_all_from_string(I, "\n  (a (b c))", "x.scm");
   REQUIRE(is_pair(v));
   (void)v;
@@ -52,6 +57,7 @@ TEST_CASE("reader keeps source locations on lists", "[reader]") {
 
 TEST_CASE("evaluation: closures, tail calls, deep recursion", "[eval]") {
   Interp I;
+  boot(I);
   CHECK(eval_print(I, "((lambda (x) (lambda (y) (+ x y))) 1)") == "#<procedure>");
   CHECK(eval_print(I, "(((lambda (x) (lambda (y) (+ x y))) 1) 2)") == "3");
   CHECK(eval_print(I, "(let loop ((i 0)) (if (< i 1000000) (loop (+ i 1)) i))") == "1000000");
@@ -61,6 +67,7 @@ TEST_CASE("evaluation: closures, tail calls, deep recursion", "[eval]") {
 
 TEST_CASE("errors become Scheme exceptions", "[eval]") {
   Interp I;
+  boot(I);
   CHECK(eval_print(I, "(with-handlers ([exn:fail? exn-message]) (car 5))") ==
         "\"car: contract violation\\n  expected: pair?\\n  given: 5\"");
 }

@@ -3,6 +3,8 @@
 
 #include <string>
 
+#include "api/boot.hpp"
+#include "compile/eval.hpp"
 #include "core/interp.hpp"
 #include "ergo/bat.hpp"
 #include "ergo/game.hpp"
@@ -52,7 +54,7 @@ Run run_with_ports(Interp& I, const std::string& text, const std::string& input)
   RootedValue keep_old_out(I.heap, old_out), keep_old_in(I.heap, old_in);
   I.heap.store(I.param_current_output.as_object(), &as_generic(I.param_current_output)->vals[0], out_port);
   I.heap.store(I.param_current_input.as_object(), &as_generic(I.param_current_input)->vals[0], in_port);
-  Value v = I.eval_string(text, "test");
+  Value v = eval_string(I, text, "test");
   Run r{out->contents(), print_to_string(I, v, PrintStyle::Print)};
   I.heap.store(I.param_current_output.as_object(), &as_generic(I.param_current_output)->vals[0], old_out);
   I.heap.store(I.param_current_input.as_object(), &as_generic(I.param_current_input)->vals[0], old_in);
@@ -198,17 +200,19 @@ const char* kPlay = "(with-handlers ((exn? exn-message)) (ergo-play-game winner 
 
 TEST_CASE("ergo-play-game: the generated player moving first", "[games]") {
   Interp I;
-  I.eval_string(kTicTacToe, "ttt");
+  boot(I);
+  eval_string(I, kTicTacToe, "ttt");
   Run r = run_with_ports(I, kPlay, "0\n0\n0\n");
   CHECK(r.out == kFirstTranscript);
   CHECK(r.value == "#<void>");
-  CHECK(print_to_string(I, I.eval_string("(list board player)", "t"), PrintStyle::Write) ==
+  CHECK(print_to_string(I, eval_string(I, "(list board player)", "t"), PrintStyle::Write) ==
         "(#(#f #f #f #f #f #f #f #f #f #f) x)");
 }
 
 TEST_CASE("ergo-play-game: the generated player moving second", "[games]") {
   Interp I;
-  I.eval_string(kTicTacToe, "ttt");
+  boot(I);
+  eval_string(I, kTicTacToe, "ttt");
   Run r = run_with_ports(
       I, "(ergo-play-game winner (map move! squares) print-board #:first? #f)", "0\n0\n0\n0\n0\n");
   CHECK(r.out == kSecondTranscript);
@@ -216,7 +220,8 @@ TEST_CASE("ergo-play-game: the generated player moving second", "[games]") {
 
 TEST_CASE("ergo-play-game: a tie", "[games]") {
   Interp I;
-  I.eval_string(kTicTacToe, "ttt");
+  boot(I);
+  eval_string(I, kTicTacToe, "ttt");
   Run r = run_with_ports(I, kPlay, "3\n0\n0\n0\n");
   const std::string tail = "Action (move! 9) is chosen.\nThe current state is as follows:\n   xxo\n   oox\n   xox\n"
                            "The game is over in a tie.\n";
@@ -226,7 +231,8 @@ TEST_CASE("ergo-play-game: a tie", "[games]") {
 
 TEST_CASE("ergo-play-game: bad choices are errors and the state comes back", "[games]") {
   Interp I;
-  I.eval_string(kTicTacToe, "ttt");
+  boot(I);
+  eval_string(I, kTicTacToe, "ttt");
   ErgoState& E = ergo_state(I);
   struct Case {
     const char* input;
@@ -243,7 +249,7 @@ TEST_CASE("ergo-play-game: bad choices are errors and the state comes back", "[g
     CHECK(r.value == c.message);
     const std::string prompt = "Enter a number from 0 to 7 to choose one: ";
     CHECK(r.out.substr(r.out.size() - prompt.size()) == prompt);
-    CHECK(print_to_string(I, I.eval_string("(list board player)", "t"), PrintStyle::Write) ==
+    CHECK(print_to_string(I, eval_string(I, "(list board player)", "t"), PrintStyle::Write) ==
           "(#(#f #f #f #f #f #f #f #f #f #f) x)");
     CHECK(!E.trail_on);
     CHECK(E.trail_mark() == 0);
@@ -252,10 +258,11 @@ TEST_CASE("ergo-play-game: bad choices are errors and the state comes back", "[g
 
 TEST_CASE("best_game_move: the full tic-tac-toe search", "[games]") {
   Interp I;
-  I.eval_string(kTicTacToe, "ttt");
+  boot(I);
+  eval_string(I, kTicTacToe, "ttt");
   GameSpec spec;
   spec.winner = I.global_value("winner");
-  spec.acts = I.eval_string("(map move! squares)", "t");
+  spec.acts = eval_string(I, "(map move! squares)", "t");
   RootedValue keep(I.heap, spec.acts);
   GameSearchStats stats;
   Value m = best_game_move(I, spec, true, &stats);
@@ -277,16 +284,17 @@ TEST_CASE("best_game_move: the full tic-tac-toe search", "[games]") {
 
 TEST_CASE("best_game_move: an error deep in the search restores the trail and the state", "[games]") {
   Interp I;
-  I.eval_string(kTicTacToe, "ttt");
-  I.eval_string("(define calls 0)"
+  boot(I);
+  eval_string(I, kTicTacToe, "ttt");
+  eval_string(I, "(define calls 0)"
                 "(define (bad-winner) (set! calls (+ calls 1)) (if (> calls 500) (error 'w \"gave up\") (winner)))",
                 "t");
   ErgoState& E = ergo_state(I);
-  Value r = I.eval_string("(with-handlers ((exn? exn-message)) ((ergo-generate-move bad-winner (map move! squares) #t)))",
+  Value r = eval_string(I, "(with-handlers ((exn? exn-message)) ((ergo-generate-move bad-winner (map move! squares) #t)))",
                           "t");
   CHECK(print_to_string(I, r, PrintStyle::Write) == "\"w: gave up\"");
   CHECK(!E.trail_on);
   CHECK(E.trail_mark() == 0);
-  CHECK(print_to_string(I, I.eval_string("(list board player)", "t"), PrintStyle::Write) ==
+  CHECK(print_to_string(I, eval_string(I, "(list board player)", "t"), PrintStyle::Write) ==
         "(#(#f #f #f #f #f #f #f #f #f #f) x)");
 }

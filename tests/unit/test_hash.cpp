@@ -6,6 +6,8 @@
 #include <random>
 #include <string>
 
+#include "api/boot.hpp"
+#include "compile/eval.hpp"
 #include "core/interp.hpp"
 #include "data/equal.hpp"
 #include "data/hash.hpp"
@@ -74,12 +76,14 @@ void check_random_updates(Interp& I, int steps, int64_t key_range, unsigned seed
 
 TEST_CASE("persistent tables agree with a model under random updates", "[hash]") {
   Interp I;
+  boot(I);
   check_random_updates(I, 20000, 5000, 1);
   check_random_updates(I, 20000, 40, 2);  // dense: many removals down to empty
 }
 
 TEST_CASE("persistent tables survive collections in the middle of updates", "[hash][gc]") {
   Interp I;
+  boot(I);
   I.heap.set_stress(3);
   check_random_updates(I, 3000, 300, 3);
   I.heap.set_stress(0);
@@ -87,6 +91,7 @@ TEST_CASE("persistent tables survive collections in the middle of updates", "[ha
 
 TEST_CASE("the trie is canonical: its order depends only on the keys", "[hash]") {
   Interp I;
+  boot(I);
   std::vector<int64_t> keys;
   for (int64_t i = 0; i < 500; ++i) keys.push_back(i * 37 - 4000);
   RootedValues tables(I.heap);
@@ -105,6 +110,7 @@ TEST_CASE("the trie is canonical: its order depends only on the keys", "[hash]")
 
 TEST_CASE("small fixnum keys iterate in Racket's order", "[hash]") {
   Interp I;
+  boot(I);
   Value h = make_hash_table(I, HashKind::Eq, false);
   for (int64_t i = 0; i < 20; ++i) h = hash_with(I, h, Value::fixnum(i), Value::fixnum(i));
   std::vector<int64_t> racket{4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 0, 16, 1, 17, 2, 18, 3, 19};
@@ -113,6 +119,7 @@ TEST_CASE("small fixnum keys iterate in Racket's order", "[hash]") {
 
 TEST_CASE("mutable tables keep insertion order and survive rehashing", "[hash]") {
   Interp I;
+  boot(I);
   Value h = make_hash_table(I, HashKind::Equal, true);
   for (int64_t i = 0; i < 5000; ++i) hash_put(I, h, Value::fixnum(i * 1024), Value::fixnum(i));
   for (int64_t i = 0; i < 5000; i += 2) CHECK(hash_delete(I, h, Value::fixnum(i * 1024)));
@@ -126,6 +133,7 @@ TEST_CASE("mutable tables keep insertion order and survive rehashing", "[hash]")
 
 TEST_CASE("equal? values have equal hash codes", "[hash]") {
   Interp I;
+  boot(I);
   const char* pairs[][2] = {
       {"(list 1 2 (vector 3 \"x\"))", "'(1 2 #(3 \"x\"))"},
       {"(string-append \"ab\" \"c\")", "\"abc\""},
@@ -136,13 +144,13 @@ TEST_CASE("equal? values have equal hash codes", "[hash]") {
       {"2.5", "2.5"},
   };
   for (auto& p : pairs) {
-    Value a = I.eval_string(p[0], "test");
+    Value a = eval_string(I, p[0], "test");
     RootedValue keep(I.heap, a);
-    Value b = I.eval_string(p[1], "test");
+    Value b = eval_string(I, p[1], "test");
     REQUIRE(equal(I, a, b));
     CHECK(equal_hash(a) == equal_hash(b));
   }
-  CHECK(eqv_hash(I.eval_string("1.5", "test")) == eqv_hash(I.eval_string("1.5", "test")));
+  CHECK(eqv_hash(eval_string(I, "1.5", "test")) == eqv_hash(eval_string(I, "1.5", "test")));
   CHECK(eq_hash(I.intern("george")) == (symbol_hash(I.intern("george")) & kHashMask));
   CHECK(eq_hash(Value::fixnum(-1)) == kHashMask);
 }

@@ -5,6 +5,8 @@
 #include <cstring>
 #include <random>
 
+#include "api/boot.hpp"
+#include "compile/eval.hpp"
 #include "core/interp.hpp"
 #include "data/bignum.hpp"
 #include "data/numbers.hpp"
@@ -31,6 +33,7 @@ double bits_to_double(uint64_t bits) {
 
 TEST_CASE("exact integers are normalised between fixnums and bignums", "[numbers]") {
   Interp I;
+  boot(I);
   Value max = Value::fixnum(Value::kFixMax);
   Value one = Value::fixnum(1);
   Value big = num::add(I, max, one);
@@ -53,6 +56,7 @@ TEST_CASE("exact integers are normalised between fixnums and bignums", "[numbers
 
 TEST_CASE("ratnums are in lowest terms with a positive denominator", "[numbers]") {
   Interp I;
+  boot(I);
   Value q = num::div(I, Value::fixnum(4), Value::fixnum(-6));
   REQUIRE(is_type(q, Type::Ratnum));
   CHECK(num::ratnum_numerator(q) == Value::fixnum(-2));
@@ -64,6 +68,7 @@ TEST_CASE("ratnums are in lowest terms with a positive denominator", "[numbers]"
 
 TEST_CASE("integers and ratios convert to the nearest double", "[numbers]") {
   Interp I;
+  boot(I);
   // 2^53 + 1 is halfway: ties to even.
   CHECK(num::to_double(parse_or_fail(I, "9007199254740993")) == 9007199254740992.0);
   CHECK(num::to_double(parse_or_fail(I, "9007199254740995")) == 9007199254740996.0);
@@ -81,6 +86,7 @@ TEST_CASE("integers and ratios convert to the nearest double", "[numbers]") {
 
 TEST_CASE("every double prints so that it reads back", "[numbers][text]") {
   Interp I;
+  boot(I);
   std::mt19937_64 gen(12345);
   for (int i = 0; i < 20000; ++i) {
     double d = bits_to_double(gen());
@@ -116,6 +122,7 @@ TEST_CASE("flonums print in Racket's spelling", "[numbers][text]") {
 
 TEST_CASE("parse accepts Racket's number syntax", "[numbers][text]") {
   Interp I;
+  boot(I);
   CHECK(roundtrip(I, "-4/6") == "-2/3");
   CHECK(roundtrip(I, "#x1F") == "31");
   CHECK(roundtrip(I, "#e1.5") == "3/2");
@@ -141,6 +148,7 @@ TEST_CASE("parse accepts Racket's number syntax", "[numbers][text]") {
 
 TEST_CASE("exact numbers print in any radix and read back", "[numbers][text]") {
   Interp I;
+  boot(I);
   Value big = num::expt(I, Value::fixnum(3), Value::fixnum(200));
   for (int radix : {2, 8, 10, 16}) {
     std::string s = num::to_string(I, big, radix);
@@ -156,6 +164,7 @@ TEST_CASE("exact numbers print in any radix and read back", "[numbers][text]") {
 
 TEST_CASE("eqv numbers hash alike", "[numbers]") {
   Interp I;
+  boot(I);
   Value a = num::expt(I, Value::fixnum(7), Value::fixnum(50));
   Value b = num::mul(I, num::expt(I, Value::fixnum(7), Value::fixnum(25)), num::expt(I, Value::fixnum(7), Value::fixnum(25)));
   CHECK(a != b);  // two objects
@@ -173,6 +182,7 @@ TEST_CASE("eqv numbers hash alike", "[numbers]") {
 
 TEST_CASE("comparisons between exact and inexact numbers are exact", "[numbers]") {
   Interp I;
+  boot(I);
   Value big = num::add(I, num::expt(I, Value::fixnum(2), Value::fixnum(70)), Value::fixnum(1));
   Value fl = num::make_flonum(I, std::ldexp(1.0, 70));
   CHECK(num::compare(I, big, fl, "<") == 1);
@@ -184,6 +194,7 @@ TEST_CASE("comparisons between exact and inexact numbers are exact", "[numbers]"
 
 TEST_CASE("the random generator is reproducible from a seed", "[numbers][random]") {
   Interp I;
+  boot(I);
   num::random_seed(I, 42);
   CHECK(num::random_below(I, 10) == 0);
   CHECK(num::random_below(I, 100) == 8);

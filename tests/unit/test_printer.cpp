@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include "api/boot.hpp"
+#include "compile/eval.hpp"
 #include "core/interp.hpp"
 #include "print/line_printer.hpp"
 #include "print/pretty.hpp"
@@ -44,7 +46,7 @@ struct Structs {
   Value pt, op, pf;
 };
 
-Value read1(Interp& I, const std::string& text) { return I.eval_string("'" + text, "test"); }
+Value read1(Interp& I, const std::string& text) { return eval_string(I, "'" + text, "test"); }
 
 }  // namespace
 
@@ -133,6 +135,7 @@ TEST_CASE("characters and strings use Racket's escapes", "[printer]") {
 
 TEST_CASE("bytes are written with octal escapes", "[printer]") {
   Interp I;
+  boot(I);
   Value b = I.make_bytes(6);
   unsigned char data[] = {1, '2', 0, 200, '8', 'A'};
   std::memcpy(as_generic(b)->raw(), data, 6);
@@ -141,6 +144,7 @@ TEST_CASE("bytes are written with octal escapes", "[printer]") {
 
 TEST_CASE("transparent, opaque and prefab structs", "[printer]") {
   Interp I;
+  boot(I);
   Structs S(I);
   Value p12 = S.make(S.pt, {Value::fixnum(1), Value::fixnum(2)});
   CHECK(pr(I, p12, PrintStyle::Print) == "(pt 1 2)");
@@ -162,6 +166,7 @@ TEST_CASE("transparent, opaque and prefab structs", "[printer]") {
 
 TEST_CASE("print style uses constructor notation around transparent structs", "[printer]") {
   Interp I;
+  boot(I);
   Structs S(I);
   Value p12 = S.make(S.pt, {Value::fixnum(1), Value::fixnum(2)});
   Value one = Value::fixnum(1), two = Value::fixnum(2);
@@ -196,8 +201,9 @@ TEST_CASE("print style uses constructor notation around transparent structs", "[
 
 TEST_CASE("pretty-print breaks structs and constructor lists like Racket", "[pretty]") {
   Interp I;
+  boot(I);
   Structs S(I);
-  Value nums = I.eval_string("(let loop ((i 29) (acc '())) (if (= i 0) (cons 1 acc) (loop (- i 1) (cons i acc))))",
+  Value nums = eval_string(I, "(let loop ((i 29) (acc '())) (if (= i 0) (cons 1 acc) (loop (- i 1) (cons i acc))))",
                              "test");
   // the list above is (1 1 2 ... 29); build (1 2 ... 29) instead
   nums = cdr(nums);
@@ -215,6 +221,7 @@ TEST_CASE("pretty-print breaks structs and constructor lists like Racket", "[pre
 
 TEST_CASE("pretty-print layouts of the style table", "[pretty]") {
   Interp I;
+  boot(I);
   CHECK(pp(I, read1(I, "(when (aaaaaaaaaaaaaaaaaaaa bbbbbbbbbbbbbbbbbb) (cccccccccccccccccc dddddddddd) (e))"), PrintStyle::Write,
            40) == "(when (aaaaaaaaaaaaaaaaaaaa\n       bbbbbbbbbbbbbbbbbb)\n  (cccccccccccccccccc dddddddddd)\n  (e))");
   CHECK(pp(I, read1(I, "(case x ((a b c) (display 111111111111)) (else (display 2222222222222)))"), PrintStyle::Write,
@@ -232,6 +239,7 @@ TEST_CASE("pretty-print layouts of the style table", "[pretty]") {
 
 TEST_CASE("cycles through pairs, vectors and boxes print with labels", "[printer]") {
   Interp I;
+  boot(I);
   Value l = I.list({Value::fixnum(1), Value::fixnum(2)});
   I.heap.set_cdr(cdr(l), l);
   CHECK(pr(I, l, PrintStyle::Write) == "#0=(1 2 . #0#)");
@@ -251,6 +259,7 @@ TEST_CASE("cycles through pairs, vectors and boxes print with labels", "[printer
 
 TEST_CASE("deeply nested data needs no C++ stack", "[printer]") {
   Interp I;
+  boot(I);
   Value deep = kNull;
   const int n = 300000;
   for (int i = 0; i < n; ++i) deep = I.list({deep});
@@ -270,7 +279,8 @@ TEST_CASE("deeply nested data needs no C++ stack", "[printer]") {
 
 TEST_CASE("printing is safe under collection stress", "[printer][gc]") {
   Interp I;
-  Value data = I.eval_string(
+  boot(I);
+  Value data = eval_string(I, 
       "(let loop ((i 0) (acc '())) (if (= i 300) acc (loop (+ i 1) (cons (list 'step i (vector i \"s\")) acc))))",
       "test");
   RootedValue keep(I.heap, data);
@@ -278,7 +288,7 @@ TEST_CASE("printing is safe under collection stress", "[printer][gc]") {
   I.heap.set_stress(1);
   std::string during = pp(I, keep.get()) + pr(I, keep.get(), PrintStyle::Print);
   // literals with vectors inside lists, compiled while collecting constantly
-  Value lit = I.eval_string("'#(((#((a)))) #((b c) (d)))", "test");
+  Value lit = eval_string(I, "'#(((#((a)))) #((b c) (d)))", "test");
   std::string lit_text = pr(I, lit, PrintStyle::Write);
   I.heap.set_stress(0);
   CHECK(before == during);
@@ -287,6 +297,7 @@ TEST_CASE("printing is safe under collection stress", "[printer][gc]") {
 
 TEST_CASE("anonymous lambdas from files are named by their location", "[printer][names]") {
   Interp I;
+  boot(I);
   namespace fs = std::filesystem;
   fs::path dir = fs::temp_directory_path() / ("ergo-printer-test-" + std::to_string(::getpid()));
   fs::create_directories(dir / "sub");
@@ -295,7 +306,7 @@ TEST_CASE("anonymous lambdas from files are named by their location", "[printer]
     std::ofstream f(file);
     f << "(define g (list (lambda (x) x)))\n(define (named y) y)\n";
   }
-  I.load_file(file.string());
+  load_file(I, file.string());
   std::string full = file.string();
   std::string shown = full.size() > 19 ? "..." + full.substr(full.size() - 19) : full;
   CHECK(pr(I, I.global_value("g"), PrintStyle::Print) == "'(#<procedure:" + shown + ":1:16>)");
@@ -317,7 +328,8 @@ TEST_CASE("anonymous lambdas from files are named by their location", "[printer]
 
 TEST_CASE("exceptions print with an opaque continuation-mark set", "[printer]") {
   Interp I;
-  Value e = I.eval_string("(with-handlers ((exn? (lambda (e) e))) (vector-ref (vector) 0))", "test");
+  boot(I);
+  Value e = eval_string(I, "(with-handlers ((exn? (lambda (e) e))) (vector-ref (vector) 0))", "test");
   std::string s = pr(I, e, PrintStyle::Print);
   CHECK(s.rfind("(exn:fail:contract \"vector-ref: ", 0) == 0);
   CHECK(s.size() > 25);

@@ -3,6 +3,8 @@
 
 #include <vector>
 
+#include "api/boot.hpp"
+#include "compile/eval.hpp"
 #include "core/interp.hpp"
 #include "ergo/bat.hpp"
 #include "ergo/states.hpp"
@@ -25,6 +27,7 @@ std::string show(Interp& I, Value v) { return print_to_string(I, v, PrintStyle::
 
 TEST_CASE("a column builder chooses the most compact kind", "[states]") {
   Interp I;
+  boot(I);
   Value a = I.intern("a"), b = I.intern("b");
   Value one = I.heap.flonum(1.0);
   CHECK(states::kind(build(I, {a, a, a})) == ColumnKind::kConst);
@@ -42,6 +45,7 @@ TEST_CASE("a column builder chooses the most compact kind", "[states]") {
 
 TEST_CASE("columns give back their rows, in either order", "[states]") {
   Interp I;
+  boot(I);
   for (int kind = 0; kind < 3; ++kind) {
     std::vector<Value> vals;
     for (int i = 0; i < 5; ++i) {
@@ -62,6 +66,7 @@ TEST_CASE("columns give back their rows, in either order", "[states]") {
 
 TEST_CASE("select shares constant columns and gathers the others", "[states]") {
   Interp I;
+  boot(I);
   Value cols[2] = {states::make_const_column(I, I.intern("k")), Value()};
   RootedValue k0(I.heap, cols[0]);
   cols[1] = build(I, {Value::fixnum(10), Value::fixnum(11), Value::fixnum(12), Value::fixnum(13)});
@@ -83,6 +88,7 @@ TEST_CASE("select shares constant columns and gathers the others", "[states]") {
 
 TEST_CASE("partition groups states by equal? values in order of first occurrence", "[states]") {
   Interp I;
+  boot(I);
   Value by = build(I, {I.list({Value::fixnum(1)}), I.list({Value::fixnum(2)}), I.list({Value::fixnum(1)})});
   RootedValue kb(I.heap, by);
   Value rows = build(I, {I.intern("x"), I.intern("y"), I.intern("z")});
@@ -99,14 +105,15 @@ TEST_CASE("partition groups states by equal? values in order of first occurrence
 
 TEST_CASE("many states survive collections while they are built and scanned", "[states][gc]") {
   Interp I;
+  boot(I);
   I.heap.set_stress(50);
-  I.eval_string(
+  eval_string(I, 
       "(define-states ((i 20000)) h (exact->inexact i) tag (if (even? i) 'even 'odd) l (list i))");
   I.heap.set_stress(0);
   I.heap.collect(true);
   Value s = ergo_state(I).states;
   REQUIRE(states::is_set(s));
   CHECK(states::count(s) == 20000);
-  CHECK(show(I, I.eval_string("(list (sample-mean h) (belief (eq? tag 'odd)) (car l))")) == "(9999.5 0.5 0)");
-  CHECK(show(I, I.eval_string("(possible-values (car l))")).substr(0, 12) == "(19999 19998");
+  CHECK(show(I, eval_string(I, "(list (sample-mean h) (belief (eq? tag 'odd)) (car l))")) == "(9999.5 0.5 0)");
+  CHECK(show(I, eval_string(I, "(possible-values (car l))")).substr(0, 12) == "(19999 19998");
 }

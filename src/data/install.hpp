@@ -1,0 +1,10 @@
+// install.hpp — the data layer's families, for a program's installer table (core/install.hpp).
+#pragma once
+
+#include "core/install.hpp"
+
+namespace ergo {
+
+extern const Layer kDataLayer;
+
+}  // namespace ergo
