@@ -1,4 +1,4 @@
-# servers/CMakeLists.txt — the robot managers (generic action server, elevator, sonar robot).
+# servers/CMakeLists.txt — the robot managers (generic action server, elevator, sonar robot) and the CarChase game.
 # They are separate programs: they speak to ERGO only through pipes and TCP and
 # do not link the interpreter. Built into build/servers/.
 find_package(fmt REQUIRED)
@@ -9,8 +9,11 @@ add_library(servers_common STATIC
   common/datum.cpp
   common/datum_reader.cpp
   common/line_splitter.cpp
+  common/listener.cpp
+  common/noise.cpp
   common/options.cpp
-  common/server_options.cpp)
+  common/server_options.cpp
+  common/terminal.cpp)
 target_include_directories(servers_common PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/common")
 target_link_libraries(servers_common PUBLIC fmt::fmt Boost::boost Threads::Threads)
 target_compile_options(servers_common PRIVATE -Wall -Wextra)
@@ -24,23 +27,40 @@ target_link_libraries(elevator_logic PUBLIC servers_common)
 target_compile_options(elevator_logic PRIVATE -Wall -Wextra)
 
 add_library(sonar_logic STATIC
-  sonar-robot-server/noise.cpp
   sonar-robot-server/sonar_robot.cpp
   sonar-robot-server/sonar_manager.cpp)
 target_include_directories(sonar_logic PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/sonar-robot-server")
 target_link_libraries(sonar_logic PUBLIC servers_common)
 target_compile_options(sonar_logic PRIVATE -Wall -Wextra)
 
+add_library(carchase_logic STATIC
+  carchase/car.cpp
+  carchase/chaser.cpp
+  carchase/driver_link.cpp
+  carchase/game.cpp
+  carchase/geometry.cpp
+  carchase/keyboard.cpp
+  carchase/protocol.cpp
+  carchase/terrain.cpp
+  carchase/view.cpp
+  carchase/world.cpp)
+target_include_directories(carchase_logic PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/carchase")
+target_link_libraries(carchase_logic PUBLIC servers_common)
+target_compile_options(carchase_logic PRIVATE -Wall -Wextra)
+
 add_executable(generic-action-server generic-action-server/main.cpp)
 target_link_libraries(generic-action-server PRIVATE servers_common)
 
-add_executable(elevator-server elevator-server/main.cpp elevator-server/terminal.cpp)
+add_executable(elevator-server elevator-server/main.cpp)
 target_link_libraries(elevator-server PRIVATE elevator_logic)
 
 add_executable(sonar-robot-server sonar-robot-server/main.cpp)
 target_link_libraries(sonar-robot-server PRIVATE sonar_logic)
 
-foreach(server generic-action-server elevator-server sonar-robot-server)
+add_executable(carchase-server carchase/main.cpp)
+target_link_libraries(carchase-server PRIVATE carchase_logic)
+
+foreach(server generic-action-server elevator-server sonar-robot-server carchase-server)
   target_compile_options(${server} PRIVATE -Wall -Wextra)
   set_target_properties(${server} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/servers")
 endforeach()
@@ -50,7 +70,7 @@ target_link_libraries(servers-roundtrip PRIVATE servers_common)
 target_compile_options(servers-roundtrip PRIVATE -Wall -Wextra)
 set_target_properties(servers-roundtrip PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/servers")
 
-install(TARGETS generic-action-server elevator-server sonar-robot-server RUNTIME DESTINATION bin)
+install(TARGETS generic-action-server elevator-server sonar-robot-server carchase-server RUNTIME DESTINATION bin)
 
 if(ERGO_BUILD_TESTS)
   add_subdirectory(tests)

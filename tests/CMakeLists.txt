@@ -48,3 +48,6 @@ endforeach()
 # The REPL in a real terminal (needs tmux; skipped otherwise).
 add_test(NAME repl-tty COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/repl-tty.sh $<TARGET_FILE:ergo>)
 set_tests_properties(repl-tty PROPERTIES SKIP_RETURN_CODE 77)
+
+# The CarChase project (projects/carchase): its Unity scripts and its drivers.
+add_subdirectory(carchase)

@@ -14,6 +14,8 @@ libfmt-dev
 catch2
 tmux
 graphviz
+mono-mcs
+mono-runtime
 "
 missing=""
 for p in $PACKAGES; do

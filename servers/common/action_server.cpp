@@ -10,6 +10,7 @@
 #include <boost/asio.hpp>
 
 #include "line_splitter.hpp"
+#include "listener.hpp"
 
 namespace servers {
 
@@ -23,10 +24,6 @@ Response ActionHandler::malformed(std::string_view why, const SessionInfo& sessi
 }
 
 namespace {
-
-std::string endpoint_text(const tcp::endpoint& e) {
-  return e.address().to_string() + ":" + std::to_string(e.port());
-}
 
 class Server;
 
@@ -61,7 +58,7 @@ class Session : public std::enable_shared_from_this<Session> {
 class Server {
  public:
   Server(const ServerConfig& config, ActionHandler& handler, Logger& log)
-      : config_(config), handler_(handler), log_(log), acceptor_(io_), signals_(io_), retry_(io_) {}
+      : config_(config), handler_(handler), log_(log), listener_(io_, log), signals_(io_) {}
 
   int run();
   void session_ended(const Session& s);
@@ -75,9 +72,8 @@ class Server {
   void shutdown();
 
   asio::io_context io_;
-  tcp::acceptor acceptor_;
+  Listener listener_;
   asio::signal_set signals_;
-  asio::steady_timer retry_;
   std::shared_ptr<Session> active_;
   int sessions_ = 0;
   bool stopping_ = false;
@@ -200,26 +196,7 @@ void Session::end(std::string how) {
 void Session::stop(std::string_view how) { end(std::string(how)); }
 
 int Server::run() {
-  error_code ec;
-  asio::ip::address address = asio::ip::make_address(config_.host, ec);
-  if (ec) {
-    log_.error("cannot listen on {}: not an IP address", config_.host);
-    return 1;
-  }
-  tcp::endpoint where(address, config_.port);
-  const std::string place = fmt::format("{}:{}", config_.host, config_.port);
-  acceptor_.open(where.protocol(), ec);
-  if (!ec) acceptor_.set_option(tcp::acceptor::reuse_address(true), ec);
-  if (!ec) acceptor_.bind(where, ec);
-  if (!ec) acceptor_.listen(asio::socket_base::max_listen_connections, ec);
-  if (ec) {
-    std::string why = ec == asio::error::address_in_use
-                          ? "the port is already taken (is another server running?)"
-                          : ec.message();
-    log_.error("cannot listen on {}: {}", place, why);
-    return 1;
-  }
-  log_.notice("listening on {}", endpoint_text(acceptor_.local_endpoint(ec)));
+  if (!listener_.open(config_, "server")) return 1;
 
   signals_.add(SIGINT);
   signals_.add(SIGTERM);
@@ -234,34 +211,18 @@ int Server::run() {
 }
 
 void Server::accept() {
-  acceptor_.async_accept([this](error_code ec, tcp::socket socket) {
-    if (stopping_) return;
-    if (ec) {
-      if (ec == asio::error::operation_aborted) return;
-      // Out of descriptors, say: try again a little later rather than spin.
-      log_.warn("accepting a connection failed: {}", ec.message());
-      retry_.expires_after(std::chrono::milliseconds(100));
-      retry_.async_wait([this](error_code e) {
-        if (!e && !stopping_) accept();
+  listener_.start(
+      [this]() -> std::optional<std::string> {
+        if (!active_) return std::nullopt;
+        return fmt::format("already serving client {} ({})", active_->info().number,
+                           active_->info().peer);
+      },
+      [this](tcp::socket socket, std::string peer) {
+        SessionInfo info{++sessions_, peer};
+        log_.info("client {} connected from {}", info.number, peer);
+        active_ = std::make_shared<Session>(*this, std::move(socket), info);
+        active_->start();
       });
-      return;
-    }
-    error_code e;
-    std::string peer = endpoint_text(socket.remote_endpoint(e));
-    if (e) peer = "an unknown peer";
-    if (active_) {
-      log_.warn("refusing a connection from {}: already serving client {} ({})", peer,
-                active_->info().number, active_->info().peer);
-      socket.shutdown(tcp::socket::shutdown_both, e);
-      socket.close(e);
-    } else {
-      SessionInfo info{++sessions_, peer};
-      log_.info("client {} connected from {}", info.number, peer);
-      active_ = std::make_shared<Session>(*this, std::move(socket), info);
-      active_->start();
-    }
-    accept();
-  });
 }
 
 void Server::session_ended(const Session& s) {
@@ -276,9 +237,8 @@ void Server::shutdown() {
   if (stopping_) return;
   stopping_ = true;
   error_code ignored;
-  acceptor_.close(ignored);
+  listener_.close();
   signals_.cancel(ignored);
-  retry_.cancel();
   if (active_) {
     std::shared_ptr<Session> s = active_;
     s->stop("the server is stopping");

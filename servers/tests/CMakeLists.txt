@@ -2,7 +2,7 @@
 find_package(Catch2 REQUIRED)
 file(GLOB SERVERS_UNIT_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp")
 add_executable(servers_unit_tests ${SERVERS_UNIT_SOURCES})
-target_link_libraries(servers_unit_tests PRIVATE elevator_logic sonar_logic Catch2::Catch2)
+target_link_libraries(servers_unit_tests PRIVATE elevator_logic sonar_logic carchase_logic Catch2::Catch2)
 add_test(NAME servers-unit COMMAND servers_unit_tests)
 
 # End-to-end tests: the servers as programs, on pipes, terminals and loopback sockets.
@@ -19,8 +19,13 @@ add_test(NAME servers-sonar-tcp
          COMMAND bash ${SERVERS_CLI}/sonar-server.sh $<TARGET_FILE:sonar-robot-server>)
 add_test(NAME servers-sonar-scheme-client
          COMMAND bash ${SERVERS_CLI}/ergo-sonar-client.sh $<TARGET_FILE:ergo> $<TARGET_FILE:sonar-robot-server>)
+add_test(NAME servers-carchase-tcp
+         COMMAND bash ${SERVERS_CLI}/carchase-tcp.sh $<TARGET_FILE:carchase-server>)
+add_test(NAME servers-carchase-tty
+         COMMAND bash ${SERVERS_CLI}/carchase-tty.sh $<TARGET_FILE:carchase-server>)
 set_tests_properties(servers-elevator-pipe servers-elevator-errors servers-elevator-tty
                      servers-generic-tcp servers-sonar-tcp servers-sonar-scheme-client
+                     servers-carchase-tcp servers-carchase-tty
                      PROPERTIES TIMEOUT 120)
 set_tests_properties(servers-sonar-scheme-client PROPERTIES SKIP_RETURN_CODE 77)
 set_tests_properties(servers-elevator-tty PROPERTIES SKIP_RETURN_CODE 77)

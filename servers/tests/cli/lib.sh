@@ -83,6 +83,17 @@ read_reply() {
   IFS= read -r -t 10 -u "$1" REPLY
 }
 
+# eof_on FD: the game closes the connection: reading it (past any reports)
+# comes to the end of the stream within 10 s.
+eof_on() {
+  local status line
+  while :; do
+    IFS= read -r -t 10 -u "$1" line
+    status=$?
+    [ "$status" = 0 ] || break
+  done
+  [ "$status" = 1 ]
+}
 # corpus_dir SOURCE-DIR: where the book's programs are (the conformance corpus
 # next to the checkout, or $ERGO_CONFORMANCE); prints nothing when absent.
 corpus_dir() {

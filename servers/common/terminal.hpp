@@ -1,4 +1,4 @@
-// terminal.hpp — the terminal the elevator is drawn on: raw keys, full-screen drawing.
+// terminal.hpp — a terminal to draw on: raw keys, full-screen drawing (the elevator, the CarChase view).
 #pragma once
 
 #include <string>

@@ -1,0 +1,12 @@
+# tests/carchase/CMakeLists.txt — the CarChase project: the Unity scripts under Mono, and the
+# book's driver and ours against the headless game.
+set(CARCHASE_TESTS "${CMAKE_CURRENT_SOURCE_DIR}")
+add_test(NAME carchase-unity-scripts
+         COMMAND bash ${CARCHASE_TESTS}/unity-scripts.sh ${CMAKE_SOURCE_DIR})
+add_test(NAME carchase-book-car
+         COMMAND bash ${CARCHASE_TESTS}/book-car.sh ${CMAKE_SOURCE_DIR} $<TARGET_FILE:ergo> $<TARGET_FILE:carchase-server>)
+add_test(NAME carchase-evasive-car
+         COMMAND bash ${CARCHASE_TESTS}/evasive-car.sh ${CMAKE_SOURCE_DIR} $<TARGET_FILE:ergo> $<TARGET_FILE:carchase-server>)
+set_tests_properties(carchase-unity-scripts carchase-book-car carchase-evasive-car PROPERTIES TIMEOUT 150)
+# The drivers use the book's port 8123, as some conformance cases and servers tests do.
+set_tests_properties(carchase-book-car carchase-evasive-car PROPERTIES RESOURCE_LOCK tcp-port-8123)
