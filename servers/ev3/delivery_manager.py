@@ -39,6 +39,7 @@ from ev3dev2.sound import Sound
 
 from ergo_communication import ergo_tcp_session, signal_exogenous
 from ergo_manager import ActionError, command_line
+from sexp import write_datum
 
 # --- the robot as built ---------------------------------------------------------
 WHEEL_DIAMETER_MM = 56.0      # the EV3 set's tyres
@@ -212,7 +213,7 @@ TURNS = {'left': 90.0, 'right': -90.0, 'around': 180.0}
 
 def do_turn(direction):
     if direction not in TURNS:
-        raise ActionError('turn! takes left, right or around, not %s' % (direction,))
+        raise ActionError('turn! takes left, right or around, not %s' % write_datum(direction))
     errand.refuse_if_busy('turn!')
     log('turning %s' % direction)
     spin(TURNS[direction])

@@ -28,13 +28,14 @@ def current_server():
 
 
 def ergo_tcp_session(portnum, initialize, handle_endogenous, finalize=None, host='',
-                     once=False, name='ergo-manager', server_ready=None):
+                     once=False, name='ergo-manager', server_ready=None, log_stream=None):
     """Serves ERGO on `portnum` until Ctrl-C (or, with once=True, until the
     first session ends). server_ready(server), if given, runs once the port
-    is bound (tests use it to learn a port chosen with portnum=0)."""
+    is bound (tests use it to learn a port chosen with portnum=0); the log
+    goes to log_stream (standard error by default)."""
     global _server
     server = ManagerServer(handle_endogenous, initialize=initialize, finalize=finalize,
-                           port=portnum, host=host, name=name, once=once)
+                           port=portnum, host=host, name=name, once=once, log_stream=log_stream)
     _server = server
     server.listen()
     if server_ready is not None:

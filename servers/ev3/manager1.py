@@ -19,6 +19,7 @@ from ev3dev2.sound import Sound
 
 from ergo_communication import ergo_tcp_session, signal_exogenous
 from ergo_manager import ActionError, command_line
+from sexp import write_datum
 
 MOTOR_SPEED = 500          # degrees a second, as in the book
 LONGEST_RUN_MS = 60000     # a longer run is refused: it is surely a mistake
@@ -32,8 +33,8 @@ sound = Sound()
 def run_motor(ms):
     """Starts the motor for `ms` milliseconds and returns at once."""
     if isinstance(ms, bool) or not isinstance(ms, (int, float)) or not 0 <= ms <= LONGEST_RUN_MS:
-        raise ActionError('run_motor! takes a time in milliseconds from 0 to %d, not %r'
-                          % (LONGEST_RUN_MS, ms))
+        raise ActionError('run_motor! takes a time in milliseconds from 0 to %d, not %s'
+                          % (LONGEST_RUN_MS, write_datum(ms)))
     motor.run_timed(time_sp=int(ms), speed_sp=MOTOR_SPEED)
 
 

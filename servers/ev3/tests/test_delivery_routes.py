@@ -3,6 +3,7 @@ import pytest
 
 from conftest import Signals
 from ev3sim.roadmap import BOOK_MAP, ADJACENCY, angle_difference
+from sexp import Symbol
 
 ROADS = [(x, ori) for x, ns in sorted(ADJACENCY.items()) for ori, y in enumerate(ns) if y is not None]
 TURN_STEPS = {'left': -1, 'right': 1, 'around': 2}
@@ -112,7 +113,7 @@ def test_a_second_leave_while_moving_is_refused(simulation, monkeypatch):
     assert 'turn! while the robot is still following a road' in str(e.value)
     assert robot.signals.wait(1) == ('arrive-at-location!', [])
     with pytest.raises(ActionError) as e:
-        robot.manager.do_turn('up')
+        robot.manager.do_turn(Symbol('up'))
     assert 'turn! takes left, right or around, not up' in str(e.value)
 
 

@@ -41,9 +41,25 @@ class Recorder(object):
         self.finalized += 1
 
 
+def serving(log, table, **options):
+    """A server (port 0, loopback) with these handlers, serving on a thread of its own."""
+    server = ManagerServer(table, port=0, host='127.0.0.1', log_stream=log,
+                           **dict({'name': 'test-manager'}, **options))
+    server.listen()
+    server.thread = threading.Thread(target=server.serve, daemon=True)
+    server.thread.start()
+    return server
+
+
+def stopped(server):
+    server.stop()
+    server.thread.join(WAIT_SECONDS)
+    assert not server.thread.is_alive(), 'the server did not stop'
+
+
 @pytest.fixture
 def manager(log):
-    """A running server (port 0) whose handlers record: run_motor!(t), req_sensor!(), turn!(d)."""
+    """A running server whose handlers record: run_motor!(t), req_sensor!(), turn!(d)."""
     rec = Recorder()
     table = {
         'run_motor!': lambda t: rec.record('run_motor!', t),
@@ -51,16 +67,10 @@ def manager(log):
         'turn!': lambda d: rec.record('turn!', d) if d in ('left', 'right', 'around')
         else (_ for _ in ()).throw(ValueError('turn! needs left, right or around, not %s' % d)),
     }
-    server = ManagerServer(table, initialize=rec.initialize, finalize=rec.finalize, port=0,
-                           host='127.0.0.1', name='test-manager', log_stream=log)
-    server.listen()
-    thread = threading.Thread(target=server.serve, daemon=True)
-    thread.start()
+    server = serving(log, table, initialize=rec.initialize, finalize=rec.finalize)
     server.rec = rec
     yield server
-    server.stop()
-    thread.join(WAIT_SECONDS)
-    assert not thread.is_alive(), 'the server did not stop'
+    stopped(server)
 
 
 def test_parse_and_format_actions():
@@ -175,11 +185,7 @@ def test_unknown_actions_wrong_arities_and_handler_errors_are_reported(manager, 
 
 def test_an_overlong_line_is_skipped(log):
     rec = Recorder()
-    server = ManagerServer({'ok!': lambda: rec.record('ok!')}, port=0, host='127.0.0.1',
-                           name='m', max_line=1000, log_stream=log)
-    server.listen()
-    thread = threading.Thread(target=server.serve, daemon=True)
-    thread.start()
+    server = serving(log, {'ok!': lambda: rec.record('ok!')}, max_line=1000)
     peer = ErgoPeer(server.port)
     try:
         peer.send_bytes(b'(ok! ' + b'x' * 5000)
@@ -188,8 +194,7 @@ def test_an_overlong_line_is_skipped(log):
         log.wait_for(r'line longer than 1000 bytes: ignored')
     finally:
         peer.close()
-        server.stop()
-        thread.join(WAIT_SECONDS)
+        stopped(server)
 
 
 def test_a_dropped_connection_ends_the_session_and_the_next_one_is_served(manager, log):
@@ -234,16 +239,12 @@ def test_a_second_client_is_refused_while_a_session_runs(manager, log):
 
 
 def test_once_stops_after_the_first_session(log):
-    server = ManagerServer({'a!': lambda: None}, port=0, host='127.0.0.1', name='m', once=True,
-                           log_stream=log)
-    server.listen()
-    thread = threading.Thread(target=server.serve, daemon=True)
-    thread.start()
+    server = serving(log, {'a!': lambda: None}, once=True)
     peer = ErgoPeer(server.port)
     peer.send_line('a!')
     peer.close()
-    thread.join(WAIT_SECONDS)
-    assert not thread.is_alive()
+    server.thread.join(WAIT_SECONDS)
+    assert not server.thread.is_alive()
     log.wait_for('stopped after 1 session$')
 
 

@@ -45,6 +45,23 @@ TICK_SECONDS = 0.05         # how often the world moves on while a motor runs
 POSITION_EVERY = 1.0        # simulated seconds between position reports while moving
 
 
+# How each kind of event reads in the trace, given its details.
+EVENT_FORMATS = {
+    'arrive': 'arrive %d (%.0f mm from its centre)',
+    'leave': 'leave %d',
+    'turn': 'turn %s at %d',
+    'load': 'load %s at %d',
+    'unload': 'unload %s at %d',
+    'customer': 'customer at %d: nothing to load or unload',
+    'sound': 'sound %s',
+    'motor': 'motor %s turned %.0f degrees',
+    'off-road': 'off the road at (%.0f, %.0f)',
+    'on-road': 'back on the road at (%.0f, %.0f)',
+    'stop': 'stop at (%.0f, %.0f), at no location',
+    'position': 'position (%.0f, %.0f) heading %.0f',
+}
+
+
 class Event(object):
     """Something that happened: kind, simulated time, details."""
 
@@ -52,30 +69,7 @@ class Event(object):
         self.time, self.kind, self.args = time, kind, args
 
     def __str__(self):
-        k, a = self.kind, self.args
-        if k == 'arrive':
-            return 'arrive %d (%.0f mm from its centre)' % a
-        if k == 'leave':
-            return 'leave %d' % a
-        if k == 'turn':
-            return 'turn %s at %d' % a
-        if k in ('load', 'unload'):
-            return '%s %s at %d' % ((k,) + a)
-        if k == 'customer':
-            return 'customer at %d: nothing to load or unload' % a
-        if k == 'sound':
-            return 'sound %s' % a
-        if k == 'motor':
-            return 'motor %s turned %.0f degrees' % a
-        if k == 'off-road':
-            return 'off the road at (%.0f, %.0f)' % a
-        if k == 'on-road':
-            return 'back on the road at (%.0f, %.0f)' % a
-        if k == 'stop':
-            return 'stop at (%.0f, %.0f), at no location' % a
-        if k == 'position':
-            return 'position (%.0f, %.0f) heading %.0f' % a
-        return '%s %s' % (k, ' '.join(str(x) for x in a))
+        return EVENT_FORMATS[self.kind] % self.args
 
 
 def turn_name(degrees):
