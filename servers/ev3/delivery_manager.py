@@ -92,17 +92,13 @@ def wheel_degrees_for(mm):
     return mm * 360.0 / (math.pi * WHEEL_DIAMETER_MM)
 
 
-def travelled_mm():
-    """How far the robot has rolled forward since the motors were reset (mm)."""
-    degrees = (tank.left_motor.position + tank.right_motor.position) / 2.0
-    return degrees * math.pi * WHEEL_DIAMETER_MM / 360.0
-
-
-def heading_degrees():
-    """How far the robot has turned anticlockwise since the motors were reset,
-    from how far each wheel has rolled (odometry)."""
-    return ((tank.right_motor.position - tank.left_motor.position)
-            * WHEEL_DIAMETER_MM / (2.0 * AXLE_TRACK_MM))
+def odometry():
+    """(mm rolled forward, degrees turned anticlockwise) since the motors were
+    reset, from how far each wheel has turned."""
+    left, right = tank.left_motor.position, tank.right_motor.position
+    mm_per_degree = math.pi * WHEEL_DIAMETER_MM / 360.0
+    return ((left + right) / 2.0 * mm_per_degree,
+            (right - left) * WHEEL_DIAMETER_MM / (2.0 * AXLE_TRACK_MM))
 
 
 def clamp(speed):
@@ -159,14 +155,15 @@ def follow_road(cancelled):
     """Follows the road's left edge to the next tag, stops over its centre
     facing the way the road ran just before the tag, and signals arrival."""
     log('heading along the road')
-    start = travelled_mm()
+    start = odometry()[0]
     recent = []                 # (travelled, heading) of the latest readings
     seen_tag_at = None
     confirmations = 0
     while not cancelled.is_set():
         light = colour.reflected_light_intensity
-        travelled = travelled_mm() - start
-        recent.append((travelled, heading_degrees()))
+        rolled, heading = odometry()
+        travelled = rolled - start
+        recent.append((travelled, heading))
         if len(recent) > RECENT_READINGS:
             del recent[0]
         if light >= TAG_THRESHOLD and travelled >= LEAVE_TAG_MM:
@@ -192,7 +189,7 @@ def follow_road(cancelled):
         tank.off()
         return
     # the sensor is at the tag's edge: roll on until the axle is over its centre
-    remaining = TAG_HALF_LENGTH_MM + SENSOR_AHEAD_MM - (travelled_mm() - start - seen_tag_at)
+    remaining = TAG_HALF_LENGTH_MM + SENSOR_AHEAD_MM - (odometry()[0] - start - seen_tag_at)
     if remaining > 0:
         tank.on_for_degrees(CRUISE_SPEED, CRUISE_SPEED, wheel_degrees_for(remaining))
     tank.off()
@@ -201,7 +198,7 @@ def follow_road(cancelled):
     before = [h for t, h in recent
               if seen_tag_at - STRAIGHT_BEFORE_TAG_MM <= t <= seen_tag_at - HEADING_BEFORE_TAG_MM]
     if before and max(before) - min(before) <= STRAIGHT_WITHIN_DEGREES:
-        spin(sum(before) / len(before) - heading_degrees())
+        spin(sum(before) / len(before) - odometry()[1])
     log('arrived at a location')
     signal_exogenous('arrive-at-location!', [])
 

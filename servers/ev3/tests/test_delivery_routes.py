@@ -43,11 +43,13 @@ class Robot(object):
     def leave(self):
         count = len(self.signals.actions) + 1
         self.manager.do_leave_location()
+        self.sim.clock.release()            # waits for the robot, as a session waits for ERGO
         assert self.signals.wait(count) == ('arrive-at-location!', [])
         return self.world.snapshot()
 
     def turn(self, direction):
         self.manager.do_turn(direction)
+        self.sim.clock.release()
         return self.world.snapshot()
 
 
@@ -86,7 +88,7 @@ def test_a_long_route_with_an_imperfectly_calibrated_robot(simulation, monkeypat
     robot = Robot(simulation, monkeypatch, wheel_error=wheel_error, track_error=track_error)
     location, ori = 1, 1
     visited = []
-    for goal in (9, 3, 11, 1):
+    for goal in (9, 3, 11, 10, 8, 1):
         for nxt in find_path(location, goal)[1:]:
             direction = get_direction(location, ori, nxt)
             if direction:

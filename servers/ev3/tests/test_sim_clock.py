@@ -101,3 +101,38 @@ def test_negative_sleeps_and_speeds_are_errors(clocks):
         VirtualClock(speed=-1)
     with pytest.raises(ValueError):
         clocks(speed=0).sleep(-1)
+
+
+def test_holding_a_thread_that_is_asleep_does_not_stop_time(clocks):
+    c = clocks(speed=0, busy_timeout=5)
+    asleep = threading.Event()
+
+    def sleeper():
+        asleep.set()
+        for _ in range(10):
+            c.sleep(0.01)
+    t = threading.Thread(target=sleeper)
+    t.start()
+    asleep.wait(5)
+    REAL_SLEEP(0.01)
+    c.hold(t)                                     # as a thread's start does, but too late
+    start = REAL_MONOTONIC()
+    t.join(10)
+    assert REAL_MONOTONIC() - start < 2.0
+    assert c.now() == pytest.approx(0.1)
+
+
+def test_a_released_thread_stops_holding_time_at_once(clocks):
+    c = clocks(speed=0, busy_timeout=5)
+    released = threading.Event()
+
+    def worker():
+        c.sleep(0.01)
+        c.release()                               # about to wait for something else
+        released.wait(10)
+    t = threading.Thread(target=worker, daemon=True)
+    t.start()
+    start = REAL_MONOTONIC()
+    run_threads(lambda: [c.sleep(0.01) for _ in range(20)])
+    released.set()
+    assert REAL_MONOTONIC() - start < 2.0

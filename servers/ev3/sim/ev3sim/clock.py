@@ -42,6 +42,7 @@ class VirtualClock(object):
         self._queue = []                  # heap of (time, seq, entry)
         self._seq = itertools.count()
         self._busy = {}                   # thread -> wall time it was woken
+        self._sleeping = set()            # threads in sleep(), not yet woken
         self._anchor = None               # (wall, simulated) pacing reference
         self._pacing_towards = None       # the wake-up the clock is waiting for, if any
         self._running = True
@@ -70,10 +71,12 @@ class VirtualClock(object):
         entry = {'thread': threading.current_thread(), 'woken': False}
         with self._cond:
             self._busy.pop(entry['thread'], None)
+            self._sleeping.add(entry['thread'])
             heapq.heappush(self._queue, (self._current() + seconds, next(self._seq), entry))
             self._cond.notify_all()
             while not entry['woken']:
                 self._cond.wait()
+            self._sleeping.discard(entry['thread'])
 
     def hold(self, thread=None):
         """The thread (by default, the calling one) is working with the
@@ -83,7 +86,7 @@ class VirtualClock(object):
         if thread is self._driver:
             return
         with self._cond:
-            if thread not in self._busy:
+            if thread not in self._busy and thread not in self._sleeping:
                 self._busy[thread] = REAL_MONOTONIC()
 
     def release(self):

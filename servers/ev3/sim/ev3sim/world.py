@@ -42,7 +42,7 @@ MAX_STEP = 0.02
 FLAG_UP = 60.0             # degrees: the flag motor this far round shows the flag
 PRESS_SECONDS = 0.5         # how long a customer holds the touch sensor
 TICK_SECONDS = 0.05         # how often the world moves on while a motor runs
-POSITION_EVERY = 1.0        # simulated seconds between position reports while moving
+POSITION_EVERY = 1.0        # simulated seconds between position reports on the road
 
 
 # How each kind of event reads in the trace, given its details.
@@ -176,7 +176,7 @@ class World(object):
         if moving and not self.was_moving:
             self.next_position_report = self.time
         self.was_moving = moving
-        if moving and self.time >= self.next_position_report:
+        if moving and zone is None and self.time >= self.next_position_report:
             self.emit('position', body.x, body.y, body.heading)
             self.next_position_report += POSITION_EVERY
         flag = self.motors[FLAG]
