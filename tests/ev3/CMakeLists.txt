@@ -16,7 +16,7 @@ add_test(NAME ev3-delivery-map
                  -f ${EV3_DIR}/test-delivery-map.scm -e "(test-summary)")
 
 # End to end: projects/delivery/deliver, two requests on standard input, the trace checked.
-add_test(NAME ev3-deliver COMMAND ${EV3_PYTEST} -m "not book" ${EV3_DIR}/test_deliver.py)
+add_test(NAME ev3-deliver COMMAND ${EV3_PYTEST} -k "not book" ${EV3_DIR}/test_deliver.py)
 set_tests_properties(ev3-deliver PROPERTIES TIMEOUT 300
                      ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;ERGO=$<TARGET_FILE:ergo>")
 
@@ -29,7 +29,7 @@ else()
 endif()
 if(EXISTS "${EV3_CORPUS}/book/Projects/LEGO/delivery-main.scm")
   get_filename_component(EV3_LEGO_BOOK "${EV3_CORPUS}/book/Projects/LEGO" ABSOLUTE)
-  add_test(NAME ev3-book COMMAND ${EV3_PYTEST} -m book ${EV3_DIR}/test_deliver.py)
+  add_test(NAME ev3-book COMMAND ${EV3_PYTEST} -k book ${EV3_DIR}/test_deliver.py)
   set_tests_properties(ev3-book PROPERTIES TIMEOUT 300 RESOURCE_LOCK tcp-port-8123
                        ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;ERGO=$<TARGET_FILE:ergo>;ERGO_LEGO_BOOK=${EV3_LEGO_BOOK}")
 else()

@@ -2,14 +2,12 @@
 #
 # ERGO: the ergo binary (ctest sets it; otherwise build/ergo of this checkout).
 # ERGO_LEGO_BOOK: the book's Projects/LEGO directory (the conformance corpus);
-# ctest sets it, and registers the book's tests, only when the corpus is there.
+# ctest sets it, and runs the tests named *book* (-k book), only when the corpus is there.
 import os
 import re
 import subprocess
 import sys
 import threading
-
-import pytest
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 DELIVER = os.path.join(ROOT, 'projects', 'delivery', 'deliver')
@@ -76,13 +74,11 @@ def test_the_projects_program_serves_two_requests_and_goes_home(tmp_path):
     assert 'deliver: not sent: 12 is not a location on the map (1 to 11)' in run.stderr
 
 
-@pytest.mark.book
 def test_the_books_program_serves_two_requests_and_goes_home(tmp_path):
     run, events = deliver(tmp_path, book('delivery-main.scm'), port=8123)
     check_the_two_deliveries(run, events)
 
 
-@pytest.mark.book
 def test_the_books_test_manager_program_against_manager1():
     """Figures 8.5-8.7: the motor runs 2 s, and ERGO prints the light the sensor saw."""
     env = dict(os.environ, PYTHONDONTWRITEBYTECODE='1', PYTHONUNBUFFERED='1')
