@@ -203,7 +203,11 @@ int main(int argc, char** argv) {
       return 1;
     }
     terminal->on_quit = [&] { quit("stopped"); };
-    if (isatty(2)) log.set_sink([&terminal](const std::string& line) { terminal->event(line); });
+    if (isatty(2)) {   // the log would scribble on the board: show it under the board
+      log.set_sink([&terminal](const std::string& line) { terminal->event(line); });
+      if (web) terminal->event(fmt::format("the browser view is at http://{}:{}/", config->host, web->port()));
+      terminal->event(fmt::format("squirrels connect to {}:{}", config->host, server.port()));
+    }
   }
 
   io.run();

@@ -40,3 +40,7 @@ set_tests_properties(servers-ergo-sonar servers-ergo-ack PROPERTIES
 add_test(NAME servers-squirrel-tcp
          COMMAND bash ${SERVERS_CLI}/squirrel-world-tcp.sh $<TARGET_FILE:squirrel-world>)
 set_tests_properties(servers-squirrel-tcp PROPERTIES TIMEOUT 120)
+# Its terminal view, in a real terminal (tmux, which tests/setup.sh installs).
+add_test(NAME servers-squirrel-tty
+         COMMAND bash ${SERVERS_CLI}/squirrel-world-tty.sh $<TARGET_FILE:squirrel-world>)
+set_tests_properties(servers-squirrel-tty PROPERTIES TIMEOUT 120)
