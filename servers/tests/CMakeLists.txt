@@ -44,3 +44,12 @@ set_tests_properties(servers-squirrel-tcp PROPERTIES TIMEOUT 120)
 add_test(NAME servers-squirrel-tty
          COMMAND bash ${SERVERS_CLI}/squirrel-world-tty.sh $<TARGET_FILE:squirrel-world>)
 set_tests_properties(servers-squirrel-tty PROPERTIES TIMEOUT 120)
+# The book's squirrels of projects/squirrels, run by ergo against it.
+add_test(NAME servers-squirrel-ergo
+         COMMAND bash ${SERVERS_CLI}/squirrel-world-ergo.sh $<TARGET_FILE:ergo> $<TARGET_FILE:squirrel-world> ${CMAKE_SOURCE_DIR})
+set_tests_properties(servers-squirrel-ergo PROPERTIES TIMEOUT 180)
+# The book's own systematic squirrel, unchanged, whose bridge uses port 8123.
+add_test(NAME servers-squirrel-book
+         COMMAND bash ${SERVERS_CLI}/squirrel-world-book.sh $<TARGET_FILE:ergo> $<TARGET_FILE:squirrel-world> ${CMAKE_SOURCE_DIR})
+set_tests_properties(servers-squirrel-book PROPERTIES
+                     TIMEOUT 180 SKIP_RETURN_CODE 77 RESOURCE_LOCK tcp-port-8123)
