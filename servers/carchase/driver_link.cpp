@@ -150,7 +150,7 @@ DriverLink::~DriverLink() {
 bool DriverLink::listen() {
   if (!listener_.open(config_, "game")) return false;
   listener_.start(
-      [this]() -> std::optional<std::string> {
+      [this](const std::string&) -> std::optional<std::string> {
         if (!active_) return std::nullopt;
         return "driver " + std::to_string(active_->info().number) + " (" + active_->info().peer +
                ") is driving";

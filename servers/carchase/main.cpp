@@ -22,7 +22,7 @@
 #include "game.hpp"
 #include "keyboard.hpp"
 #include "log.hpp"
-#include "noise.hpp"
+#include "seed.hpp"
 #include "options.hpp"
 #include "server_options.hpp"
 #include "terminal.hpp"

@@ -1,4 +1,4 @@
-// listener.cpp — Listener: bind, listen, accept one client at a time.
+// listener.cpp — Listener: bind, listen, accept or refuse each client.
 #include "listener.hpp"
 
 #include <chrono>
@@ -15,67 +15,95 @@ std::string endpoint_text(const tcp::endpoint& e) {
   return e.address().to_string() + ":" + std::to_string(e.port());
 }
 
+struct Listener::State : std::enable_shared_from_this<Listener::State> {
+  State(asio::io_context& io, Logger& log) : log(log), acceptor(io), retry(io) {}
+
+  void accept() {
+    auto self = shared_from_this();
+    acceptor.async_accept([this, self](error_code ec, tcp::socket socket) {
+      if (closed) return;
+      if (ec) {
+        if (ec == asio::error::operation_aborted) return;
+        log.warn("accepting a connection failed: {}", ec.message());
+        retry.expires_after(std::chrono::milliseconds(100));
+        retry.async_wait([this, self](error_code e) {
+          if (!e && !closed) accept();
+        });
+        return;
+      }
+      error_code e;
+      std::string peer = endpoint_text(socket.remote_endpoint(e));
+      if (e) peer = "an unknown peer";
+      if (std::optional<std::string> why = refusal(peer)) {
+        log.warn("refusing a connection from {}: {}", peer, *why);
+        socket.shutdown(tcp::socket::shutdown_both, e);
+        socket.close(e);
+      } else {
+        take(std::move(socket), peer);
+      }
+      if (!closed) accept();
+    });
+  }
+
+  Logger& log;
+  tcp::acceptor acceptor;
+  asio::steady_timer retry;
+  Refusal refusal;
+  Take take;
+  std::string where;
+  bool closed = false;
+};
+
+Listener::Listener(asio::io_context& io, Logger& log) : state_(std::make_shared<State>(io, log)) {}
+
+Listener::~Listener() { close(); }
+
 bool Listener::open(const ServerConfig& config, const std::string& what) {
+  State& s = *state_;
   error_code ec;
   asio::ip::address address = asio::ip::make_address(config.host, ec);
   if (ec) {
-    log_.error("cannot listen on {}: not an IP address", config.host);
+    s.log.error("cannot listen on {}: not an IP address", config.host);
     return false;
   }
   tcp::endpoint at(address, config.port);
-  acceptor_.open(at.protocol(), ec);
-  if (!ec) acceptor_.set_option(tcp::acceptor::reuse_address(true), ec);
-  if (!ec) acceptor_.bind(at, ec);
-  if (!ec) acceptor_.listen(asio::socket_base::max_listen_connections, ec);
+  s.acceptor.open(at.protocol(), ec);
+  if (!ec) s.acceptor.set_option(tcp::acceptor::reuse_address(true), ec);
+  if (!ec) s.acceptor.bind(at, ec);
+  if (!ec) s.acceptor.listen(asio::socket_base::max_listen_connections, ec);
   if (ec) {
     std::string why = ec == asio::error::address_in_use
                           ? fmt::format("the port is already taken (is another {} running?)", what)
                           : ec.message();
-    log_.error("cannot listen on {}:{}: {}", config.host, config.port, why);
+    s.log.error("cannot listen on {}:{}: {}", config.host, config.port, why);
     return false;
   }
-  where_ = endpoint_text(acceptor_.local_endpoint(ec));
-  log_.notice("listening on {}", where_);
+  s.where = endpoint_text(s.acceptor.local_endpoint(ec));
+  s.log.notice("listening on {}", s.where);
   return true;
 }
 
-void Listener::start(Busy busy, Take take) {
-  busy_ = std::move(busy);
-  take_ = std::move(take);
-  accept();
+const std::string& Listener::where() const { return state_->where; }
+
+std::uint16_t Listener::port() const {
+  error_code ec;
+  tcp::endpoint e = state_->acceptor.local_endpoint(ec);
+  return ec ? 0 : e.port();
 }
 
-void Listener::accept() {
-  acceptor_.async_accept([this](error_code ec, tcp::socket socket) {
-    if (closed_) return;
-    if (ec) {
-      if (ec == asio::error::operation_aborted) return;
-      log_.warn("accepting a connection failed: {}", ec.message());
-      retry_.expires_after(std::chrono::milliseconds(100));
-      retry_.async_wait([this](error_code e) {
-        if (!e && !closed_) accept();
-      });
-      return;
-    }
-    error_code e;
-    std::string peer = endpoint_text(socket.remote_endpoint(e));
-    if (e) peer = "an unknown peer";
-    if (std::optional<std::string> serving = busy_()) {
-      log_.warn("refusing a connection from {}: {}", peer, *serving);
-      socket.shutdown(tcp::socket::shutdown_both, e);
-      socket.close(e);
-    } else {
-      take_(std::move(socket), peer);
-    }
-    accept();
-  });
+void Listener::start(Refusal refusal, Take take) {
+  state_->refusal = std::move(refusal);
+  state_->take = std::move(take);
+  state_->accept();
 }
 
 void Listener::close() {
-  closed_ = true;
+  State& s = *state_;
+  if (s.closed) return;
+  s.closed = true;
   error_code ignored;
-  acceptor_.close(ignored);
-  retry_.cancel();
+  s.acceptor.close(ignored);
+  s.retry.cancel();
 }
 
 }  // namespace servers

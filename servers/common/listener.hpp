@@ -1,7 +1,9 @@
-// listener.hpp — a TCP listener that admits one client at a time (the action servers, the CarChase game).
+// listener.hpp — a TCP listener that admits clients one by one, or refuses them (the action servers, the CarChase game).
 #pragma once
 
+#include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>   // before Asio, whose awaitable.hpp needs std::exchange
@@ -16,39 +18,39 @@ namespace servers {
 // "127.0.0.1:8123"
 std::string endpoint_text(const boost::asio::ip::tcp::endpoint& e);
 
-// Listens on config.host:config.port on the caller's io_context and hands
-// each client that connects to `take`, unless `busy` says (as "already
-// serving client 1 (127.0.0.1:5555)") that another is being served: then the
-// newcomer is told nothing and closed, and the log says why. A failed accept
-// (out of descriptors, say) is retried a little later rather than in a spin.
-// Invariant: after close(), no handler is called.
+// Listens on config.host:config.port on the caller's io_context. For each
+// client that connects, `refusal` may give a reason ("already serving client
+// 1 (127.0.0.1:5555)"): then the client is told nothing and closed, and the
+// log says why; otherwise it goes to `take`. A failed accept (out of
+// descriptors, say) is retried a little later rather than in a spin.
+// Invariant: after close() (which the destructor does), neither callback is
+// called again; the pending handlers hold the state they touch.
 class Listener {
  public:
-  using Busy = std::function<std::optional<std::string>()>;
+  using Refusal = std::function<std::optional<std::string>(const std::string& peer)>;
   using Take = std::function<void(boost::asio::ip::tcp::socket, std::string peer)>;
 
-  Listener(boost::asio::io_context& io, Logger& log) : log_(log), acceptor_(io), retry_(io) {}
+  Listener(boost::asio::io_context& io, Logger& log);
+  ~Listener();
+  Listener(const Listener&) = delete;
+  Listener& operator=(const Listener&) = delete;
 
   // Binds and listens; logs "listening on HOST:PORT" (a notice), or the
   // error ("the port is already taken (is another <what> running?)") and
   // returns false.
   bool open(const ServerConfig& config, const std::string& what);
-  // Where it listens, once open.
-  const std::string& where() const { return where_; }
+  // Where it listens, once open: "127.0.0.1:8123", and the port alone.
+  const std::string& where() const;
+  std::uint16_t port() const;
 
-  void start(Busy busy, Take take);
+  // Starts accepting (after open).
+  void start(Refusal refusal, Take take);
   void close();
 
- private:
-  void accept();
+  struct State;
 
-  Logger& log_;
-  boost::asio::ip::tcp::acceptor acceptor_;
-  boost::asio::steady_timer retry_;
-  Busy busy_;
-  Take take_;
-  std::string where_;
-  bool closed_ = false;
+ private:
+  std::shared_ptr<State> state_;
 };
 
 }  // namespace servers

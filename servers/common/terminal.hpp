@@ -1,4 +1,4 @@
-// terminal.hpp — a terminal to draw on: raw keys, full-screen drawing (the elevator, the CarChase view).
+// terminal.hpp — a full-screen terminal to draw on: raw keys, an alternate screen, redraws.
 #pragma once
 
 #include <string>

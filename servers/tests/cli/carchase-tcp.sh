@@ -36,8 +36,9 @@ wait_log game 'driver 1 connected from 127.0.0.1'
 check "the first driver starts the clock" wait_log game 'the game starts'
 printf 'go!\n' >&3
 check "go! is performed" wait_log game '[0-9.]+ s: JoyRide go!$'
-wait_until 10 bash -c "[ \$(grep -c 'JoyRide at' '$TMP/game.log') -ge 2 ]"
-first=$(jpos game 1) second=$(jpos game 2)
+seen=$(traces game)   # where the car was told to go, then two game seconds on
+wait_until 10 bash -c "[ \$(grep -c 'JoyRide at' '$TMP/game.log') -ge $((seen + 2)) ]"
+first=$(jpos game $((seen + 1))) second=$(jpos game $((seen + 2)))
 check "the car moves ($first, then $second)" [ -n "$first" -a "$first" != "$second" ]
 
 printf 'fly!\n(go! 3)\n' >&3

@@ -3,8 +3,8 @@
 
 #include <string>
 
-#include "game.hpp"
-#include "view.hpp"
+#include "carchase/game.hpp"
+#include "carchase/view.hpp"
 
 using namespace carchase;
 

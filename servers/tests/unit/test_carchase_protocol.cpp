@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "keyboard.hpp"
-#include "protocol.hpp"
+#include "carchase/keyboard.hpp"
+#include "carchase/protocol.hpp"
 
 using namespace carchase;
 

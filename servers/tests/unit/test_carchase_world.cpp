@@ -3,8 +3,8 @@
 
 #include <cmath>
 
-#include "terrain.hpp"
-#include "world.hpp"
+#include "carchase/terrain.hpp"
+#include "carchase/world.hpp"
 
 using namespace carchase;
 
