@@ -115,10 +115,6 @@ class Errand(object):
         self.what = None
         self.cancelled = threading.Event()
 
-    def busy(self):
-        with self.lock:
-            return self.thread is not None and self.thread.is_alive()
-
     def start(self, what, target):
         with self.lock:
             if self.thread is not None and self.thread.is_alive():
