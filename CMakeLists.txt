@@ -29,6 +29,8 @@ set(ERGO_SCHEME_LIBS
   ergo/arrays.scm
   ergo/structs.scm
   ergo/ports.scm
+  ergo/r7rs.scm
+  ergo/functions.scm
   ergo/states.scm
   ergo/online.scm
 )

@@ -18,15 +18,15 @@
      (%check-lists 'map f l)
      (let loop ((l l) (acc '()))
        (if (pair? l) (loop (cdr l) (cons (f (car l)) acc)) (reverse acc))))
+    ;; several lists: as long as the shortest, which R7RS allows (Racket
+    ;; requires equal lengths); the others may be circular
     ((f l1 l2)
-     (%check-lists 'map f l1 l2)
-     (let loop ((a l1) (b l2) (acc '()))
-       (if (pair? a) (loop (cdr a) (cdr b) (cons (f (car a) (car b)) acc)) (reverse acc))))
+     (let loop ((a l1) (b l2) (n (%check-lists/shortest 'map f l1 l2)) (acc '()))
+       (if (> n 0) (loop (cdr a) (cdr b) (- n 1) (cons (f (car a) (car b)) acc)) (reverse acc))))
     ((f l . ls)
-     (apply %check-lists 'map f l ls)
-     (let loop ((ls (cons l ls)) (acc '()))
-       (if (pair? (car ls))
-           (loop (%cdrs ls) (cons (apply f (%cars ls)) acc))
+     (let loop ((ls (cons l ls)) (n (apply %check-lists/shortest 'map f l ls)) (acc '()))
+       (if (> n 0)
+           (loop (%cdrs ls) (- n 1) (cons (apply f (%cars ls)) acc))
            (reverse acc))))))
 
 (define for-each
@@ -36,11 +36,10 @@
      (let loop ((l l))
        (when (pair? l) (f (car l)) (loop (cdr l)))))
     ((f l . ls)
-     (apply %check-lists 'for-each f l ls)
-     (let loop ((ls (cons l ls)))
-       (when (pair? (car ls))
+     (let loop ((ls (cons l ls)) (n (apply %check-lists/shortest 'for-each f l ls)))
+       (when (> n 0)
          (apply f (%cars ls))
-         (loop (%cdrs ls)))))))
+         (loop (%cdrs ls) (- n 1)))))))
 
 ;; andmap: #t for empty lists, else the value of the last call (a tail call)
 (define andmap
@@ -82,14 +81,18 @@
 (define and-map andmap)
 (define or-map ormap)
 
-(define (append-map f l . ls) (append* (apply map f l ls)))
+(define (append-map f l . ls)
+  (apply %check-lists 'map f l ls)
+  (append* (apply map f l ls)))
 
 ;; (sum-map f l ...) and (product-map f l ...): the results of f added or
 ;; multiplied together, left to right (the book's System/misc.scm).
 (define (sum-map f l . ls)
+  (apply %check-lists 'map f l ls)
   (let loop ((xs (apply map f l ls)) (acc 0))
     (if (pair? xs) (loop (cdr xs) (+ acc (car xs))) acc)))
 (define (product-map f l . ls)
+  (apply %check-lists 'map f l ls)
   (let loop ((xs (apply map f l ls)) (acc 1))
     (if (pair? xs) (loop (cdr xs) (* acc (car xs))) acc)))
 

@@ -129,9 +129,6 @@
     ((_ (var clause ...) body ...)
      (%guard (lambda (var) (cond clause ... (else (raise-continuable var)))) (lambda () body ...)))))
 
-(define (error-object? e) (exn? e))
-(define (error-object-message e) (exn-message e))
-(define (error-object-irritants e) '())
 
 ;; --- parameters ---------------------------------------------------------------
 

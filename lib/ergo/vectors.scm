@@ -6,24 +6,27 @@
         (raise-argument-error who "vector?" v)
         (apply raise-argument-error who "vector?" pos args))))
 
-;; The common length of the vectors, or Racket's complaint.
-(define (%vectors-length who f vs)
+;; The common length of the vectors, or Racket's complaint; with shortest?
+;; (R7RS vector-map and vector-for-each) the length of the shortest.
+(define (%vectors-length who f vs [shortest? #f])
   (unless (procedure? f) (apply raise-argument-error who "procedure?" 0 f vs))
   (let loop ((l vs) (i 1))
     (when (pair? l)
       (unless (vector? (car l)) (apply raise-argument-error who "vector?" i f vs))
       (loop (cdr l) (+ i 1))))
   (let ((n (vector-length (car vs))))
-    (for-each (lambda (v)
-                (unless (= (vector-length v) n)
-                  (%contract-error who "all vectors must have same size; arguments were: ~e~a" f
-                                   (apply string-append (map (lambda (v) (format " ~e" v)) vs)))))
-              (cdr vs))
-    n))
+    (cond (shortest? (apply min (map vector-length vs)))
+          (else
+           (for-each (lambda (v)
+                       (unless (= (vector-length v) n)
+                         (%contract-error who "all vectors must have same size; arguments were: ~e~a" f
+                                          (apply string-append (map (lambda (v) (format " ~e" v)) vs)))))
+                     (cdr vs))
+           n))))
 
 (define (vector-map f v . vs)
   (let* ((vs (cons v vs))
-         (n (%vectors-length 'vector-map f vs))
+         (n (%vectors-length 'vector-map f vs #t))
          (out (make-vector n #f)))
     (let loop ((i 0))
       (when (< i n)
@@ -46,7 +49,7 @@
 
 (define (vector-for-each f v . vs)
   (let* ((vs (cons v vs))
-         (n (%vectors-length 'vector-for-each f vs)))
+         (n (%vectors-length 'vector-for-each f vs #t)))
     (let loop ((i 0))
       (when (< i n)
         (if (null? (cdr vs))

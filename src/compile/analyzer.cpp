@@ -383,6 +383,7 @@ Node* Analyzer::analyze_body(Value forms, Scope* outer, Value whole) {
       if (refers_to(h, s, sym_define_values)) {
         any_def = true;
         if (list_length(f, f) != 3) bad_syntax(f);
+        f = proper_define_values(*this, f);
         BodyItem item;
         item.is_values = true;
         item.whole = f;

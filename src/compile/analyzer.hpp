@@ -119,4 +119,8 @@ class Analyzer {
 // Registers the core special forms (quote, lambda, define, if, let...).
 void register_core_forms(Compiler& C);
 
+// (define-values formals e) with formals made a proper list of identifiers
+// (forms.cpp): R7RS allows (a b . c) and c.
+Value proper_define_values(Analyzer& A, Value form);
+
 }  // namespace ergo

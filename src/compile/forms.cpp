@@ -176,14 +176,14 @@ Node* f_set(Analyzer& A, Value form, Scope* s) {
   return A.arena.make<GlobalSetNode>(r.cell, val, false);
 }
 
-// (if test then else): Racket requires the else branch
+// (if test then [else]): Racket requires the else branch, R7RS does not;
+// a missing one gives void.
 Node* f_if(Analyzer& A, Value form, Scope* s) {
   size_t n = nargs(A, form);
-  if (n == 2) A.bad_syntax(form, "missing an \"else\" expression");
-  if (n != 3) A.bad_syntax(form);
+  if (n != 2 && n != 3) A.bad_syntax(form);
   Node* c = A.analyze(arg(A, form, 0), s);
   Node* t = A.analyze(arg(A, form, 1), s);
-  Node* e = A.analyze(arg(A, form, 2), s);
+  Node* e = n == 3 ? A.analyze(arg(A, form, 2), s) : A.void_node();
   return A.arena.make<IfNode>(c, t, e);
 }
 
@@ -559,16 +559,28 @@ Node* let_syntax(Analyzer& A, Value form, Scope* s, bool recursive) {
 Node* f_let_syntax(Analyzer& A, Value form, Scope* s) { return let_syntax(A, form, s, false); }
 Node* f_letrec_syntax(Analyzer& A, Value form, Scope* s) { return let_syntax(A, form, s, true); }
 
-// The identifiers of a define-values / let-values clause: a proper list of
-// distinct identifiers (also distinct from those in `seen`).
+// The identifiers of a define-values / let-values clause: formals as R7RS
+// has them, (id ...), (id ... . rest) or rest, of distinct identifiers (also
+// distinct from those in `seen`).
 void check_value_ids(Analyzer& A, Value form, Value ids, std::vector<Value>& seen) {
-  if (Analyzer::proper_list_length(ids) < 0) A.bad_syntax(form);
-  for (Value l = ids; is_pair(l); l = cdr(l)) {
-    if (!is_identifier(car(l))) A.bad_syntax(form, "not an identifier", car(l));
+  auto check = [&](Value id) {
+    if (!is_identifier(id)) A.bad_syntax(form, "not an identifier", id);
     for (Value x : seen)
-      if (x == car(l)) A.bad_syntax(form, "duplicate binding name", car(l));
-    seen.push_back(car(l));
-  }
+      if (x == id) A.bad_syntax(form, "duplicate binding name", id);
+    seen.push_back(id);
+  };
+  Value l = ids;
+  for (; is_pair(l); l = cdr(l)) check(car(l));
+  if (!l.is_null()) check(l);
+}
+
+// The formals (a b . c) or c as the proper list (a b c).
+Value formals_as_list(Interp& I, Value formals) {
+  RootedValues ids(I.heap);
+  Value l = formals;
+  for (; is_pair(l); l = cdr(l)) ids.push_back(car(l));
+  if (!l.is_null()) ids.push_back(l);
+  return I.list_from(ids.vec().data(), ids.size());
 }
 
 // (define-values (id ...) expr) at top level
@@ -578,6 +590,11 @@ Node* f_define_values(Analyzer& A, Value form, Scope* s) {
   Interp& I = A.I;
   std::vector<Value> seen;
   check_value_ids(A, form, arg(A, form, 0), seen);
+  Value proper = proper_define_values(A, form);
+  if (proper != form) {
+    A.toplevel_form = proper;  // still a top-level form
+    return A.analyze(proper, s);
+  }
   // (call-with-values (lambda () e) (lambda (t ...) (define-global id t) ...))
   auto consumer = A.arena.make<LambdaNode>();
   consumer->parent = A.current_lambda;
@@ -638,12 +655,18 @@ Node* let_values(Analyzer& A, Value form, Scope* s, bool sequential) {
     for (Value c : cl) {
       if (!is_pair(c) || !is_pair(cdr(c))) A.bad_syntax(form);
       RootedValues ts(I.heap);
-      for (Value l = car(c); is_pair(l); l = cdr(l)) {
+      Value l = car(c);
+      for (; is_pair(l); l = cdr(l)) {
         Value t = A.gensym("lv");
         ts.push_back(t);
         lets.push_back(I.list({car(l), t}));
       }
-      all.push_back(I.list_from(ts.vec().data(), ts.size()));
+      Value rest = kNull;  // the temporary of a rest identifier
+      if (!l.is_null()) {
+        rest = A.gensym("lv");
+        lets.push_back(I.list({l, rest}));
+      }
+      all.push_back(I.list_from(ts.vec().data(), ts.size(), rest));
     }
     inner = I.heap.cons(kw(A, "let"), I.heap.cons(I.list_from(lets.vec().data(), lets.size()), body));
     for (size_t i = cl.size(); i-- > 0;) {
@@ -680,6 +703,20 @@ Node* f_include(Analyzer& A, Value form, Scope* s) {
 // (#%variable-reference) and friends are not supported; (void) is a call.
 
 }  // namespace
+
+// (define-values (a b . c) e), or with formals c: the same definition with
+// a proper list of identifiers, (define-values (a b c) (call-with-values
+// (lambda () e) (lambda (a b . c) (values a b c)))); other forms unchanged.
+Value proper_define_values(Analyzer& A, Value form) {
+  Interp& I = A.I;
+  Value formals = arg(A, form, 0);
+  if (Analyzer::proper_list_length(formals) >= 0) return form;
+  Value ids = A.root(formals_as_list(I, formals));
+  Value producer = I.list({kw(A, "lambda"), kNull, arg(A, form, 1)});
+  Value consumer = I.list({kw(A, "lambda"), formals, I.heap.cons(kw(A, "values"), ids)});
+  Value rewritten = I.list({car(form), ids, I.list({kw(A, "call-with-values"), producer, consumer})});
+  return A.root(with_loc(rewritten, form));
+}
 
 void register_core_forms(Compiler& C) {
   C.define_special_form("quote", f_quote);

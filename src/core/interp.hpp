@@ -204,6 +204,9 @@ class Interp : public RootScanner {
   // --- misc state ---
   std::vector<std::string> command_line_args;
   uint64_t gensym_counter = 0;
+  // Set once set-cdr! changes a pair that list? had marked as the start of a
+  // proper list: from then on list? ignores its marks (runtime/list_prims.cpp).
+  bool list_memo_off = false;
   RandomState random_state;       // see runtime/random.cpp
   ErgoState* ergo = nullptr;      // owned, see ergo/
   OnlineState* online = nullptr;  // owned, see online/

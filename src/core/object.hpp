@@ -145,8 +145,9 @@ struct SrcLoc {
 // Pair flag: kFlagA set means the header payload holds a SrcLoc.
 constexpr uint64_t kPairHasLoc = kFlagA;
 // Pair flag: the pair is known to start a proper list (set by list?, see
-// runtime/list_prims.cpp). Sound because Scheme code cannot change a cdr;
-// C++ code may only change the cdr of a pair still being built.
+// runtime/list_prims.cpp). Sound while no marked pair's cdr changes: C++ code
+// may only change the cdr of a pair still being built, and set-cdr! turns
+// the marks off for good (Interp::list_memo_off) when it changes a marked one.
 constexpr uint64_t kPairIsList = kFlagB;
 
 // ---------------------------------------------------------------------------

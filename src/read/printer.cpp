@@ -946,10 +946,10 @@ bool LinePrinter::run(PrintOut& out, size_t base) {
 // The built-in printer
 // ---------------------------------------------------------------------------
 
-void print_value(Interp& I, std::string& out, Value v, PrintStyle style) {
+void print_value(Interp& I, std::string& out, Value v, PrintStyle style, bool show_sharing) {
   PrintOut o(out, 0);
   bool quoting = style == PrintStyle::Print;
-  PrintGraph graph(I, v, quoting, false);
+  PrintGraph graph(I, v, quoting, show_sharing);
   LinePrinter p(I, graph, style, PrintFlavor::Builtin);
   p.write(o, v, quoting ? Quoting::Unquoted : Quoting::Off);
 }

@@ -16,7 +16,9 @@ enum class PrintStyle {
 
 // Append the printed form of v to out, as Racket's built-in display, write
 // and print do (one line, no width limit). Cycles print with #n= labels.
-void print_value(Interp& I, std::string& out, Value v, PrintStyle style);
+// With show_sharing (write-shared), every part reached twice gets a label,
+// not only the parts of a cycle.
+void print_value(Interp& I, std::string& out, Value v, PrintStyle style, bool show_sharing = false);
 std::string print_to_string(Interp& I, Value v, PrintStyle style);
 
 // --- pieces for printers of extension types -----------------------------------

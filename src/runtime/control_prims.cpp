@@ -19,6 +19,7 @@ void register_vector_primitives(Interp& I);
 void register_io_primitives(Interp& I);
 void register_misc_primitives(Interp& I);
 void register_print_primitives(Interp& I);
+void register_system_primitives(Interp& I);
 
 namespace {
 
@@ -88,7 +89,15 @@ Value p_error(Interp& I, Value* a, int n) {
   if (is_string(a[0])) {
     std::string msg = string_utf8(a[0]);
     for (int i = 1; i < n; ++i) msg += " " + print_to_string(I, a[i], PrintStyle::Print);
-    throw_exn(I, ExnKind::Fail, msg);
+    // R7RS error objects keep the message and the irritants apart
+    // (error-object-message, lib/ergo/r7rs.scm).
+    Value exn = I.make_exn(ExnKind::Fail, msg);
+    Value note = I.global_value("%note-error-object");
+    if (is_closure(note)) {
+      Value args[3] = {exn, a[0], I.list_from(a + 1, size_t(n - 1))};
+      I.apply(note, args, 3);
+    }
+    throw_raise(I, exn);
   }
   std::string msg = "error: " + print_to_string(I, a[0], PrintStyle::Print);
   throw_exn(I, ExnKind::Fail, msg);
@@ -340,6 +349,7 @@ void register_core_primitives(Interp& I) {
   register_io_primitives(I);
   register_misc_primitives(I);
   register_print_primitives(I);
+  register_system_primitives(I);
 }
 
 }  // namespace ergo

@@ -90,6 +90,13 @@ Value p_write(Interp& I, Value* a, int n) {
   print_to(I, out_arg(I, "write", a, n, 1, "write-string"), a[0], PrintStyle::Write);
   return kVoid;
 }
+// R7RS write-shared: labels for all shared structure, not only cycles.
+Value p_write_shared(Interp& I, Value* a, int n) {
+  std::string s;
+  print_value(I, s, a[0], PrintStyle::Write, true);
+  out_arg(I, "write-shared", a, n, 1, "write-string").write(s);
+  return kVoid;
+}
 Value p_print(Interp& I, Value* a, int n) {
   Port& out = out_arg(I, "print", a, n, 1, "write-string");
   if (supplied(a, n, 2)) {
@@ -731,6 +738,7 @@ const PrimDef kIoPrims[] = {
     // output
     {"display", p_display, 1, 2},
     {"write", p_write, 1, 2},
+    {"write-shared", p_write_shared, 1, 2},
     {"print", p_print, 1, 3},
     {"displayln", p_displayln, 1, 2},
     {"writeln", p_writeln, 1, 2},

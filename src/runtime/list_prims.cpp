@@ -20,8 +20,24 @@ std::string printed(Interp& I, Value v) { return print_to_string(I, v, PrintStyl
 // Is v a proper list? Cycles are detected (tortoise and hare). When the
 // answer is yes, every pair of the list gets kPairIsList, so later tests
 // of it or of its tails are O(1): loops that call first/rest/list? on
-// successive tails stay linear.
-bool is_list(Value v) {
+// successive tails stay linear. Once set-cdr! has changed the cdr of a
+// marked pair (I.list_memo_off), the marks can lie and are ignored.
+bool is_list_unmemoised(Value v) {
+  Value slow = v, fast = v;
+  for (;;) {
+    if (fast.is_null()) return true;
+    if (!is_pair(fast)) return false;
+    fast = cdr(fast);
+    if (fast.is_null()) return true;
+    if (!is_pair(fast)) return false;
+    fast = cdr(fast);
+    slow = cdr(slow);
+    if (fast == slow) return false;
+  }
+}
+
+bool is_list(Interp& I, Value v) {
+  if (I.list_memo_off) return is_list_unmemoised(v);
   Value slow = v, fast = v;
   for (;;) {
     if (fast.is_null() || (is_pair(fast) && fast.as_object()->has(kPairIsList))) break;
@@ -38,8 +54,8 @@ bool is_list(Value v) {
 }
 
 // Length of a proper list, or -1.
-int64_t list_length(Value v) {
-  if (!is_list(v)) return -1;
+int64_t list_length(Interp& I, Value v) {
+  if (!is_list(I, v)) return -1;
   int64_t n = 0;
   for (; is_pair(v); v = cdr(v)) ++n;
   return n;
@@ -56,6 +72,21 @@ Value p_car(Interp& I, Value* a, int) {
   if (!is_pair(a[0])) throw_wrong_type(I, "car", "pair?", a[0]);
   return car(a[0]);
 }
+// R7RS mutable pairs. A pair marked by list? (kPairIsList) stays the start
+// of a proper list when its cdr becomes '(); any other new cdr may make a
+// cycle or an improper list behind the marks of other pairs, so the marks
+// are no longer trusted.
+Value p_set_car(Interp& I, Value* a, int) {
+  if (!is_pair(a[0])) throw_wrong_type(I, "set-car!", "pair?", a[0]);
+  I.heap.set_car(a[0], a[1]);
+  return kVoid;
+}
+Value p_set_cdr(Interp& I, Value* a, int) {
+  if (!is_pair(a[0])) throw_wrong_type(I, "set-cdr!", "pair?", a[0]);
+  if (a[0].as_object()->has(kPairIsList) && !a[1].is_null()) I.list_memo_off = true;
+  I.heap.set_cdr(a[0], a[1]);
+  return kVoid;
+}
 Value p_cdr(Interp& I, Value* a, int) {
   if (!is_pair(a[0])) throw_wrong_type(I, "cdr", "pair?", a[0]);
   return cdr(a[0]);
@@ -63,7 +94,7 @@ Value p_cdr(Interp& I, Value* a, int) {
 Value p_cons(Interp& I, Value* a, int) { return I.heap.cons(a[0], a[1]); }
 Value p_null_p(Interp&, Value* a, int) { return Value::boolean(a[0].is_null()); }
 Value p_pair_p(Interp&, Value* a, int) { return Value::boolean(is_pair(a[0])); }
-Value p_list_p(Interp&, Value* a, int) { return Value::boolean(is_list(a[0])); }
+Value p_list_p(Interp& I, Value* a, int) { return Value::boolean(is_list(I, a[0])); }
 Value p_not(Interp&, Value* a, int) { return Value::boolean(a[0].is_false()); }
 Value p_boolean_p(Interp&, Value* a, int) { return Value::boolean(a[0].is_bool()); }
 Value p_eq_p(Interp&, Value* a, int) { return Value::boolean(a[0] == a[1]); }
@@ -112,7 +143,8 @@ Value p_make_list(Interp& I, Value* a, int n) {
   int64_t k = index_value(a[0]);
   if (k < 0) throw_wrong_type_at(I, "make-list", "exact-nonnegative-integer?", 0, a, n);
   Value l = kNull;
-  for (int64_t i = 0; i < k; ++i) l = I.heap.cons(a[1], l);
+  Value fill = n > 1 ? a[1] : Value::fixnum(0);  // R7RS allows no fill; Racket's (make-list k) is an error
+  for (int64_t i = 0; i < k; ++i) l = I.heap.cons(fill, l);
   return l;
 }
 
@@ -124,7 +156,7 @@ void elements(Value l, RootedValues& out) {
 Value p_append(Interp& I, Value* a, int n) {
   if (n == 0) return kNull;
   for (int i = 0; i < n - 1; ++i)
-    if (!is_list(a[i])) throw_wrong_type(I, "append", "list?", a[i]);
+    if (!is_list(I, a[i])) throw_wrong_type(I, "append", "list?", a[i]);
   Value result = a[n - 1];
   RootedValues items(I.heap);
   for (int i = n - 1; i-- > 0;) {
@@ -138,7 +170,7 @@ Value p_append(Interp& I, Value* a, int n) {
 // (append* l ... lists): append of the ls and the elements of lists
 Value p_append_star(Interp& I, Value* a, int n) {
   Value last = a[n - 1];
-  if (!is_list(last)) throw_wrong_type_at(I, "append*", "list?", n - 1, a, n);
+  if (!is_list(I, last)) throw_wrong_type_at(I, "append*", "list?", n - 1, a, n);
   RootedValues all(I.heap);
   for (int i = 0; i < n - 1; ++i) all.push_back(a[i]);
   elements(last, all);
@@ -147,7 +179,7 @@ Value p_append_star(Interp& I, Value* a, int n) {
 }
 
 Value p_reverse(Interp& I, Value* a, int) {
-  if (!is_list(a[0])) throw_wrong_type(I, "reverse", "list?", a[0]);
+  if (!is_list(I, a[0])) throw_wrong_type(I, "reverse", "list?", a[0]);
   Value r = kNull;
   for (Value l = a[0]; is_pair(l); l = cdr(l)) r = I.heap.cons(car(l), r);
   return r;
@@ -165,7 +197,7 @@ Value p_list_copy(Interp& I, Value* a, int) {
 // ---------------------------------------------------------------------------
 
 Value p_length(Interp& I, Value* a, int) {
-  int64_t n = list_length(a[0]);
+  int64_t n = list_length(I, a[0]);
   if (n < 0) throw_wrong_type(I, "length", "list?", a[0]);
   return Value::fixnum(n);
 }
@@ -191,7 +223,7 @@ Value p_list_tail(Interp& I, Value* a, int) { return walk_tail(I, "list-tail", a
 // first ... tenth, last, rest: Racket requires a proper nonempty list.
 constexpr const char* kNonEmptyList = "(and/c list? (not/c empty?))";
 Value nth(Interp& I, Value l, int k, const char* who) {
-  if (!is_pair(l) || !is_list(l)) throw_wrong_type(I, who, kNonEmptyList, l);
+  if (!is_pair(l) || !is_list(I, l)) throw_wrong_type(I, who, kNonEmptyList, l);
   Value x = l;
   for (int i = 0; i < k; ++i) {
     x = cdr(x);
@@ -207,11 +239,11 @@ NTH(p_ninth, 8, "ninth") NTH(p_tenth, 9, "tenth")
 #undef NTH
 
 Value p_rest(Interp& I, Value* a, int) {
-  if (!is_pair(a[0]) || !is_list(a[0])) throw_wrong_type(I, "rest", kNonEmptyList, a[0]);
+  if (!is_pair(a[0]) || !is_list(I, a[0])) throw_wrong_type(I, "rest", kNonEmptyList, a[0]);
   return cdr(a[0]);
 }
 Value p_last(Interp& I, Value* a, int) {
-  if (!is_pair(a[0]) || !is_list(a[0])) throw_wrong_type(I, "last", kNonEmptyList, a[0]);
+  if (!is_pair(a[0]) || !is_list(I, a[0])) throw_wrong_type(I, "last", kNonEmptyList, a[0]);
   Value x = a[0];
   while (is_pair(cdr(x))) x = cdr(x);
   return car(x);
@@ -375,7 +407,7 @@ Value p_assoc(Interp& I, Value* a, int n) {
 
 // (index-of l v [same?]) and (indexes-of l v [same?])
 Value index_of(Interp& I, const char* who, Value* a, int n, bool all) {
-  if (!is_list(a[0])) throw_wrong_type_at(I, who, "list?", 0, a, n);
+  if (!is_list(I, a[0])) throw_wrong_type_at(I, who, "list?", 0, a, n);
   Same how = n == 3 ? Same::Proc : Same::Equal;
   RootedValues found(I.heap);
   int64_t i = 0;
@@ -396,7 +428,7 @@ Value p_indexes_of(Interp& I, Value* a, int n) { return index_of(I, "indexes-of"
 
 // (remq v l) ...: l without the first element same as v
 Value remove_first(Interp& I, const char* who, Same how, Value proc, Value v, Value l) {
-  if (!is_list(l)) throw_wrong_type(I, who, "list?", l);
+  if (!is_list(I, l)) throw_wrong_type(I, who, "list?", l);
   RootedValues prefix(I.heap);
   for (Value x = l; is_pair(x); x = cdr(x)) {
     if (same(I, how, proc, v, car(x))) return I.list_from(prefix.vec().data(), prefix.size(), cdr(x));
@@ -412,8 +444,8 @@ Value p_remove(Interp& I, Value* a, int n) {
 
 // (remq* vs l) ...: l without any element same as one of vs
 Value remove_all(Interp& I, const char* who, Same how, Value proc, Value vs, Value l) {
-  if (!is_list(vs)) throw_wrong_type(I, who, "list?", vs);
-  if (!is_list(l)) throw_wrong_type(I, who, "list?", l);
+  if (!is_list(I, vs)) throw_wrong_type(I, who, "list?", vs);
+  if (!is_list(I, l)) throw_wrong_type(I, who, "list?", l);
   RootedValues kept(I.heap);
   bool changed = false;
   for (Value x = l; is_pair(x); x = cdr(x)) {
@@ -475,7 +507,7 @@ Value p_add_between(Interp& I, Value* a, int n) {
   }
   if (npos != 2) throw_arity(I, a[-1], a, n);
   Value l = pos[0], sep = pos[1];
-  if (!is_list(l)) throw_wrong_type_at(I, "add-between", "list?", 0, pos, 2);
+  if (!is_list(I, l)) throw_wrong_type_at(I, "add-between", "list?", 0, pos, 2);
   if (before_last.is_undefined()) before_last = sep;
   if (!splice) {
     for (auto [kw, v] : {std::pair{"before-first", before_first}, std::pair{"after-last", after_last}}) {
@@ -521,7 +553,7 @@ Value p_check_lists(Interp& I, Value* a, int n) {
   if (!is_procedure_value(I, f)) throw_wrong_type(I, who, "procedure?", f);
   int64_t len = -1;
   for (int i = 2; i < n; ++i) {
-    int64_t k = list_length(a[i]);
+    int64_t k = list_length(I, a[i]);
     if (k < 0) throw_wrong_type(I, who, "list?", a[i]);
     if (len < 0) len = k;
     else if (k != len) {
@@ -539,6 +571,37 @@ Value p_check_lists(Interp& I, Value* a, int n) {
   return Value::fixnum(len);
 }
 
+// The number of pairs before v ends, or -1 when it ends in a non-list;
+// a circular list counts as INT64_MAX.
+int64_t length_or_circular(Interp& I, Value v) {
+  if (is_list(I, v)) return list_length(I, v);
+  Value slow = v, fast = v;
+  for (;;) {
+    if (!is_pair(fast) || !is_pair(cdr(fast))) return -1;
+    fast = cdr(cdr(fast));
+    slow = cdr(slow);
+    if (fast == slow) return INT64_MAX;
+  }
+}
+
+// (%check-lists/shortest who f l ...): the checks of map and for-each on
+// several lists, as R7RS has them: the lists may differ in length, and all
+// but one may be circular. Returns the length of the shortest.
+Value p_check_lists_shortest(Interp& I, Value* a, int n) {
+  std::string who(symbol_name(a[0]));
+  Value f = a[1];
+  if (!is_procedure_value(I, f)) throw_wrong_type(I, who, "procedure?", f);
+  int64_t len = INT64_MAX;
+  for (int i = 2; i < n; ++i) {
+    int64_t k = length_or_circular(I, a[i]);
+    if (k < 0) throw_wrong_type(I, who, "list?", a[i]);
+    len = std::min(len, k);
+  }
+  if (len == INT64_MAX) throw_wrong_type(I, who, "list?", a[2]);
+  if (!accepts_args(I, f, n - 2)) return p_check_lists(I, a, n);  // Racket's arity message
+  return Value::fixnum(len);
+}
+
 // (%check-fold who f init l ...): the checks of foldl and foldr
 Value p_check_fold(Interp& I, Value* a, int n) {
   std::string who(symbol_name(a[0]));
@@ -547,7 +610,7 @@ Value p_check_fold(Interp& I, Value* a, int n) {
   if (!is_procedure_value(I, args[0])) throw_wrong_type_at(I, who, "procedure?", 0, args, argc);
   int64_t len = -1;
   for (int i = 2; i < argc; ++i) {
-    int64_t k = list_length(args[i]);
+    int64_t k = list_length(I, args[i]);
     if (k < 0) throw_wrong_type_at(I, who, "list?", i, args, argc);
     if (len < 0) len = k;
     else if (k != len) throw_contract(I, who, "given list does not have the same size as the first list: " + printed(I, args[i]));
@@ -559,7 +622,7 @@ Value p_check_fold(Interp& I, Value* a, int n) {
 
 // (%check-list who l [position args...]): l must be a list
 Value p_check_list(Interp& I, Value* a, int n) {
-  if (is_list(a[1])) return kVoid;
+  if (is_list(I, a[1])) return kVoid;
   std::string who(symbol_name(a[0]));
   if (n == 2) throw_wrong_type(I, who, "list?", a[1]);
   throw_wrong_type_at(I, who, "list?", int(a[2].as_fixnum()), a + 3, n - 3);
@@ -638,6 +701,8 @@ Value p_index_p(Interp&, Value* a, int) { return Value::boolean(index_value(a[0]
 const PrimDef kListPrims[] = {
     {"car", p_car, 1, 1},
     {"cdr", p_cdr, 1, 1},
+    {"set-car!", p_set_car, 2, 2},
+    {"set-cdr!", p_set_cdr, 2, 2},
     {"cons", p_cons, 2, 2},
     {"null?", p_null_p, 1, 1},
     {"pair?", p_pair_p, 1, 1},
@@ -657,7 +722,7 @@ const PrimDef kListPrims[] = {
     {"cddaar", p_cddaar, 1, 1}, {"cddadr", p_cddadr, 1, 1}, {"cdddar", p_cdddar, 1, 1}, {"cddddr", p_cddddr, 1, 1},
     {"list", p_list, 0, -1},
     {"list*", p_list_star, 1, -1},
-    {"make-list", p_make_list, 2, 2},
+    {"make-list", p_make_list, 1, 2},
     {"append", p_append, 0, -1},
     {"append*", p_append_star, 1, -1},
     {"reverse", p_reverse, 1, 1},
@@ -698,6 +763,7 @@ const PrimDef kListPrims[] = {
     {"add-between", p_add_between, 2, -1, kPrimKeywords},
     {"%contract-error", p_contract_error, 2, -1},
     {"%check-lists", p_check_lists, 3, -1},
+    {"%check-lists/shortest", p_check_lists_shortest, 3, -1},
     {"%check-fold", p_check_fold, 4, -1},
     {"%check-list", p_check_list, 2, -1},
     {"%check-procedure", p_check_procedure, 4, -1},

@@ -195,9 +195,12 @@ Value p_string_append_star(Interp& I, Value* a, int n) {
   return new_string(I, s);
 }
 
-Value p_string_copy(Interp& I, Value* a, int) {
+// (string-copy s [start end]): R7RS's optional range
+Value p_string_copy(Interp& I, Value* a, int n) {
   check_string(I, "string-copy", a[0]);
-  return new_string(I, view(a[0]));
+  size_t start, end;
+  substring_range(I, "string-copy", a, n, 1, a[0], &start, &end);
+  return new_string(I, view(a[0]).substr(start, end - start));
 }
 
 // (string-copy! dest dest-start src [src-start src-end])
@@ -218,17 +221,23 @@ Value p_string_copy_bang(Interp& I, Value* a, int n) {
   return kVoid;
 }
 
-Value p_string_fill(Interp& I, Value* a, int) {
+// (string-fill! s c [start end]): R7RS's optional range
+Value p_string_fill(Interp& I, Value* a, int n) {
   if (!is_mutable_string(a[0])) throw_wrong_type(I, "string-fill!", "mutable-string?", a[0]);
   if (!a[1].is_char()) throw_wrong_type(I, "string-fill!", "char?", a[1]);
-  std::fill_n(string_data(a[0]), string_length(a[0]), char32_t(a[1].as_char()));
+  size_t start, end;
+  substring_range(I, "string-fill!", a, n, 2, a[0], &start, &end);
+  std::fill(string_data(a[0]) + start, string_data(a[0]) + end, char32_t(a[1].as_char()));
   return kVoid;
 }
 
-Value p_string_to_list(Interp& I, Value* a, int) {
+// (string->list s [start end]): R7RS's optional range
+Value p_string_to_list(Interp& I, Value* a, int n) {
   check_string(I, "string->list", a[0]);
+  size_t start, end;
+  substring_range(I, "string->list", a, n, 1, a[0], &start, &end);
   Value l = kNull;
-  for (size_t i = string_length(a[0]); i-- > 0;) l = I.heap.cons(Value::character(string_data(a[0])[i]), l);
+  for (size_t i = end; i-- > start;) l = I.heap.cons(Value::character(string_data(a[0])[i]), l);
   return l;
 }
 
@@ -689,10 +698,10 @@ const PrimDef kStringPrims[] = {
     {"substring", p_substring, 2, 3},
     {"string-append", p_string_append, 0, -1},
     {"string-append*", p_string_append_star, 1, -1},
-    {"string-copy", p_string_copy, 1, 1},
+    {"string-copy", p_string_copy, 1, 3},
     {"string-copy!", p_string_copy_bang, 3, 5},
-    {"string-fill!", p_string_fill, 2, 2},
-    {"string->list", p_string_to_list, 1, 1},
+    {"string-fill!", p_string_fill, 2, 4},
+    {"string->list", p_string_to_list, 1, 3},
     {"list->string", p_list_to_string, 1, 1},
     {"build-string", p_build_string, 2, 2},
     {"string->immutable-string", p_string_to_immutable, 1, 1},

@@ -137,9 +137,12 @@ Value functional_set(Interp& I, const char* who, Value* a, int n) {
 Value p_vector_set(Interp& I, Value* a, int n) { return functional_set(I, "vector-set", a, n); }
 Value p_vector_set_star(Interp& I, Value* a, int n) { return functional_set(I, "vector-set*", a, n); }
 
-Value p_vector_to_list(Interp& I, Value* a, int) {
+// (vector->list v [start end]): R7RS's optional range
+Value p_vector_to_list(Interp& I, Value* a, int n) {
   if (!is_vector(a[0])) throw_wrong_type(I, "vector->list", "vector?", a[0]);
-  return I.list_from(vector_data(a[0]), vector_length(a[0]));
+  size_t start, end;
+  range_args(I, "vector->list", a[0], a, n, 1, &start, &end);
+  return I.list_from(vector_data(a[0]) + start, end - start);
 }
 
 Value p_list_to_vector(Interp& I, Value* a, int) {
@@ -156,7 +159,9 @@ Value p_list_to_vector(Interp& I, Value* a, int) {
 Value p_vector_fill(Interp& I, Value* a, int n) {
   if (!is_vector(a[0])) throw_wrong_type(I, "vector-fill!", "vector?", a[0]);
   if (!is_mutable_vector(a[0])) throw_wrong_type(I, "vector-fill!", kMutableVector, a[0]);
-  std::fill(vector_data(a[0]), vector_data(a[0]) + vector_length(a[0]), a[1]);
+  size_t start, end;
+  range_args(I, "vector-fill!", a[0], a, n, 2, &start, &end);
+  std::fill(vector_data(a[0]) + start, vector_data(a[0]) + end, a[1]);
   I.heap.write_barrier(a[0].as_object());
   return kVoid;
 }
@@ -310,9 +315,9 @@ const PrimDef kVectorPrims[] = {
     {"vector-set*!", p_vector_set_star_bang, 1, -1},
     {"vector-set", p_vector_set, 3, 3},
     {"vector-set*", p_vector_set_star, 1, -1},
-    {"vector->list", p_vector_to_list, 1, 1},
+    {"vector->list", p_vector_to_list, 1, 3},
     {"list->vector", p_list_to_vector, 1, 1},
-    {"vector-fill!", p_vector_fill, 2, 2},
+    {"vector-fill!", p_vector_fill, 2, 4},
     {"vector-copy", p_vector_copy, 1, 3},
     {"vector-copy!", p_vector_copy_bang, 3, 5},
     {"vector-append", p_vector_append, 0, -1},

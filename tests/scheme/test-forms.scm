@@ -95,15 +95,16 @@
       (eval-msg 'let-values '(((a a) (values 1 2))) 'a))
 (test "let-values: not an identifier" "let-values: not an identifier\n  at: 1\n  in: (let-values (((a 1) (values 1 2))) a)"
       (eval-msg 'let-values '(((a 1) (values 1 2))) 'a))
-(test "let-values: dotted" "let-values: bad syntax\n  in: (let-values (((a . r) (values 1 2 3))) a)"
-      (eval-msg 'let-values '(((a . r) (values 1 2 3))) 'a))
+(test "let-values: dotted formals (R7RS; Racket rejects them)" '(1 (2 3))
+      (let-values (((a . r) (values 1 2 3))) (list a r)))
 (test "define-values: not an identifier" "define-values: not an identifier\n  at: 1\n  in: (define-values (1) 1)"
       (eval-msg 'define-values '(1) 1))
 
 ;; --- conditionals and sequencing -------------------------------------------------------------
 (test "if" 'yes (if 1 'yes 'no))
 (test "if #f" 'no (if #f 'yes 'no))
-(test "if needs else" "if: missing an \"else\" expression\n  in: (if #f #f)" (eval-msg 'if #f #f))
+(test "one-armed if (R7RS; Racket rejects it)" (void) (if #f #f))
+(test "one-armed if, true" 'y (if #t 'y))
 (test "if arity" "if: bad syntax\n  in: (if 1 2 3 4)" (eval-msg 'if 1 2 3 4))
 (test "cond =>" 'b (cond ((memq 'b '(a b)) => car) (else 'none)))
 (test "cond => no match" 'none (cond ((memq 'z '(a b)) => cadr) (else 'none)))

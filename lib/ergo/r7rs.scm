@@ -1,0 +1,202 @@
+;;; r7rs.scm — the R7RS-small procedures that racket/base lacks or names differently.
+;;; Where racket/base has the procedure, its meaning is kept; these only add
+;;; (write-shared, get-environment-variables and set-car! are primitives).
+
+;; --- booleans, symbols, characters -------------------------------------------
+
+(define (%all-same? who ok? expected same? a b more)
+  (for-each (lambda (x) (unless (ok? x) (raise-argument-error who expected x))) (list* a b more))
+  (let loop ((x a) (l (cons b more)))
+    (or (null? l) (and (same? x (car l)) (loop (car l) (cdr l))))))
+(define (boolean=? a b . more) (%all-same? 'boolean=? boolean? "boolean?" eq? a b more))
+(define (symbol=? a b . more) (%all-same? 'symbol=? symbol? "symbol?" eq? a b more))
+
+;; The value of a decimal digit (general category Nd), else #f. Unicode
+;; assigns decimal digits in runs of ten starting at zero.
+(define (digit-value c)
+  (unless (char? c) (raise-argument-error 'digit-value "char?" c))
+  (and (eq? (char-general-category c) 'nd)
+       (let loop ((n (char->integer c)) (k 0))
+         (if (and (> n 0) (eq? (char-general-category (integer->char (- n 1))) 'nd))
+             (loop (- n 1) (+ k 1))
+             (modulo k 10)))))
+
+;; --- numbers -------------------------------------------------------------------
+
+(define (%check-integer who x) (unless (integer? x) (raise-argument-error who "integer?" x)))
+(define (floor-quotient n d)
+  (%check-integer 'floor-quotient n) (%check-integer 'floor-quotient d)
+  (floor (/ n d)))
+(define (floor-remainder n d) (modulo n d))
+(define (floor/ n d) (values (floor-quotient n d) (modulo n d)))
+(define (truncate-quotient n d) (quotient n d))
+(define (truncate-remainder n d) (remainder n d))
+(define (truncate/ n d) (values (quotient n d) (remainder n d)))
+(define (exact-integer-sqrt k)
+  (unless (and (exact-integer? k) (>= k 0)) (raise-argument-error 'exact-integer-sqrt "exact-nonnegative-integer?" k))
+  (let ((s (integer-sqrt k))) (values s (- k (* s s)))))
+(define (finite? x)
+  (unless (real? x) (raise-argument-error 'finite? "real?" x))
+  (not (or (nan? x) (infinite? x))))
+(define (exact-rational? x) (and (rational? x) (exact? x)))
+
+;; The simplest rational within y of x (Stern-Brocot search on the interval).
+(define (rationalize x y)
+  (unless (real? x) (raise-argument-error 'rationalize "real?" x))
+  (unless (real? y) (raise-argument-error 'rationalize "real?" y))
+  (define (simplest lo hi)
+    (cond ((= lo hi) lo)
+          ((positive? lo) (simplest-pos lo hi))
+          ((negative? hi) (- (simplest-pos (- hi) (- lo))))
+          (else (if (and (exact? lo) (exact? hi)) 0 0.0))))
+  (define (simplest-pos lo hi)
+    (let ((fl (floor lo)))
+      (cond ((= fl lo) fl)
+            ((< fl (floor hi)) (+ fl 1))
+            (else (+ fl (/ 1 (simplest-pos (/ 1 (- hi fl)) (/ 1 (- lo fl)))))))))
+  (cond ((or (nan? x) (nan? y)) +nan.0)
+        ((infinite? y) (if (infinite? x) +nan.0 (if (and (exact? x) (exact? y)) 0 0.0)))
+        ((infinite? x) x)
+        (else (let* ((a (abs y)) (r (simplest (- x a) (+ x a))))
+                (if (or (inexact? x) (inexact? y)) (exact->inexact r) r)))))
+
+;; --- lists -----------------------------------------------------------------------
+
+(define (list-set! l k v)
+  (unless (exact-nonnegative-integer? k) (raise-argument-error 'list-set! "exact-nonnegative-integer?" k))
+  (let loop ((p l) (i k))
+    (cond ((not (pair? p)) (raise-argument-error 'list-set! "pair?" p))
+          ((= i 0) (set-car! p v))
+          (else (loop (cdr p) (- i 1))))))
+
+;; --- strings and vectors -----------------------------------------------------------
+
+(define (%range-check who len start end)
+  (unless (and (exact-nonnegative-integer? start) (<= start len))
+    (raise-range-error who "sequence" "starting " start #f 0 len))
+  (unless (and (exact-nonnegative-integer? end) (<= start end len))
+    (raise-range-error who "sequence" "ending " end #f start len)))
+(define (string->vector s [start 0] [end (if (string? s) (string-length s) 0)])
+  (unless (string? s) (raise-argument-error 'string->vector "string?" s))
+  (%range-check 'string->vector (string-length s) start end)
+  (list->vector (string->list (substring s start end))))
+(define (vector->string v [start 0] [end (if (vector? v) (vector-length v) 0)])
+  (unless (vector? v) (raise-argument-error 'vector->string "vector?" v))
+  (%range-check 'vector->string (vector-length v) start end)
+  (let loop ((i (- end 1)) (acc '()))
+    (if (< i start) (list->string acc) (loop (- i 1) (cons (vector-ref v i) acc)))))
+
+(define (%shortest-length who len-of ok? what seqs)
+  (for-each (lambda (s) (unless (ok? s) (raise-argument-error who what s))) seqs)
+  (apply min (map len-of seqs)))
+(define (string-map f s . ss)
+  (let ((n (%shortest-length 'string-map string-length string? "string?" (cons s ss))))
+    (let loop ((i (- n 1)) (acc '()))
+      (if (< i 0)
+          (list->string acc)
+          (let ((c (apply f (map (lambda (x) (string-ref x i)) (cons s ss)))))
+            (unless (char? c) (raise-result-error 'string-map "char?" c))
+            (loop (- i 1) (cons c acc)))))))
+(define (string-for-each f s . ss)
+  (let ((n (%shortest-length 'string-for-each string-length string? "string?" (cons s ss))))
+    (let loop ((i 0))
+      (when (< i n)
+        (apply f (map (lambda (x) (string-ref x i)) (cons s ss)))
+        (loop (+ i 1))))))
+
+;; --- bytevectors (Racket's byte strings) ---------------------------------------------
+
+(define bytevector bytes)
+(define bytevector? bytes?)
+(define make-bytevector make-bytes)
+(define bytevector-length bytes-length)
+(define bytevector-u8-ref bytes-ref)
+(define bytevector-u8-set! bytes-set!)
+(define bytevector-append bytes-append)
+(define (bytevector-copy b [start 0] [end (if (bytes? b) (bytes-length b) 0)])
+  (unless (bytes? b) (raise-argument-error 'bytevector-copy "bytevector?" b))
+  (subbytes b start end))
+(define (bytevector-copy! to at from [start 0] [end (if (bytes? from) (bytes-length from) 0)])
+  (unless (bytes? to) (raise-argument-error 'bytevector-copy! "bytevector?" to))
+  (unless (bytes? from) (raise-argument-error 'bytevector-copy! "bytevector?" from))
+  (%range-check 'bytevector-copy! (bytes-length from) start end)
+  (unless (and (exact-nonnegative-integer? at) (<= (+ at (- end start)) (bytes-length to)))
+    (raise-range-error 'bytevector-copy! "bytevector" "starting " at to 0 (- (bytes-length to) (- end start))))
+  (if (<= at start)
+      (let loop ((i start) (j at))
+        (when (< i end) (bytes-set! to j (bytes-ref from i)) (loop (+ i 1) (+ j 1))))
+      (let loop ((i (- end 1)) (j (+ at (- end start 1))))
+        (when (>= i start) (bytes-set! to j (bytes-ref from i)) (loop (- i 1) (- j 1))))))
+(define (utf8->string b [start 0] [end (if (bytes? b) (bytes-length b) 0)])
+  (unless (bytes? b) (raise-argument-error 'utf8->string "bytevector?" b))
+  (bytes->string/utf-8 (subbytes b start end)))
+(define (string->utf8 s [start 0] [end (if (string? s) (string-length s) 0)])
+  (unless (string? s) (raise-argument-error 'string->utf8 "string?" s))
+  (string->bytes/utf-8 (substring s start end)))
+
+;; --- ports -----------------------------------------------------------------------------
+
+(define (textual-port? p) (port? p))
+(define (binary-port? p) (port? p))
+(define (input-port-open? p)
+  (unless (input-port? p) (raise-argument-error 'input-port-open? "input-port?" p))
+  (not (port-closed? p)))
+(define (output-port-open? p)
+  (unless (output-port? p) (raise-argument-error 'output-port-open? "output-port?" p))
+  (not (port-closed? p)))
+(define (flush-output-port [p (current-output-port)]) (flush-output p))
+(define (eof-object) eof)
+(define (close-port p)
+  (unless (port? p) (raise-argument-error 'close-port "port?" p))
+  (if (input-port? p) (close-input-port p) (close-output-port p)))
+(define (call-with-port p f)
+  (call-with-values (lambda () (f p)) (lambda vs (close-port p) (apply values vs))))
+(define open-input-bytevector open-input-bytes)
+(define open-output-bytevector open-output-bytes)
+(define (get-output-bytevector p) (get-output-bytes p))
+(define (read-u8 [p (current-input-port)]) (read-byte p))
+(define (peek-u8 [p (current-input-port)]) (peek-byte p))
+(define (u8-ready? [p (current-input-port)]) (byte-ready? p))
+(define (write-u8 b [p (current-output-port)]) (write-byte b p))
+(define (read-bytevector k [p (current-input-port)]) (read-bytes k p))
+(define (read-bytevector! b [p (current-input-port)] [start 0] [end (if (bytes? b) (bytes-length b) 0)])
+  (let ((got (read-bytes (- end start) p)))
+    (if (eof-object? got)
+        got
+        (begin (bytevector-copy! b start got) (bytes-length got)))))
+(define (write-bytevector b [p (current-output-port)] [start 0] [end (if (bytes? b) (bytes-length b) 0)])
+  (write-bytes b p start end))
+(define (write-simple v [p (current-output-port)]) (write v p))
+
+;; --- errors ---------------------------------------------------------------------------
+
+(define %error-objects (make-weak-hasheq))
+;; Called by `error` for (error "message" irritant ...): remembers the parts.
+(define (%note-error-object e message irritants) (hash-set! %error-objects e (cons message irritants)))
+(define (error-object? e) (exn? e))
+(define (error-object-message e)
+  (let ((parts (hash-ref %error-objects e #f)))
+    (cond (parts (car parts)) ((exn? e) (exn-message e)) (else ""))))
+(define (error-object-irritants e)
+  (let ((parts (hash-ref %error-objects e #f)))
+    (if parts (cdr parts) '())))
+(define (read-error? e) (exn:fail:read? e))
+(define (file-error? e) (exn:fail:filesystem? e))
+
+;; --- the system -----------------------------------------------------------------------------
+
+(define (get-environment-variable name) (getenv name))
+(define (command-line) (cons "ergo" (vector->list (current-command-line-arguments))))
+(define (current-second) (/ (current-inexact-milliseconds) 1000.0))
+(define (current-jiffy) (inexact->exact (floor (* 1000 (current-inexact-milliseconds)))))
+(define (jiffies-per-second) 1000000)
+(define (features) '(r7rs exact-closed exact-complex ieee-float full-unicode ratios racket ergo))
+(define (emergency-exit [v #t]) (exit (cond ((eq? v #t) 0) ((eq? v #f) 1) (else v))))
+
+;; --- evaluation -------------------------------------------------------------------------------
+
+;; There is one global environment: every environment specifier names it.
+(define (environment . import-sets) (%the-environment))
+(define (scheme-report-environment [version 5]) (%the-environment))
+(define (null-environment [version 5]) (%the-environment))
+(define (interaction-environment) (%the-environment))
