@@ -1,6 +1,8 @@
 // analyzer.cpp — identifier resolution, bodies with internal definitions, lambda lists.
 #include "compile/analyzer.hpp"
 
+#include <unordered_set>
+
 #include "expand/macros.hpp"
 #include "print/printer.hpp"
 
@@ -13,7 +15,37 @@ Value identifier_symbol(Value id) {
   return id;
 }
 
+// Does d hold an Alias? An iterative walk that visits each pair and vector
+// once, so deep and circular data (datum labels) are fine.
+static bool contains_alias(Value d) {
+  std::vector<Value> todo{d};
+  std::unordered_set<uint64_t> seen;
+  while (!todo.empty()) {
+    Value x = todo.back();
+    todo.pop_back();
+    if (is_type(x, Type::Alias)) return true;
+    if (!is_pair(x) && !is_vector(x)) continue;
+    if (!seen.insert(x.bits()).second) continue;
+    if (is_pair(x)) {
+      todo.push_back(cdr(x));
+      todo.push_back(car(x));
+    } else {
+      for (size_t i = 0; i < vector_length(x); ++i) todo.push_back(vector_data(x)[i]);
+    }
+  }
+  return false;
+}
+
+static Value strip_aliases_rec(Interp& I, Value d);
+
+// Quoted data from source text hold no Alias and are returned as they are;
+// only the (small) templates of macro expansions are copied.
 Value strip_aliases(Interp& I, Value d) {
+  if (!contains_alias(d)) return d;
+  return strip_aliases_rec(I, d);
+}
+
+static Value strip_aliases_rec(Interp& I, Value d) {
   if (is_type(d, Type::Alias)) return identifier_symbol(d);
   if (is_pair(d)) {
     // iterative along the spine
@@ -21,12 +53,12 @@ Value strip_aliases(Interp& I, Value d) {
     Value l = d;
     bool changed = false;
     while (is_pair(l)) {
-      Value a = strip_aliases(I, car(l));
+      Value a = strip_aliases_rec(I, car(l));
       if (a != car(l)) changed = true;
       items.push_back(a);
       l = cdr(l);
     }
-    Value tail = strip_aliases(I, l);
+    Value tail = strip_aliases_rec(I, l);
     if (tail != l) changed = true;
     if (!changed) return d;
     Value r = I.list_from(items.vec().data(), items.size(), tail);
@@ -44,7 +76,7 @@ Value strip_aliases(Interp& I, Value d) {
     if (!changed) return d;
     Value v = I.make_vector(n, kFalse);
     for (size_t i = 0; i < n; ++i) {
-      Value x = strip_aliases(I, vector_data(d)[i]);  // may collect: v can be old by now
+      Value x = strip_aliases_rec(I, vector_data(d)[i]);  // may collect: v can be old by now
       I.heap.store(v.as_object(), &vector_data(v)[i], x);
     }
     return v;

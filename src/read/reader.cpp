@@ -1,8 +1,12 @@
-// reader.cpp — tokens and data: lists, strings, characters, numbers, # syntax.
+// reader.cpp — tokens and data: lists, strings, characters, numbers, # syntax, datum labels.
 #include "read/reader.hpp"
+
+#include <unordered_map>
+#include <unordered_set>
 
 #include "data/numbers.hpp"
 #include "data/port.hpp"
+#include "data/unicode.hpp"
 
 namespace ergo {
 
@@ -20,8 +24,17 @@ bool is_delimiter(int32_t c) {
 }
 
 bool is_space(int32_t c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v'; }
+bool is_intraline_space(int32_t c) { return c == ' ' || c == '\t'; }
+bool is_hex(int32_t c) { return c >= 0 && c < 128 && std::isxdigit(c); }
+uint32_t hex_value(int32_t d) { return uint32_t(std::isdigit(d) ? d - '0' : std::tolower(d) - 'a' + 10); }
 
 char32_t closer_for(char32_t open) { return open == '(' ? ')' : open == '[' ? ']' : '}'; }
+
+std::string utf8_of(char32_t c) {
+  std::string s;
+  utf8_append(s, c);
+  return s;
+}
 
 struct NamedChar {
   const char* name;
@@ -32,6 +45,12 @@ constexpr NamedChar kCharNames[] = {
     {"linefeed", 10}, {"vtab", 11},     {"page", 12},     {"return", 13},  {"space", 32},
     {"rubout", 127},  {"delete", 127},  {"alarm", 7},     {"escape", 27},
 };
+
+std::string fold_utf8(std::string_view s) {
+  std::string out;
+  for (char32_t c : utf8_decode(s)) utf8_append(out, unicode::foldcase(c));
+  return out;
+}
 
 }  // namespace
 
@@ -52,6 +71,10 @@ Value Reader::locate(Value pair, uint32_t line, uint32_t col) {
   }
   return pair;
 }
+
+// ---------------------------------------------------------------------------
+// Atmosphere: whitespace and comments
+// ---------------------------------------------------------------------------
 
 void Reader::skip_block_comment() {
   int depth = 1;
@@ -85,6 +108,13 @@ bool Reader::skip_atmosphere() {
   }
 }
 
+// ---------------------------------------------------------------------------
+// Atoms: symbols, numbers, strings, characters
+// ---------------------------------------------------------------------------
+
+// The text of a symbol or number up to a delimiter. Parts quoted with |...|
+// or a backslash are marked with \x01 so that read_atom reads them as a
+// symbol, verbatim.
 std::string Reader::read_token() {
   std::string tok;
   for (;;) {
@@ -92,14 +122,8 @@ std::string Reader::read_token() {
     if (is_delimiter(c)) break;
     in.read_char();
     if (c == '|') {
-      // |...| quotes part of a symbol; mark with \x01 so read_atom knows
       tok += '\x01';
-      for (;;) {
-        int32_t d = in.read_char();
-        if (d < 0) fail("end of file in `|` symbol", true);
-        if (d == '|') break;
-        utf8_append(tok, d);
-      }
+      read_bar_symbol_part(tok);
       tok += '\x01';
       continue;
     }
@@ -111,12 +135,48 @@ std::string Reader::read_token() {
       tok += '\x01';
       continue;
     }
-    utf8_append(tok, c);
+    utf8_append(tok, fold_case_ ? unicode::foldcase(char32_t(c)) : char32_t(c));
   }
   return tok;
 }
 
-Value Reader::read_atom(std::string tok) {
+// The inside of |...| (the opening bar already read): R7RS allows the
+// escapes \x<hex>; \a \b \t \n \r \| \\ there.
+void Reader::read_bar_symbol_part(std::string& tok) {
+  for (;;) {
+    int32_t d = in.read_char();
+    if (d < 0) fail("end of file in `|` symbol", true);
+    if (d == '|') return;
+    if (d != '\\') {
+      utf8_append(tok, char32_t(d));
+      continue;
+    }
+    int32_t e = in.read_char();
+    switch (e) {
+      case 'a': tok += '\a'; break;
+      case 'b': tok += '\b'; break;
+      case 't': tok += '\t'; break;
+      case 'n': tok += '\n'; break;
+      case 'r': tok += '\r'; break;
+      case 'x': case 'X': {
+        uint32_t v = 0;
+        int n = 0;
+        while (is_hex(in.peek_char()) && n < 8) {
+          v = v * 16 + hex_value(in.read_char());
+          ++n;
+        }
+        if (n == 0 || in.read_char() != ';') fail("bad `\\x` escape in `|` symbol");
+        utf8_append(tok, char32_t(v));
+        break;
+      }
+      default:
+        if (e < 0) fail("end of file in `|` symbol", true);
+        utf8_append(tok, char32_t(e));
+    }
+  }
+}
+
+Value Reader::read_atom(const std::string& tok) {
   bool quoted = tok.find('\x01') != std::string::npos;
   if (!quoted) {
     if (auto n = num::parse(I, tok, 10)) return *n;
@@ -153,23 +213,38 @@ Value Reader::read_string_body() {
       case '"': s.push_back('"'); break;
       case '\\': s.push_back('\\'); break;
       case '\'': s.push_back('\''); break;
-      case '\n':
-        while (in.peek_char() == ' ' || in.peek_char() == '\t') in.read_char();
+      case '|': s.push_back('|'); break;
+      case ' ':
+      case '\t':
+      case '\n': {
+        // a line continuation: \ <intraline space>* newline <intraline space>*
+        int32_t d = e;
+        while (is_intraline_space(d)) d = in.read_char();
+        if (d != '\n') fail("unknown escape sequence \\" + std::string(1, char(e)) + " in string");
+        while (is_intraline_space(in.peek_char())) in.read_char();
         break;
+      }
       case 'x':
       case 'u':
       case 'U': {
+        // R7RS \x<hex>; (any number of digits, then `;`), else Racket's
+        // \x with up to 2 digits, \u up to 4, \U up to 8.
         int maxd = e == 'x' ? 2 : e == 'u' ? 4 : 8;
-        uint32_t v = 0;
-        int n = 0;
-        while (n < maxd && std::isxdigit(in.peek_char() < 128 ? in.peek_char() : 0)) {
-          int32_t d = in.read_char();
-          v = v * 16 + uint32_t(std::isdigit(d) ? d - '0' : std::tolower(d) - 'a' + 10);
-          ++n;
+        std::string digits;
+        while (digits.size() < 8 && is_hex(in.peek_char())) digits += char(in.read_char());
+        if (digits.empty()) fail("no hex digit following `\\" + std::string(1, char(e)) + "` in string");
+        if (e == 'x' && in.peek_char() == ';') {
+          in.read_char();
+          uint32_t v = 0;
+          for (char d : digits) v = v * 16 + hex_value(d);
+          s.push_back(v);
+          break;
         }
-        if (n == 0) fail("no hex digit following `\\" + std::string(1, char(e)) + "` in string");
-        if (e == 'x' && in.peek_char() == ';') in.read_char();
+        uint32_t v = 0;
+        size_t used = std::min(digits.size(), size_t(maxd));
+        for (size_t k = 0; k < used; ++k) v = v * 16 + hex_value(digits[k]);
         s.push_back(v);
+        for (size_t k = used; k < digits.size(); ++k) s.push_back(char32_t(digits[k]));
         break;
       }
       default:
@@ -181,7 +256,7 @@ Value Reader::read_string_body() {
           break;
         }
         if (e < 0) fail_at(line, col, "expected a closing `\"`", true);
-        fail("unknown escape sequence \\" + std::string(1, char(e)) + " in string");
+        fail("unknown escape sequence \\" + utf8_of(char32_t(e)) + " in string");
     }
   }
   Value str = I.make_string(std::u32string_view(s));
@@ -199,9 +274,10 @@ Value Reader::read_char_literal() {
   std::string name;
   utf8_append(name, c);
   name += rest;
+  std::string lookup = fold_case_ ? fold_utf8(name) : name;
   for (auto& nc : kCharNames)
-    if (name == nc.name) return Value::character(nc.c);
-  if ((c == 'x' || c == 'u' || c == 'U') && !rest.empty()) {
+    if (lookup == nc.name) return Value::character(nc.c);
+  if ((c == 'x' || c == 'u' || c == 'U') && !rest.empty() && rest.size() <= 8) {
     bool hex = true;
     for (char d : rest) hex = hex && std::isxdigit(static_cast<unsigned char>(d));
     if (hex) return Value::character(char32_t(std::stoul(rest, nullptr, 16)));
@@ -214,111 +290,141 @@ Value Reader::read_char_literal() {
   fail("bad character constant `#\\" + name + "`");
 }
 
-Value Reader::read_list(char32_t open, uint32_t line, uint32_t col) {
-  char32_t want = closer_for(open);
-  Value head = kNull, tail = kNull;
+// ---------------------------------------------------------------------------
+// Tokens
+// ---------------------------------------------------------------------------
+
+// The next token. Compound data are not read here: an opening parenthesis
+// is a token, and read() assembles data on an explicit stack, so deeply
+// nested input needs no C++ recursion.
+Reader::Token Reader::next_token() {
   for (;;) {
-    Value item;
-    char32_t close = 0;
-    Tok t = read_item(&item, &close);
-    if (t == Tok::Eof) {
-      std::string o;
-      utf8_append(o, open);
-      std::string w;
-      utf8_append(w, want);
-      fail_at(line, col, "expected a `" + w + "` to close `" + o + "`", true);
+    Token t;
+    if (!skip_atmosphere()) {
+      t.kind = TokKind::Eof;
+      return t;
     }
-    if (t == Tok::Close) {
-      if (close != want) {
-        std::string o, w, c;
-        utf8_append(o, open);
-        utf8_append(w, want);
-        utf8_append(c, close);
-        fail("unexpected `" + c + "` while looking for `" + w + "` to close `" + o + "`");
+    t.line = in.line();
+    t.col = in.col();
+    int32_t c = in.read_char();
+    switch (c) {
+      case '(':
+      case '[':
+      case '{':
+        t.kind = TokKind::Open;
+        t.open = char32_t(c);
+        return t;
+      case ')':
+      case ']':
+      case '}':
+        t.kind = TokKind::Close;
+        t.open = char32_t(c);
+        return t;
+      case '"':
+        t.kind = TokKind::Atom;
+        t.value = read_string_body();
+        return t;
+      case '\'':
+        return prefix(t, I.sym.quote, "'");
+      case '`':
+        return prefix(t, I.sym.quasiquote, "`");
+      case ',':
+        if (in.peek_char() == '@') {
+          in.read_char();
+          return prefix(t, I.sym.unquote_splicing, ",@");
+        }
+        return prefix(t, I.sym.unquote, ",");
+      case '#':
+        if (read_hash(t)) return t;
+        continue;  // a comment or a directive
+      default: {
+        std::string tok;
+        if (c == '|') {
+          tok += '\x01';
+          read_bar_symbol_part(tok);
+          tok += '\x01';
+        } else if (c == '\\') {
+          int32_t d = in.read_char();
+          if (d < 0) fail("end of file after `\\`", true);
+          tok += '\x01';
+          utf8_append(tok, d);
+          tok += '\x01';
+        } else {
+          utf8_append(tok, fold_case_ ? unicode::foldcase(char32_t(c)) : char32_t(c));
+        }
+        tok += read_token();
+        if (tok == ".") {
+          t.kind = TokKind::Dot;
+          return t;
+        }
+        t.kind = TokKind::Atom;
+        t.value = read_atom(tok);
+        return t;
       }
-      return head;
     }
-    if (t == Tok::Dot) {
-      if (head.is_null()) fail("illegal use of `.`");
-      Value last = read_required("after `.`");
-      I.heap.set_cdr(tail, last);
-      char32_t close2 = 0;
-      Value dummy;
-      Tok t2 = read_item(&dummy, &close2);
-      if (t2 != Tok::Close || close2 != want) fail("illegal use of `.`");
-      return head;
-    }
-    Value cell = I.heap.cons(item, kNull);
-    if (head.is_null()) {
-      head = locate(cell, line, col);
-    } else {
-      I.heap.set_cdr(tail, cell);
-    }
-    tail = cell;
   }
 }
 
-Value Reader::read_required(const char* context) {
-  Value v;
-  char32_t close = 0;
-  uint32_t line = in.line(), col = in.col();
-  Tok t = read_item(&v, &close);
-  if (t == Tok::Datum) return v;
-  if (t == Tok::Eof) fail_at(line, col, std::string("expected a datum ") + context, true);
-  fail(std::string("expected a datum ") + context);
+Reader::Token& Reader::prefix(Token& t, Value symbol, const char* text) {
+  t.kind = TokKind::Prefix;
+  t.value = symbol;
+  t.text = text;
+  return t;
 }
 
-Value Reader::read_hash(uint32_t line, uint32_t col) {
+// After `#`: fills t and returns true, or returns false for a comment or a
+// reader directive (#|...|#, #!fold-case, #lang ...), after which the caller
+// reads on. `#;` is the token DatumComment: read() drops the next datum.
+bool Reader::read_hash(Token& t) {
   int32_t c = in.peek_char();
   switch (c) {
     case '(':
     case '[':
-    case '{': {
+    case '{':
       in.read_char();
-      Value lst = read_list(char32_t(c), line, col);
-      size_t n = 0;
-      for (Value l = lst; is_pair(l); l = cdr(l)) ++n;
-      Value v = I.make_vector(n, kFalse);
-      size_t i = 0;
-      for (Value l = lst; is_pair(l); l = cdr(l)) vector_data(v)[i++] = car(l);
-      as_generic(v)->set(kVectorImmutable);
-      return v;
-    }
+      t.kind = TokKind::Open;
+      t.open = char32_t(c);
+      t.compound = Compound::Vector;
+      return true;
     case '\\':
       in.read_char();
-      return read_char_literal();
+      t.kind = TokKind::Atom;
+      t.value = read_char_literal();
+      return true;
     case ':': {
       in.read_char();
       std::string name = read_token();
       std::string clean;
       for (char ch : name)
         if (ch != '\x01') clean += ch;
-      return I.symbols.keyword(clean);
+      t.kind = TokKind::Atom;
+      t.value = I.symbols.keyword(clean);
+      return true;
     }
-    case '\'': {
+    case '\'':
       in.read_char();
-      return I.list({I.intern("syntax"), read_required("after `#'`")});
-    }
-    case '`': {
+      prefix(t, I.intern("syntax"), "#'");
+      return true;
+    case '`':
       in.read_char();
-      return I.list({I.intern("quasisyntax"), read_required("after `#``")});
-    }
-    case ',': {
+      prefix(t, I.intern("quasisyntax"), "#`");
+      return true;
+    case ',':
       in.read_char();
-      return I.list({I.intern("unsyntax"), read_required("after `#,`")});
-    }
-    case '&': {
+      prefix(t, I.intern("unsyntax"), "#,");
+      return true;
+    case '&':
       in.read_char();
-      return I.make_box(read_required("after `#&`"));
-    }
+      t.kind = TokKind::Box;
+      return true;
     case '|':
       in.read_char();
       skip_block_comment();
-      return kUndefined;  // "nothing": the caller reads on
+      return false;
     case ';':
       in.read_char();
-      read_required("after `#;`");
-      return kUndefined;
+      t.kind = TokKind::DatumComment;
+      return true;
     case '"': {
       // byte string
       in.read_char();
@@ -327,130 +433,357 @@ Value Reader::read_hash(uint32_t line, uint32_t col) {
       for (size_t i = 0; i < string_length(s); ++i) bytes += char(string_data(s)[i] & 0xff);
       Value b = I.make_bytes(bytes.size());
       std::memcpy(as_generic(b)->raw(), bytes.data(), bytes.size());
-      return b;
+      t.kind = TokKind::Atom;
+      t.value = b;
+      return true;
     }
     default:
       break;
   }
+  if (c >= '0' && c <= '9') {
+    // #n= and #n#: datum labels
+    uint64_t n = 0;
+    std::string digits;
+    while (in.peek_char() >= '0' && in.peek_char() <= '9') {
+      digits += char(in.read_char());
+      if (digits.size() > 18) fail("datum label `#" + digits + "` is too large");
+      n = n * 10 + uint64_t(digits.back() - '0');
+    }
+    int32_t m = in.peek_char();
+    if (m == '=' || m == '#') {
+      in.read_char();
+      t.kind = m == '=' ? TokKind::LabelDef : TokKind::LabelRef;
+      t.label = n;
+      return true;
+    }
+    // not a label: a number with a radix or exactness prefix cannot start
+    // with a digit either
+    std::string tok = digits + read_token();
+    fail("bad syntax `#" + tok + "`");
+  }
   std::string tok = read_token();
-  if (tok == "t" || tok == "true") return kTrue;
-  if (tok == "f" || tok == "false") return kFalse;
+  if (tok == "t" || tok == "true") return atom(t, kTrue);
+  if (tok == "f" || tok == "false") return atom(t, kFalse);
+  if ((tok == "u8" || tok == "U8") && in.peek_char() == '(') {
+    in.read_char();
+    t.kind = TokKind::Open;
+    t.open = '(';
+    t.compound = Compound::Bytevector;
+    return true;
+  }
   if ((tok == "rx" || tok == "px") && in.peek_char() == '"') {
     in.read_char();
     Value src = read_string_body();
-    return I.make_regexp(src, tok == "px");
+    return atom(t, I.make_regexp(src, tok == "px"));
   }
   if (tok.rfind("rx#", 0) == 0 || tok.rfind("px#", 0) == 0) fail("byte regexps are not supported");
   if (tok == "hash" || tok == "hasheq" || tok == "hasheqv") {
     int32_t o = in.read_char();
     if (o != '(' && o != '[') fail("expected `(` after `#" + tok + "`");
-    Value lst = read_list(char32_t(o), line, col);
-    return I.make_hash_literal(tok, lst);
+    t.kind = TokKind::Open;
+    t.open = char32_t(o);
+    t.compound = Compound::Hash;
+    t.text = tok == "hash" ? "hash" : tok == "hasheq" ? "hasheq" : "hasheqv";
+    return true;
   }
   if (!tok.empty() && (tok[0] == 'x' || tok[0] == 'X' || tok[0] == 'o' || tok[0] == 'O' || tok[0] == 'b' ||
                        tok[0] == 'B' || tok[0] == 'e' || tok[0] == 'E' || tok[0] == 'i' || tok[0] == 'I' ||
                        tok[0] == 'd' || tok[0] == 'D')) {
-    if (auto n = num::parse(I, "#" + tok, 10)) return *n;
+    if (auto n = num::parse(I, "#" + tok, 10)) return atom(t, *n);
     fail("bad number `#" + tok + "`");
   }
-  if (!tok.empty() && tok[0] == '%') return I.intern("#" + tok);
+  if (!tok.empty() && tok[0] == '%') return atom(t, I.intern("#" + tok));
+  if (tok == "!fold-case" || tok == "!no-fold-case") {
+    fold_case_ = tok == "!fold-case";
+    return false;
+  }
   if (tok == "lang" || (!tok.empty() && tok[0] == '!')) {
     // #lang line or #! line: ignored
     int32_t d;
     while ((d = in.read_char()) >= 0 && d != '\n') {}
-    return kUndefined;
+    return false;
   }
   fail("bad syntax `#" + tok + "`");
 }
 
-Reader::Tok Reader::read_item(Value* out, char32_t* close) {
-  for (;;) {
-    if (!skip_atmosphere()) return Tok::Eof;
-    uint32_t line = in.line(), col = in.col();
-    int32_t c = in.read_char();
-    switch (c) {
-      case '(':
-      case '[':
-      case '{':
-        *out = read_list(char32_t(c), line, col);
-        return Tok::Datum;
-      case ')':
-      case ']':
-      case '}':
-        *close = char32_t(c);
-        return Tok::Close;
-      case '"':
-        *out = read_string_body();
-        return Tok::Datum;
-      case '\'':
-        *out = locate(I.list({I.sym.quote, read_required("after `'`")}), line, col);
-        return Tok::Datum;
-      case '`':
-        *out = locate(I.list({I.sym.quasiquote, read_required("after ```")}), line, col);
-        return Tok::Datum;
-      case ',':
-        if (in.peek_char() == '@') {
-          in.read_char();
-          *out = locate(I.list({I.sym.unquote_splicing, read_required("after `,@`")}), line, col);
-        } else {
-          *out = locate(I.list({I.sym.unquote, read_required("after `,`")}), line, col);
-        }
-        return Tok::Datum;
-      case '#': {
-        Value v = read_hash(line, col);
-        if (v.is_undefined()) continue;  // a comment
-        *out = v;
-        return Tok::Datum;
+bool Reader::atom(Token& t, Value v) {
+  t.kind = TokKind::Atom;
+  t.value = v;
+  return true;
+}
+
+// ---------------------------------------------------------------------------
+// Data, assembled on an explicit stack
+// ---------------------------------------------------------------------------
+
+namespace {
+
+// One datum being assembled. A List frame collects items (for lists,
+// vectors, bytevectors and hash literals); the others wait for the one
+// datum they apply to.
+enum class FrameKind { List, Prefix, Box, DatumComment, Label };
+
+struct Frame {
+  FrameKind kind;
+  Reader::Compound compound = Reader::Compound::List;
+  char32_t open = 0;
+  uint32_t line = 0, col = 0;
+  bool dotted = false;               // List: the datum after `.` was read
+  bool want_tail = false;            // List: `.` was read, the tail comes next
+  Value record;                      // (head . last pair) of a List, (symbol . ()) of a Prefix
+  uint64_t label = 0;                // Label
+  const char* text = "";             // Hash: which kind; Prefix: the prefix as written
+};
+
+}  // namespace
+
+Value Reader::read() {
+  std::vector<Frame> stack;
+  // Each frame's Values (a List's head and last pair, a Prefix's symbol)
+  // are the car and cdr of its record, a pair on the heap list `records`
+  // (innermost first), so that a deep stack is traced by the collector like
+  // any old data, not rescanned as roots at every collection.
+  RootedValue records(I.heap, kNull);
+  RootedValues keep(I.heap);  // the label placeholders and data
+  auto push_frame = [&](Frame f, Value a, Value b) {
+    Value record = I.heap.cons(a, b);
+    records.set(I.heap.cons(record, records.get()));
+    f.record = record;
+    stack.push_back(f);
+  };
+  auto pop_frame = [&]() {
+    records.set(cdr(records.get()));
+    stack.pop_back();
+  };
+  std::unordered_map<uint64_t, Value> labels;        // label -> datum (or its placeholder)
+  std::unordered_set<uint64_t> placeholder_bits;     // placeholders still to be replaced
+  std::vector<std::pair<Value, Value>> patches;      // placeholder -> datum, for the final walk
+  auto finish_list = [&](Frame& f) -> Value {
+    Value head = car(f.record);
+    switch (f.compound) {
+      case Compound::List: return head;
+      case Compound::Vector: {
+        size_t n = 0;
+        for (Value l = head; is_pair(l); l = cdr(l)) ++n;
+        Value v = I.make_vector(n, kFalse);
+        size_t i = 0;
+        for (Value l = head; is_pair(l); l = cdr(l)) vector_data(v)[i++] = car(l);
+        as_generic(v)->set(kVectorImmutable);
+        return v;
       }
-      default: {
-        std::string first;
-        utf8_append(first, char32_t(c));
-        if (c == '|' || c == '\\') {
-          // put back: read_token handles quoting
-          std::string tok;
-          if (c == '|') {
-            tok += '\x01';
-            for (;;) {
-              int32_t d = in.read_char();
-              if (d < 0) fail("end of file in `|` symbol", true);
-              if (d == '|') break;
-              utf8_append(tok, d);
-            }
-            tok += '\x01';
-          } else {
-            int32_t d = in.read_char();
-            tok += '\x01';
-            utf8_append(tok, d);
-            tok += '\x01';
-          }
-          tok += read_token();
-          *out = read_atom(tok);
-          return Tok::Datum;
+      case Compound::Bytevector: {
+        size_t n = 0;
+        for (Value l = head; is_pair(l); l = cdr(l)) {
+          Value b = car(l);
+          if (!b.is_fixnum() || b.as_fixnum() < 0 || b.as_fixnum() > 255)
+            fail_at(f.line, f.col, "expected a byte (an exact integer from 0 to 255) in `#u8(`");
+          ++n;
         }
-        std::string tok = first + read_token();
-        if (tok == ".") return Tok::Dot;
-        *out = read_atom(tok);
-        return Tok::Datum;
+        Value v = I.make_bytes(n);
+        size_t i = 0;
+        for (Value l = head; is_pair(l); l = cdr(l)) as_generic(v)->raw()[i++] = uint8_t(car(l).as_fixnum());
+        return v;
+      }
+      case Compound::Hash: return I.make_hash_literal(f.text, head);
+    }
+    return head;
+  };
+  for (;;) {
+    Token t = next_token();
+    Value datum;
+    bool have = false;
+    switch (t.kind) {
+      case TokKind::Eof:
+        if (stack.empty()) return kEof;
+        for (auto it = stack.rbegin(); it != stack.rend(); ++it) {
+          if (it->kind != FrameKind::List) continue;
+          std::string o = utf8_of(it->open), w = utf8_of(closer_for(it->open));
+          if (it->compound == Compound::Vector) o = "#" + o;
+          if (it->compound == Compound::Bytevector) o = "#u8" + o;
+          fail_at(it->line, it->col, "expected a `" + w + "` to close `" + o + "`", true);
+        }
+        switch (stack.back().kind) {
+          case FrameKind::Prefix:
+            fail_at(stack.back().line, stack.back().col, std::string("expected a datum after `") + stack.back().text + "`", true);
+          case FrameKind::Box: fail_at(stack.back().line, stack.back().col, "expected a datum after `#&`", true);
+          case FrameKind::DatumComment:
+            fail_at(stack.back().line, stack.back().col, "expected a datum after `#;`", true);
+          default:
+            fail_at(stack.back().line, stack.back().col, "expected a datum after a datum label", true);
+        }
+        break;
+      case TokKind::Atom:
+        datum = t.value;
+        have = true;
+        break;
+      case TokKind::Open: {
+        Frame f;
+        f.kind = FrameKind::List;
+        f.compound = t.compound;
+        f.open = t.open;
+        f.line = t.line;
+        f.col = t.col;
+        f.text = t.text;
+        push_frame(f, kNull, kNull);
+        break;
+      }
+      case TokKind::Close: {
+        if (stack.empty() || stack.back().kind != FrameKind::List) fail("unexpected `" + utf8_of(t.open) + "`");
+        Frame& f = stack.back();
+        if (t.open != closer_for(f.open)) {
+          fail("unexpected `" + utf8_of(t.open) + "` while looking for `" + utf8_of(closer_for(f.open)) +
+               "` to close `" + utf8_of(f.open) + "`");
+        }
+        if (f.want_tail && !f.dotted) fail("illegal use of `.`");
+        datum = finish_list(f);
+        pop_frame();
+        have = true;
+        break;
+      }
+      case TokKind::Dot: {
+        if (stack.empty() || stack.back().kind != FrameKind::List) fail("illegal use of `.`");
+        Frame& f = stack.back();
+        if (car(f.record).is_null() || f.want_tail || f.compound != Compound::List) fail("illegal use of `.`");
+        f.want_tail = true;
+        break;
+      }
+      case TokKind::Prefix: {
+        Frame f;
+        f.kind = FrameKind::Prefix;
+        f.text = t.text;
+        f.line = t.line;
+        f.col = t.col;
+        push_frame(f, t.value, kNull);
+        break;
+      }
+      case TokKind::Box:
+      case TokKind::DatumComment: {
+        Frame f;
+        f.kind = t.kind == TokKind::Box ? FrameKind::Box : FrameKind::DatumComment;
+        f.line = t.line;
+        f.col = t.col;
+        push_frame(f, kNull, kNull);
+        break;
+      }
+      case TokKind::LabelDef: {
+        if (labels.count(t.label)) fail("multiple `#" + std::to_string(t.label) + "=` definitions");
+        // Until its datum is complete, the label stands for a placeholder
+        // (an uninterned symbol), replaced once the whole datum is read.
+        Value ph = I.symbols.uninterned("datum-label");
+        keep.push_back(ph);
+        labels[t.label] = ph;
+        placeholder_bits.insert(ph.bits());
+        Frame f;
+        f.kind = FrameKind::Label;
+        f.label = t.label;
+        f.line = t.line;
+        f.col = t.col;
+        push_frame(f, kNull, kNull);
+        break;
+      }
+      case TokKind::LabelRef: {
+        auto it = labels.find(t.label);
+        if (it == labels.end()) fail("no datum labelled `#" + std::to_string(t.label) + "=`");
+        datum = it->second;
+        have = true;
+        break;
+      }
+    }
+    // Deliver a complete datum to the frames waiting for it.
+    while (have) {
+      if (stack.empty()) {
+        if (!patches.empty()) replace_placeholders(datum, patches, placeholder_bits);
+        return datum;
+      }
+      Frame& f = stack.back();
+      switch (f.kind) {
+        case FrameKind::List:
+          if (f.dotted) fail("illegal use of `.`");
+          if (f.want_tail) {
+            I.heap.set_cdr(cdr(f.record), datum);
+            f.dotted = true;
+          } else {
+            Value cell = I.heap.cons(datum, kNull);
+            if (car(f.record).is_null()) {
+              I.heap.set_car(f.record, f.compound == Compound::List ? locate(cell, f.line, f.col) : cell);
+            } else {
+              I.heap.set_cdr(cdr(f.record), cell);
+            }
+            I.heap.set_cdr(f.record, cell);
+          }
+          have = false;
+          break;
+        case FrameKind::Prefix: {
+          Value form = locate(I.list({car(f.record), datum}), f.line, f.col);
+          pop_frame();
+          datum = form;
+          break;
+        }
+        case FrameKind::Box:
+          datum = I.make_box(datum);
+          pop_frame();
+          break;
+        case FrameKind::DatumComment:
+          pop_frame();
+          have = false;
+          break;
+        case FrameKind::Label: {
+          Value ph = labels[f.label];
+          if (datum == ph) fail("datum label `#" + std::to_string(f.label) + "#` refers to itself");
+          labels[f.label] = datum;
+          keep.push_back(datum);
+          patches.emplace_back(ph, datum);
+          pop_frame();
+          break;
+        }
       }
     }
   }
 }
 
-Value Reader::read() {
-  Value v;
-  char32_t close = 0;
-  Tok t = read_item(&v, &close);
-  switch (t) {
-    case Tok::Datum: return v;
-    case Tok::Eof: return kEof;
-    case Tok::Close: {
-      std::string c;
-      utf8_append(c, close);
-      fail("unexpected `" + c + "`");
+// Replace every placeholder of a datum label inside v by its datum. The walk
+// uses its own stack and visits each pair and vector once (the datum may be
+// circular now).
+void Reader::replace_placeholders(Value v, const std::vector<std::pair<Value, Value>>& patches,
+                                  const std::unordered_set<uint64_t>& placeholders) {
+  std::unordered_map<uint64_t, Value> target;
+  for (auto& [ph, d] : patches) target[ph.bits()] = d;
+  // a label's datum may itself be another label's placeholder: resolve chains
+  auto resolve = [&](Value x) {
+    for (int guard = 0; guard < 1000 && placeholders.count(x.bits()); ++guard) {
+      auto it = target.find(x.bits());
+      if (it == target.end()) break;
+      x = it->second;
     }
-    case Tok::Dot: fail("illegal use of `.`");
+    return x;
+  };
+  std::unordered_set<uint64_t> seen;
+  std::vector<Value> todo{v};
+  while (!todo.empty()) {
+    Value x = todo.back();
+    todo.pop_back();
+    if (!x.is_object() || !seen.insert(x.bits()).second) continue;
+    if (is_pair(x)) {
+      Value a = car(x), d = cdr(x);
+      if (placeholders.count(a.bits())) I.heap.set_car(x, a = resolve(a));
+      if (placeholders.count(d.bits())) I.heap.set_cdr(x, d = resolve(d));
+      todo.push_back(d);
+      todo.push_back(a);
+    } else if (is_vector(x)) {
+      for (size_t i = 0; i < vector_length(x); ++i) {
+        Value e = vector_data(x)[i];
+        if (placeholders.count(e.bits())) {
+          vector_data(x)[i] = e = resolve(e);
+          I.heap.write_barrier(x.as_object());
+        }
+        todo.push_back(e);
+      }
+    } else if (is_type(x, Type::Box)) {
+      Value e = box_value(x);
+      if (placeholders.count(e.bits())) I.heap.store(x.as_object(), &box_value(x), e = resolve(e));
+      todo.push_back(e);
+    }
   }
-  return kEof;
 }
 
 Value read_all_from_string(Interp& I, std::string_view text, std::string_view name) {
