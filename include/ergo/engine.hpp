@@ -57,6 +57,10 @@ class Engine {
   // from a signal handler.
   void request_break();
 
+  // Ask the interpreter to flush its output and exit with status 128 + signo
+  // at its next safe point (SIGTERM, SIGHUP). Safe from any thread.
+  void request_termination(int signo);
+
   // The implementation (for the project's own tools and tests).
   Interp& interp() { return *interp_; }
 

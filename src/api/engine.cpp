@@ -22,6 +22,7 @@ Engine::~Engine() { flush(); }
 void Engine::flush() { flush_all_output_ports(*interp_); }
 
 void Engine::request_break() { ergo::request_break(*interp_); }
+void Engine::request_termination(int signo) { ergo::request_termination(*interp_, signo); }
 
 bool Engine::guarded(const std::function<void()>& f) {
   Interp& I = *interp_;

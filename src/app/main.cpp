@@ -13,7 +13,8 @@
 namespace {
 
 const char* kUsage =
-    "usage: ergo [-l ergo] [-f FILE | -e EXPRS]... [-m [ARG ...]] [-i]\n"
+    "usage: ergo [-l ergo] [-f FILE | -e EXPRS]... [-m [ARG ...]] [-i] [ARG ...]\n"
+    "       ergo FILE [ARG ...]\n"
     "\n"
     "  -f FILE, --load FILE   load FILE without printing the values of its forms\n"
     "  -e EXPRS, --eval EXPRS evaluate EXPRS, printing each result that is not void\n"
@@ -26,26 +27,43 @@ const char* kUsage =
     "\n"
     "With no arguments, ergo runs the read-eval-print loop. Options are\n"
     "processed from left to right; an uncaught error stops the rest and exits\n"
-    "with status 1.\n";
+    "with status 1. The arguments after -m, or after the options, are\n"
+    "(current-command-line-arguments) from the start.\n";
 
-// Ctrl-C: the SIGINT handler only writes a byte to a pipe; a watcher thread
-// reads it and asks the engine for a break, which wakes the main thread out
-// of any blocking wait. A write to a peer that has gone is an error of the write, not SIGPIPE.
+// Signals: the handler only writes the signal's number to a pipe; a watcher
+// thread reads it. Ctrl-C (SIGINT) asks the engine for a break, which wakes
+// the main thread out of any blocking wait. SIGTERM and SIGHUP ask it to
+// flush its output and exit; if it reaches no safe point within a few
+// seconds (a long C++ computation), the watcher exits the process itself.
+// A write to a peer that has gone is an error of the write, not SIGPIPE.
 int g_break_pipe[2] = {-1, -1};
 ergo::Engine* g_break_engine = nullptr;  // set once, before the watcher reads it
 
-void on_sigint(int) {
-  char c = 1;
+void on_signal(int sig) {
+  char c = char(sig);
   ssize_t r = ::write(g_break_pipe[1], &c, 1);
   (void)r;
+}
+
+void* termination_deadline(void* sig) {
+  ::sleep(3);
+  std::_Exit(128 + int(reinterpret_cast<intptr_t>(sig)));
+  return nullptr;
 }
 
 void* break_watcher(void*) {
   for (;;) {
     char c;
     ssize_t r = ::read(g_break_pipe[0], &c, 1);
-    if (r <= 0) continue;
-    if (g_break_engine) g_break_engine->request_break();
+    if (r <= 0 || !g_break_engine) continue;
+    if (c == SIGINT) {
+      g_break_engine->request_break();
+      continue;
+    }
+    g_break_engine->request_termination(c);
+    pthread_t t;
+    if (pthread_create(&t, nullptr, termination_deadline, reinterpret_cast<void*>(intptr_t(c))) == 0)
+      pthread_detach(t);
   }
   return nullptr;
 }
@@ -57,10 +75,12 @@ void install_signal_handlers(ergo::Engine& engine) {
   pthread_create(&t, nullptr, break_watcher, nullptr);
   pthread_detach(t);
   struct sigaction sa{};
-  sa.sa_handler = on_sigint;
+  sa.sa_handler = on_signal;
   sigemptyset(&sa.sa_mask);
   sa.sa_flags = SA_RESTART;
   sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+  sigaction(SIGHUP, &sa, nullptr);
 }
 
 struct Job {
@@ -92,8 +112,37 @@ void run(Job* job) {
   ergo::Engine& engine = *new ergo::Engine;
   install_signal_handlers(engine);
   bool want_repl = args.empty();
+  // As in Racket, the arguments after -m, or from the first argument that is
+  // not an option, are (current-command-line-arguments) from the start, so
+  // a file can read them while it loads. A first argument that is a file
+  // name is loaded, as with -f.
+  size_t trailing = args.size();
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
+    if (a == "-m" || a == "--main") {
+      engine.set_command_line_arguments(std::vector<std::string>(args.begin() + long(i) + 1, args.end()));
+      break;
+    }
+    if (a == "-f" || a == "--load" || a == "-e" || a == "--eval" || a == "-l" || a == "--lib") {
+      ++i;
+      continue;
+    }
+    if (!a.empty() && a[0] != '-') {
+      trailing = i == 0 ? 1 : i;
+      engine.set_command_line_arguments(std::vector<std::string>(args.begin() + long(trailing), args.end()));
+      break;
+    }
+  }
+  if (trailing == 1 && !args[0].empty() && args[0][0] != '-') {
+    if (!engine.load_file(args[0])) {
+      report(engine);
+      job->status = 1;
+      return;
+    }
+  }
+  for (size_t i = 0; i < trailing; ++i) {
+    const std::string& a = args[i];
+    if (i == 0 && trailing == 1 && !a.empty() && a[0] != '-') break;  // loaded above
     auto need = [&](const char* what) -> const std::string& {
       if (i + 1 >= args.size()) {
         std::fprintf(stderr, "ergo: %s expects %s\n%s", a.c_str(), what, kUsage);
@@ -119,7 +168,6 @@ void run(Job* job) {
       want_repl = true;
     } else if (a == "-m" || a == "--main") {
       std::vector<std::string> rest(args.begin() + long(i) + 1, args.end());
-      engine.set_command_line_arguments(rest);
       if (!engine.call_main(rest)) {
         report(engine);
         job->status = 1;

@@ -7,6 +7,7 @@
 #include "print/pretty.hpp"
 #include "read/reader.hpp"
 #include "data/port.hpp"
+#include "runtime/format.hpp"
 #include "runtime/print_prims.hpp"
 #include "data/structs.hpp"
 #include "vm/vm.hpp"
@@ -59,6 +60,42 @@ void protect(Interp& I, F&& f) {
   I.vm().winders = kNull;
 }
 
+// REPL commands, as Racket's REPL has them: a datum ,name (read as
+// (unquote name)) at the prompt. `next` reads the command's argument.
+// Returns true when the datum was a command; *quit is set by ,exit.
+const char* kReplHelp =
+    "; REPL commands:\n"
+    ";   ,help          show this list\n"
+    ";   ,exit [code]   leave the REPL (and ergo) with the status code, 0 by default\n"
+    ";   ,enter FILE    load FILE (a string or a name) into the session\n"
+    ";   ,quit          the same as ,exit\n";
+
+template <class Next>
+bool repl_command(Interp& I, Value d, Next next, bool* quit, int* status) {
+  if (!is_pair(d) || car(d) != I.sym.unquote || !is_pair(cdr(d)) || !is_symbol(car(cdr(d)))) return false;
+  std::string name(symbol_name(car(cdr(d))));
+  Port& out = I.output_port();
+  if (name == "help" || name == "h" || name == "?") {
+    out.write(kReplHelp);
+  } else if (name == "exit" || name == "quit" || name == "q") {
+    Value code = next(false);
+    *status = code.is_fixnum() ? int(code.as_fixnum()) : 0;
+    *quit = true;
+  } else if (name == "enter" || name == "load") {
+    Value f = next(true);
+    std::string path = is_string(f) ? string_utf8(f) : is_symbol(f) ? std::string(symbol_name(f)) : "";
+    if (path.empty()) {
+      report_error(I, "," + name + ": expected a file name");
+    } else {
+      protect(I, [&] { I.load_file(path); });
+    }
+  } else {
+    report_error(I, "unknown REPL command ," + name + " (,help lists them)");
+  }
+  out.flush();
+  return true;
+}
+
 int repl_pipe(Interp& I) {
   Port& in = *port_of(I.stdin_port);
   Port& out = I.output_port();
@@ -84,6 +121,26 @@ int repl_pipe(Interp& I) {
     if (d.is_eof()) break;
     out.reset_column();
     RootedValue keep(I.heap, d);
+    bool quit = false;
+    int status = 0;
+    auto next = [&](bool required) -> Value {
+      // the argument of a command: the rest of its line
+      if (!required) {
+        int c;
+        while ((c = in.peek_char()) == ' ' || c == '\t') in.read_char();
+        if (c == '\n' || c < 0) return kFalse;
+      }
+      Value v = kFalse;
+      protect(I, [&] { v = reader.read(); });
+      return v;
+    };
+    if (repl_command(I, keep.get(), next, &quit, &status)) {
+      if (quit) {
+        out.flush();
+        return status;
+      }
+      continue;
+    }
     protect(I, [&] { show(I, I.eval(keep.get())); });
     port_of(I.stdout_port)->flush();
   }
@@ -96,10 +153,14 @@ int repl_terminal(Interp& I) {
   Port& out = I.output_port();
   std::string buffer;
   using_history();
+  out.write(std::string("Welcome to ERGO ") + version() + ", an R7RS and Racket-style Scheme. ,help for commands.\n");
   for (;;) {
     fresh_line(out);
     out.flush();
     char* line = readline(buffer.empty() ? "> " : "");
+    // Ctrl-C while waiting at the prompt asks for a break that has nothing
+    // to break: drop it, rather than breaking the next evaluation.
+    I.break_requested.store(0);
     if (!line) break;
     if (*line) add_history(line);
     buffer += line;
@@ -124,7 +185,21 @@ int repl_terminal(Interp& I) {
     if (incomplete) continue;
     buffer.clear();
     out.reset_column();
-    for (Value d : data.vec()) {
+    for (size_t k = 0; k < data.size(); ++k) {
+      Value d = data[k];
+      bool quit = false;
+      int status = 0;
+      auto next = [&](bool required) -> Value {
+        if (k + 1 < data.size()) return data[++k];
+        return kFalse;
+      };
+      if (repl_command(I, d, next, &quit, &status)) {
+        if (quit) {
+          out.flush();
+          return status;
+        }
+        continue;
+      }
       protect(I, [&] { show(I, I.eval(d)); });
       out.flush();
     }

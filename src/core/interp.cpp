@@ -18,6 +18,7 @@
 #include "online/tcp.hpp"
 #include "online/threads.hpp"
 #include "core/embedded.hpp"
+#include "core/interrupts.hpp"
 #include "print/printer.hpp"
 #include "read/reader.hpp"
 #include "data/hash.hpp"
@@ -224,7 +225,11 @@ uint8_t Interp::inline_op_for(Value cell, int argc) const {
 Value Interp::apply(Value proc, const Value* args, int argc) { return current_->vm->apply(proc, args, argc); }
 
 void Interp::safe_point() {
-  if (current_ == &main_thread_ && break_requested.exchange(0)) throw_exn(*this, ExnKind::Break, "user break");
+  if (current_ == &main_thread_) {
+    int b = break_requested.exchange(0);
+    if (b >= kBreakSignalBase) exit_on_signal(*this, b - kBreakSignalBase);
+    if (b) throw_exn(*this, ExnKind::Break, "user break");
+  }
   if (current_->kill_requested) throw ThreadKilled{};
   if (gil.waiting() > 0) gil.maybe_yield(*this, *current_);
 }
@@ -367,6 +372,14 @@ Value Interp::current_output() { return as_generic(param_current_output)->vals[0
 Value Interp::current_error() { return as_generic(param_current_error)->vals[0]; }
 Value Interp::current_input() { return as_generic(param_current_input)->vals[0]; }
 Port& Interp::output_port() { return *port_of(current_output()); }
+
+void exit_on_signal(Interp& I, int signo) {
+  port_of(I.stdout_port)->flush();
+  port_of(I.stderr_port)->flush();
+  std::fflush(stdout);
+  std::fflush(stderr);
+  std::_Exit(128 + signo);
+}
 Port& Interp::error_port() { return *port_of(current_error()); }
 
 // ---------------------------------------------------------------------------

@@ -20,7 +20,10 @@ bool interruption_pending(Interp& I, ThreadContext& t) {
 void check_interruptions(Interp& I) {
   ThreadContext& me = I.current_thread();
   if (me.kill_requested.load()) throw ThreadKilled{};
-  if (me.is_main && I.break_requested.exchange(0)) throw_exn(I, ExnKind::Break, "user break");
+  if (!me.is_main) return;
+  int b = I.break_requested.exchange(0);
+  if (b >= kBreakSignalBase) exit_on_signal(I, b - kBreakSignalBase);
+  if (b) throw_exn(I, ExnKind::Break, "user break");
 }
 
 void wake_thread(Interp& I, ThreadContext& t) {
@@ -36,6 +39,11 @@ void wake_thread(Interp& I, ThreadContext& t) {
 
 void request_break(Interp& I) {
   I.break_requested.store(1);
+  wake_thread(I, I.main_thread());
+}
+
+void request_termination(Interp& I, int signo) {
+  I.break_requested.store(kBreakSignalBase + signo);
   wake_thread(I, I.main_thread());
 }
 

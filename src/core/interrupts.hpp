@@ -26,6 +26,15 @@ void wake_thread(Interp& I, ThreadContext& t);
 // Record a break (from a signal watcher, any thread) and wake the main thread.
 void request_break(Interp& I);
 
+// A termination signal (SIGTERM, SIGHUP) asks the main thread to stop at its
+// next safe point, where exit_on_signal flushes standard output and error
+// and ends the process with status 128 + signo (so what a program printed
+// before it was killed is not lost). break_requested holds
+// kBreakSignalBase + signo meanwhile.
+constexpr int kBreakSignalBase = 1000;
+void request_termination(Interp& I, int signo);
+[[noreturn]] void exit_on_signal(Interp& I, int signo);
+
 // Wait on cv (with Gil::mutex() held in lk, and the GIL held by the caller)
 // until done() or the deadline (none when until is null), releasing the GIL
 // meanwhile. Returns done(); on an interruption the GIL is re-acquired and
