@@ -1,6 +1,7 @@
 #!/bin/bash
-# repl-tty.sh — the interactive REPL in a real terminal (tmux): values, errors,
-# Ctrl-C breaking a runaway loop, and the REPL carrying on after each.
+# repl-tty.sh — the interactive REPL in a real terminal (tmux): the banner, values,
+# errors, Ctrl-C at the prompt (harmless) and breaking a runaway loop, ,help,
+# and the REPL carrying on after each.
 #
 #   tests/cli/repl-tty.sh path/to/ergo      (exit 77 = skipped: no tmux)
 set -u
@@ -21,7 +22,15 @@ screen_has() {  # screen_has TEXT: wait up to 10 s for TEXT on the screen
   exit 1
 }
 
+screen_has "Welcome to ERGO"
 screen_has ">"
+# Ctrl-C at an empty prompt breaks nothing: the next line is evaluated
+tm send-keys -t "$session" C-c;                             sleep 0.3
+tm send-keys -t "$session" '(+ 40 2)' Enter;                screen_has "42"
+if tm capture-pane -p -t "$session" | grep -qF "user break"; then
+  echo "FAIL: Ctrl-C at the prompt broke the next evaluation:"; tm capture-pane -p -t "$session"; exit 1
+fi
+tm send-keys -t "$session" ',help' Enter;                   screen_has ",enter FILE"
 tm send-keys -t "$session" '(+ 1 2)' Enter;                 screen_has "3"
 tm send-keys -t "$session" '(let loop () (loop))' Enter;    sleep 0.5
 tm send-keys -t "$session" C-c;                             screen_has "; user break"

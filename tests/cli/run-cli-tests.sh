@@ -102,5 +102,39 @@ check "REPL after -f" "$(printf '> 3\n> ')" "$repl_out"
 repl_out=$(printf '(display (+ 1\n' | "$ergo" -i 2>&1; echo "rc=$?")
 contains "REPL ends on an unfinished datum" "rc=" "$repl_out"
 
+# the arguments after -m, or after the options, are current-command-line-arguments while the file loads
+cat > args.scm <<'SCM'
+(display (current-command-line-arguments)) (newline)
+(define (main . a) (length a))
+SCM
+check "arguments seen while loading, with -m" "$(printf '#(x y)\n2')" "$("$ergo" -f args.scm -m x y)"
+check "trailing arguments after -e" "$(printf '#(a b)\n3')" "$("$ergo" -f args.scm -e '(+ 1 2)' a b)"
+check "ergo FILE ARG ..." "#(p q)" "$("$ergo" args.scm p q)"
+check "no arguments" "#()" "$("$ergo" -f args.scm)"
+
+# what a program printed before SIGTERM or SIGHUP ended it is on its standard output
+cat > loop.scm <<'SCM'
+(displayln "started")
+(let loop ((i 0)) (loop (+ i 1)))
+SCM
+timeout -s TERM 1 "$ergo" -f loop.scm > term.out; rc=$?
+check "output flushed on SIGTERM" "started" "$(cat term.out)"
+check "status after SIGTERM" "124" "$rc"
+timeout -s HUP 1 "$ergo" -f loop.scm > hup.out
+check "output flushed on SIGHUP" "started" "$(cat hup.out)"
+timeout -s TERM 1 "$ergo" -e '(displayln "waiting")' -e '(sleep 30)' > sleep.out
+check "output flushed on SIGTERM during a wait" "waiting" "$(cat sleep.out)"
+"$ergo" -f loop.scm > direct.out & pid=$!; sleep 0.5; kill -TERM $pid; wait $pid; rc=$?
+check "exit status 128+15 on SIGTERM" "143" "$rc"
+
+# REPL commands: ,help ,enter FILE ,exit CODE
+repl_out=$(printf ',help\n,enter args.scm\n(main 1 2)\n,exit 3\n(+ 5 5)\n' | "$ergo" -i 2>&1); rc=$?
+contains "REPL ,help" ",enter FILE" "$repl_out"
+contains "REPL ,enter loads the file" "$(printf '> #()\n> 2')" "$repl_out"
+check "REPL ,exit 3 ends with status 3" "3" "$rc"
+contains "REPL ,exit stops reading" "" "$repl_out"
+if [[ "$repl_out" == *10* ]]; then echo "FAIL REPL evaluated a form after ,exit"; failures=$((failures + 1)); fi
+contains "unknown REPL command" "unknown REPL command ,frob" "$(printf ',frob\n' | "$ergo" -i 2>&1)"
+
 echo "$((count - failures)) passed, $failures failed"
 [ "$failures" -eq 0 ]
