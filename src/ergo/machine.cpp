@@ -6,6 +6,7 @@
 #include "print/printer.hpp"
 #include "read/reader.hpp"
 #include "data/port.hpp"
+#include "data/procs.hpp"
 #include "vm/vm.hpp"
 
 namespace ergo {
@@ -287,6 +288,12 @@ Value Machine::run(Value program) {
           }
           case ProgKind::Act: {
             Value a = call0(prog_op(p, 0));
+            // (:act go!) where go! takes parameters gives the procedure
+            // that makes go! actions: a mistake, not an action
+            if (is_procedure_value(I, a))
+              throw_contract(I, ":act", "expected an action, given a procedure: " +
+                                            print_to_string(I, a, PrintStyle::Print) +
+                                            "\n  (an action with parameters is written (:act (name arg ...)))");
             next = step(a);
             break;
           }

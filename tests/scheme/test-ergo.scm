@@ -82,3 +82,11 @@
 
 ;; the planner
 (test "simplan" '(inc! inc!) (ergo-simplan (lambda () (= n 3)) '(dec! inc!)))
+
+;; A student mistake: (:act go!) when go! takes parameters is an error, not a plan holding a procedure.
+(define-fluents act-mistake-pos 0)
+(define-action (act-mistake-go! n) #:prereq #t act-mistake-pos (+ act-mistake-pos n))
+(test ":act of an action with parameters, without them"
+      '(exception ":act: expected an action, given a procedure: #<procedure:act-mistake-go!>\n  (an action with parameters is written (:act (name arg ...)))")
+      (ergo-do (:act act-mistake-go!)))
+(test ":act with the parameters" '((act-mistake-go! 2)) (ergo-do (:act (act-mistake-go! 2))))
