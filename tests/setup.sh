@@ -14,6 +14,8 @@ libfmt-dev
 catch2
 tmux
 graphviz
+chromium
+python3
 python3-pytest
 "
 missing=""

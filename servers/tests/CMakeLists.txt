@@ -53,3 +53,7 @@ add_test(NAME servers-squirrel-book
          COMMAND bash ${SERVERS_CLI}/squirrel-world-book.sh $<TARGET_FILE:ergo> $<TARGET_FILE:squirrel-world> ${CMAKE_SOURCE_DIR})
 set_tests_properties(servers-squirrel-book PROPERTIES
                      TIMEOUT 180 SKIP_RETURN_CODE 77 RESOURCE_LOCK tcp-port-8123)
+# Its browser view, in headless Chromium (tests/setup.sh installs chromium and python3).
+add_test(NAME servers-squirrel-browser
+         COMMAND /usr/bin/python3 ${SERVERS_CLI}/squirrel-world-browser.py $<TARGET_FILE:squirrel-world>)
+set_tests_properties(servers-squirrel-browser PROPERTIES TIMEOUT 120)
