@@ -29,8 +29,8 @@ std::string header(const Snapshot& s, const std::string& help) {
     state = fmt::format("waiting for {} more squirrel{}", s.waiting, s.waiting == 1 ? "" : "s");
   else
     state = "playing";
-  return fmt::format("Squirrel World  time {} of {}  speed {}  seed {}  {}  {}", s.time,
-                     s.time_limit, s.speed, s.seed, state, help);
+  return fmt::format("Squirrel World  time {} of {}  {}  seed {}  {}  {}", s.time, s.time_limit,
+                     clock_text(s), s.seed, state, help);
 }
 
 std::string squirrel_line(const Snapshot& s, int i, bool color) {

@@ -236,15 +236,20 @@ std::string Game::listen(int seat) const {
   return out + ")";
 }
 
-std::string result_line(const Game& g, std::uint64_t seed, double now, std::string_view end) {
+std::string result_line(const Game& g, std::uint64_t seed, double time, std::string_view end) {
+  return result_line(g, seed, time, end, std::vector<double>(g.squirrels().size(), time));
+}
+
+std::string result_line(const Game& g, std::uint64_t seed, double time, std::string_view end,
+                        const std::vector<double>& times) {
   std::string line = fmt::format("(squirrel-world (seed {}) (time {}) (end {}) (winner {}) (squirrels",
-                                 seed, static_cast<long long>(std::floor(now)), end,
+                                 seed, static_cast<long long>(std::floor(time)), end,
                                  g.winner() ? g.squirrel(*g.winner()).name : "#f");
   for (int i = 0; i < static_cast<int>(g.squirrels().size()); ++i) {
     const Squirrel& s = g.squirrel(i);
     line += fmt::format(" ({} {} (acorns {}) (eaten {}) (energy {}) (actions {}))", s.name,
                         fate_name(s.fate), s.carrying, s.eaten,
-                        static_cast<long long>(std::floor(g.energy(i, now))), s.actions);
+                        static_cast<long long>(std::floor(g.energy(i, times[i]))), s.actions);
   }
   return line + "))";
 }

@@ -72,8 +72,10 @@ struct Outcome {
 
 // The game: the world, the squirrels, the clock's readings given by the
 // caller (in ticks; the game never reads a clock itself). An action's effect
-// happens when it starts; its answer is due `duration` ticks later. Every
-// method that takes `now` expects it never to decrease from call to call.
+// happens when it starts; its answer is due `duration` ticks later. `now` is
+// the time for the squirrel concerned: with one clock for all (the real-time
+// clock) or one clock per squirrel (the actions clock of world_server.hpp),
+// each squirrel's readings never decrease.
 class Game {
  public:
   Game(World world, Rules rules = {});
@@ -127,7 +129,11 @@ class Game {
 // The result of the game as one line of data:
 //   (squirrel-world (seed 42) (time 5123) (end won) (winner Edgy)
 //    (squirrels (Nutty starved (acorns 0) (eaten 1) (energy 0) (actions 412)) ...))
-// `end` is why it ended: won, time, empty (nobody left in play) or stopped.
-std::string result_line(const Game& g, std::uint64_t seed, double now, std::string_view end);
+// `end` is why it ended: won, time, empty (nobody left in play), idle or
+// stopped. `times` holds each squirrel's reading of the clock at the end
+// (for its energy left); the overload without reads `time` for all.
+std::string result_line(const Game& g, std::uint64_t seed, double time, std::string_view end,
+                        const std::vector<double>& times);
+std::string result_line(const Game& g, std::uint64_t seed, double time, std::string_view end);
 
 }  // namespace servers::squirrels

@@ -3,6 +3,7 @@
 // Up to four squirrel programs connect over TCP and play in a world of acorns
 // and walls made from a seed; the game can be watched in the terminal and in
 // browsers; at its end one line of data on standard output gives the result.
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <memory>
@@ -39,7 +40,10 @@ OptionSpec spec() {
       "At the end of the game the result is printed on standard output as one line.",
       [](OptionSpec& s) {
         s.value("--seed", "N", "the seed of the world (default: random; the log says which)")
-            .value("--speed", "FACTOR", "how much faster than 80 ticks a second the clock runs (default 1)")
+            .value("--clock", "KIND", "real (80 ticks a second, the default) or actions (see the README)")
+            .value("--speed", "FACTOR", "how much faster than 80 ticks a second the real clock runs (default 1)")
+            .value("--pace", "TICKS", "actions clock: the ticks between an answer and the next action (default 8)")
+            .value("--idle", "SECONDS", "actions clock: end the game when nobody acts for this long (default 10)")
             .value("--players", "N", "start the clock when N squirrels have connected (default 1)")
             .value("--time-limit", "TICKS", "end the game at this time (default 100000)")
             .value("--energy", "TICKS", "a squirrel's energy at the start, and at most (default 3000)")
@@ -90,6 +94,25 @@ int main(int argc, char** argv) {
   } else {
     settings.seed = random_seed();
   }
+  if (o.has("--clock")) {
+    std::string kind = o.get("--clock", "");
+    if (kind == "actions") settings.clock = ClockKind::Actions;
+    else if (kind != "real") return usage_error(s, fmt::format("--clock takes real or actions, not '{}'", kind));
+  }
+  const bool actions_clock = settings.clock == ClockKind::Actions;
+  if (actions_clock && o.has("--speed")) return usage_error(s, "--speed is for the real clock, not --clock actions");
+  if (!actions_clock && (o.has("--pace") || o.has("--idle")))
+    return usage_error(s, "--pace and --idle are for --clock actions");
+  if (o.has("--pace")) {
+    Result<double> v = parse_real(o.get("--pace", ""), "--pace", 0, 100000);
+    if (!v) return usage_error(s, v.error());
+    settings.pace = *v;
+  }
+  if (o.has("--idle")) {
+    Result<double> v = parse_real(o.get("--idle", ""), "--idle", 0.1, 86400);
+    if (!v) return usage_error(s, v.error());
+    settings.idle = std::chrono::milliseconds(std::llround(*v * 1000));
+  }
   if (o.has("--speed")) {
     Result<double> v = parse_real(o.get("--speed", ""), "--speed", 0.01, 100000);
     if (!v) return usage_error(s, v.error());
@@ -136,8 +159,10 @@ int main(int argc, char** argv) {
   log.notice("seed {}", settings.seed);
   for (const WallSegment& w : segments)
     log.info("a wall from ({} {}) to ({} {})", w.x0, w.y0, w.x1, w.y1);
-  log.info("{} acorns; speed {}; the clock starts with {} squirrel{}", game.world().total_acorns(),
-           settings.speed, settings.players, settings.players == 1 ? "" : "s");
+  log.info("{} acorns; {}; the clock starts with {} squirrel{}", game.world().total_acorns(),
+           actions_clock ? fmt::format("the actions clock, pace {}", settings.pace)
+                         : fmt::format("speed {}", settings.speed),
+           settings.players, settings.players == 1 ? "" : "s");
 
   boost::asio::io_context io;
   SquirrelWorld world(io, game, settings);

@@ -7,12 +7,12 @@
 
 namespace servers::squirrels {
 
-Snapshot take_snapshot(const Game& g, double now, double speed, std::uint64_t seed, int waiting,
-                       const std::string& end) {
+Snapshot take_snapshot(const Game& g, double time, const std::vector<double>& times, double speed,
+                       std::uint64_t seed, int waiting, const std::string& end) {
   Snapshot s;
   s.columns = g.world().columns();
   s.rows = g.world().rows();
-  s.time = static_cast<long>(std::floor(now));
+  s.time = static_cast<long>(std::floor(time));
   s.time_limit = static_cast<long>(g.rules().time_limit);
   s.speed = speed;
   s.seed = seed;
@@ -24,6 +24,7 @@ Snapshot take_snapshot(const Game& g, double now, double speed, std::uint64_t se
   s.acorns = g.world().acorn_cells();
   for (int i = 0; i < static_cast<int>(g.squirrels().size()); ++i) {
     const Squirrel& q = g.squirrel(i);
+    const double now = times[i];
     SquirrelView v;
     v.name = q.name;
     v.cell = q.cell;
@@ -40,11 +41,15 @@ Snapshot take_snapshot(const Game& g, double now, double speed, std::uint64_t se
   return s;
 }
 
+std::string clock_text(const Snapshot& s) {
+  return s.speed > 0 ? fmt::format("speed {}", s.speed) : std::string("actions clock");
+}
+
 std::string snapshot_json(const Snapshot& s) {
   std::string out = fmt::format(
-      "{{\"columns\":{},\"rows\":{},\"time\":{},\"limit\":{},\"speed\":{},\"seed\":\"{}\","
-      "\"started\":{},\"waiting\":{},\"end\":\"{}\",\"winner\":{},\"walls\":[",
-      s.columns, s.rows, s.time, s.time_limit, s.speed, s.seed, s.started ? "true" : "false",
+      "{{\"columns\":{},\"rows\":{},\"time\":{},\"limit\":{},\"speed\":{},\"clock\":\"{}\","
+      "\"seed\":\"{}\",\"started\":{},\"waiting\":{},\"end\":\"{}\",\"winner\":{},\"walls\":[",
+      s.columns, s.rows, s.time, s.time_limit, s.speed, clock_text(s), s.seed, s.started ? "true" : "false",
       s.waiting, s.end, s.winner ? "\"" + *s.winner + "\"" : "null");
   for (size_t i = 0; i < s.walls.size(); ++i) {
     const WallSegment& w = s.walls[i];

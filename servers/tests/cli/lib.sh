@@ -39,7 +39,7 @@ wait_until() {
 gone() { ! kill -0 "$1" 2>/dev/null; }
 
 # listening_or_gone LOG PID: the log says "listening on", or the process has ended.
-listening_or_gone() { grep -q 'listening on' "$1" || gone "$2"; }
+listening_or_gone() { grep -qs 'listening on' "$1" || gone "$2"; }
 
 # start_server NAME COMMAND...: runs the command in the background with its
 # stderr in $TMP/NAME.log and stdout in $TMP/NAME.out, waits (at most 10 s,

@@ -11,10 +11,11 @@ wait_game() {
   if wait_until 40 gone "$1"; then wait "$1"; STATUS=$?; else STATUS=timeout; fi
 }
 
-# Seed 87 has acorns at (0,28) and (0,24), on Nutty's way north; at speed 4 each of ergo's
-# actions costs Nutty about 37 ticks (ergo rests 0.1 s after each), so it is hungry, below
-# 25%, after some 60 actions, and eats one of the acorns it carries at about time 2750.
-start_server one "$SERVER" 0 --seed 87 --speed 4 --time-limit 3300 --view none || exit 1
+# Seed 87 has acorns at (0,28) and (0,24), on Nutty's way north. The actions clock makes the
+# game the same however busy the machine is: with a pace of 32 ticks after each answer (what
+# ergo's 0.1 s rest after each action costs at speed 4), Nutty is below 25% when it feels at
+# the end of its first column, and eats one of the acorns it carries, at time 2731.
+start_server one "$SERVER" 0 --seed 87 --clock actions --pace 32 --time-limit 3300 --view none || exit 1
 (cd "$TMP" && timeout 60 "$ERGO" -f "$SQ/systematic-main.scm" -m "$PORT" >"$TMP/sys.out" 2>"$TMP/sys.err")
 status=$?
 check "the systematic squirrel ends when the game does: status 0" [ "$status" = 0 ]
@@ -22,16 +23,17 @@ check "... saying why" grep -q "The Squirrel World closed the connection: Nutty 
 wait_game "$PID"
 check "the server ends with the game: status 0" [ "$STATUS" = 0 ]
 check "the squirrel picks the acorns on its way" \
-  bash -c "grep -q 'Nutty picks an acorn at (0 28)' '$TMP/one.log' && grep -q 'Nutty picks an acorn at (0 24)' '$TMP/one.log'"
-check "... and eats one when hungry" grep -q 'Nutty eats an acorn at time' "$TMP/one.log"
-check "its status reports are on its standard output" grep -qE '^Energy=[0-9]+ Carrying=[12] Stashed=0$' "$TMP/sys.out"
-check "... with the hunger it felt" grep -q '^\*\*\* Low energy! Energy=[0-9]* Carrying=2 Stashed=0$' "$TMP/sys.out"
+  bash -c "grep -q 'Nutty picks an acorn at (0 28) at time 69' '$TMP/one.log' &&
+           grep -q 'Nutty picks an acorn at (0 24) at time 644' '$TMP/one.log'"
+check "... and eats one when hungry" grep -q 'Nutty eats an acorn at time 2731' "$TMP/one.log"
+check "its status reports are on its standard output, with the hunger it felt" \
+  diff - "$TMP/sys.out" <<<$'*** Low energy! Energy=10 Carrying=2 Stashed=0\nEnergy=96 Carrying=1 Stashed=0'
 r=$(grep '^(squirrel-world ' "$TMP/one.out")
 echo "result: $r"
 check "the result line: the time limit, Nutty still playing with one acorn, one eaten" \
-  grep -qE '^\(squirrel-world \(seed 87\) \(time 3300\) \(end time\) \(winner #f\) \(squirrels \(Nutty playing \(acorns 1\) \(eaten 1\) \(energy [0-9]+\) \(actions [0-9]+\)\) \(Skwirl absent' <<<"$r"
+  grep -qF '(squirrel-world (seed 87) (time 3300) (end time) (winner #f) (squirrels (Nutty playing (acorns 1) (eaten 1) (energy 2400) (actions 90)) (Skwirl absent' <<<"$r"
 
-# Four at once: the clock starts when all four have connected.
+# Four at once: the clock starts when all four have connected. The real clock, at speed 4.
 start_server four "$SERVER" 0 --seed 87 --speed 4 --players 4 --time-limit 1500 --view none || exit 1
 pids=()
 (cd "$TMP" && exec timeout 60 "$ERGO" -f "$SQ/systematic-main.scm" -m "$PORT" >"$TMP/p1.out" 2>"$TMP/p1.err") &

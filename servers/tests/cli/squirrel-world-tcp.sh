@@ -142,13 +142,58 @@ check "SIGTERM ends the game: status 0" [ "$STATUS" = 0 ]
 check "... with a result line (end stopped)" grep -qE '\(end stopped\).*\(Nutty playing ' "$TMP/stopped.out"
 exec 3<&-
 
+# --- The actions clock: each squirrel's own, moved only by its actions -------------------
+start_server acts "$SERVER" 0 --seed 1 --clock actions --pace 8 --view none || exit 1
+exec 3<>"/dev/tcp/127.0.0.1/$PORT"
+read_reply 3
+t0=$(date +%s%N)
+for i in 1 2 3 4 5 6 7 8 9 10; do ask 3 left; done
+ask 3 eat
+t1=$(date +%s%N)
+check "with the actions clock, answers come at once (11 took $(((t1 - t0) / 1000000)) ms)" [ $(((t1 - t0) / 1000000)) -lt 2000 ]
+check "... and time is what the actions took: 10 lefts and an eat, 9 + 9 ... + 69 = 159 ticks: 95%" \
+  answers 3 feel '^95$'
+exec 3<&-
+wait_exit "$PID"
+check "the result has the time of the squirrel's clock when it left: 158 + 9" grep -qE '^\(squirrel-world \(seed 1\) \(time 167\) \(end empty\)' "$TMP/acts.out"
+
+start_server short "$SERVER" 0 --seed 1 --clock actions --energy 50 --view none || exit 1
+exec 3<>"/dev/tcp/127.0.0.1/$PORT"
+read_reply 3
+n=0
+while ask 3 left; do n=$((n + 1)); done
+check "energy 50, 9 ticks an action: six answers, then the squirrel starves ($n)" [ "$n" = 6 ]
+exec 3<&-
+wait_exit "$PID"
+check "... at time 50" grep -qE '\(time 50\) \(end empty\) \(winner #f\) \(squirrels \(Nutty starved ' "$TMP/short.out"
+
+start_server limit2 "$SERVER" 0 --seed 1 --clock actions --time-limit 100 --view none || exit 1
+exec 3<>"/dev/tcp/127.0.0.1/$PORT"
+read_reply 3
+n=0
+while ask 3 left; do n=$((n + 1)); done
+check "time limit 100: twelve answers (the last one at 100), then the end ($n)" [ "$n" = 12 ]
+exec 3<&-
+wait_exit "$PID"
+check "... ended by time, Nutty still playing with 3000 - 108 left" \
+  grep -qE '\(time 100\) \(end time\) \(winner #f\) \(squirrels \(Nutty playing \(acorns 0\) \(eaten 0\) \(energy 2900\) \(actions 12\)\)' "$TMP/limit2.out"
+
+start_server idle "$SERVER" 0 --seed 1 --clock actions --idle 0.5 --view none || exit 1
+exec 3<>"/dev/tcp/127.0.0.1/$PORT"
+read_reply 3
+check "nobody acting for --idle seconds ends the game" closed 3
+exec 3<&-
+wait_exit "$PID"
+check "... (end idle)" grep -q '(end idle)' "$TMP/idle.out"
+
 # --- Errors -----------------------------------------------------------------------------
 start_server holder "$SERVER" 0 --view none --quiet || exit 1
 "$SERVER" "$PORT" --view none >"$TMP/out" 2>"$TMP/err"
 status=$?
 check "a taken port: exit status 1" [ "$status" = 1 ]
 check "... with a clear message" grep -q "cannot listen on 127.0.0.1:$PORT: the port is already taken" "$TMP/err"
-for bad in "--speed 0" "--players 5" "--view bogus" "--web-port 9000" "--seed x" "1 --port 2" "--energy 0"; do
+for bad in "--speed 0" "--players 5" "--view bogus" "--web-port 9000" "--seed x" "1 --port 2" "--energy 0" \
+           "--clock fast" "--clock actions --speed 2" "--pace 3"; do
   # shellcheck disable=SC2086
   "$SERVER" $bad 2>"$TMP/err" >/dev/null; status=$?
   check "usage error: $bad (status 2)" [ "$status" = 2 ]

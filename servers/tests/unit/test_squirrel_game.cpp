@@ -237,7 +237,7 @@ TEST_CASE("the terminal's board shows the squirrels, the acorns and the walls", 
   w.build({5, 5}, Heading::East);
   w.build({7, 7}, Heading::South);
   Game g = four_squirrels(std::move(w));
-  Snapshot s = take_snapshot(g, 10, 1, 42, 0, "");
+  Snapshot s = take_snapshot(g, 10, std::vector<double>(4, 10.0), 1, 42, 0, "");
   std::vector<std::string> lines = render_board(s, {"an event"}, "q quits", false);
   REQUIRE(static_cast<int>(lines.size()) == board_rows(30, 1));
   for (int y = 0; y < 30; ++y) CHECK(static_cast<int>(lines[2 + y].size()) == board_columns(50));
