@@ -19,20 +19,19 @@ result() { grep -m1 '^(squirrel-world ' "$TMP/$1.out"; }
 LEGAL='^\(left right forward pick drop eat build feel look smell listen quit\)$'
 
 # --- One squirrel: the protocol ---------------------------------------------------------
-start_server one "$SERVER" 0 --seed 5 --speed 40 --view none || exit 1
+# (on the actions clock, so that the energy does not depend on how fast this script runs)
+start_server one "$SERVER" 0 --seed 5 --clock actions --view none || exit 1
 check "the seed is logged" grep -qx 'squirrel-world: seed 5' "$TMP/one.log"
 exec 3<>"/dev/tcp/127.0.0.1/$PORT"
 read_reply 3
 check "the first client is Nutty" [ "$REPLY" = Nutty ]
-ask 3 feel
-check "feel: (almost) full energy ($REPLY)" [ "$REPLY" -ge 95 ]
+check "feel: full energy" answers 3 feel '^100$'
 check "look: nothing ahead of Nutty at the start (seed 5)" answers 3 look '^nothing$'
 check "smell: (acorns squirrels)" answers 3 smell '^\([0-9]+ 0\)$'
 check "listen: nobody around" answers 3 listen '^\(\)$'
 check "left" answers 3 left '^ok$'
 check "forward into the west edge fails" answers 3 forward '^fail$'
-ask 3 feel
-check "... and costs 750 of 3000 (feel says $REPLY)" [ "$REPLY" -le 75 ]
+check "... and costs 750 of 3000: 2145 left after 105 ticks of actions, 72%" answers 3 feel '^72$'
 check "an unknown action is answered with the legal ones" answers 3 fly "$LEGAL"
 check "so is a list" answers 3 '(forward 2)' "$LEGAL"
 check "right" answers 3 right '^ok$'
@@ -61,12 +60,13 @@ check "the same seed gives the same walls" diff <(walls one) <(walls again)
 check "another seed gives other walls" bash -c "! diff -q <(grep -o 'a wall from .*' '$TMP/one.log') <(grep -o 'a wall from .*' '$TMP/other.log') >/dev/null"
 
 # --- Four squirrels at once, a fifth refused, garbage, a vanishing client ---------------
-start_server four "$SERVER" 0 --seed 9 --speed 10 --players 4 --view none || exit 1
+start_server four "$SERVER" 0 --seed 9 --speed 10 --energy 1000000 --players 4 --view none || exit 1
 exec 3<>"/dev/tcp/127.0.0.1/$PORT"
 read_reply 3; n1=$REPLY
 printf 'feel\n' >&3
 IFS= read -r -t 0.4 -u 3 early; status=$?
 check "with --players 4, nothing is answered before the fourth squirrel comes" [ "$status" -gt 128 ]
+# (energy 1000000: none of them starves, however slowly this script runs)
 exec 4<>"/dev/tcp/127.0.0.1/$PORT"; read_reply 4; n2=$REPLY
 exec 5<>"/dev/tcp/127.0.0.1/$PORT"; read_reply 5; n3=$REPLY
 exec 6<>"/dev/tcp/127.0.0.1/$PORT"; read_reply 6; n4=$REPLY

@@ -39,7 +39,8 @@ port_of() {
 }
 
 # Seed 5: walls on line y=5 from x=2 to 41, and on line x=3 from y=6 down to the bottom.
-start_in_terminal 110 45 "'$SERVER' 0 --seed 5 --speed 20 --view terminal >'$TMP/out' 2>'$TMP/log'"
+# (energy for far longer than the test, however slowly it runs)
+start_in_terminal 110 45 "'$SERVER' 0 --seed 5 --speed 20 --energy 1000000 --view terminal >'$TMP/out' 2>'$TMP/log'"
 port_of "$TMP/log" || exit 1
 check "the header waits for a squirrel" screen_has "waiting for 1 more squirrel"
 check "... names the seed and the time" grep -qF "time 0 of 100000  speed 20  seed 5" "$TMP/screen"
