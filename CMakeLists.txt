@@ -31,6 +31,8 @@ set(ERGO_SCHEME_LIBS
   ergo/ports.scm
   ergo/r7rs.scm
   ergo/functions.scm
+  ergo/libraries.scm
+  ergo/match.scm
   ergo/states.scm
   ergo/online.scm
 )
