@@ -12,6 +12,7 @@
 #include <boost/asio.hpp>
 
 #include "line_splitter.hpp"
+#include "listener.hpp"
 
 namespace servers {
 
@@ -26,17 +27,13 @@ Response ActionHandler::malformed(std::string_view why, const SessionInfo& sessi
 
 namespace {
 
-std::string endpoint_text(const tcp::endpoint& e) {
-  return e.address().to_string() + ":" + std::to_string(e.port());
-}
-
 }  // namespace
 
 class Session;
 
 struct ActionServer::Impl : std::enable_shared_from_this<ActionServer::Impl> {
   Impl(asio::io_context& io, const ServerConfig& config, ActionHandler& handler, Logger& log)
-      : io(io), config(config), handler(handler), log(log), acceptor(io), retry(io) {}
+      : io(io), config(config), handler(handler), log(log), listener(io, log) {}
 
   void accept();
   void session_ended(const Session& s);
@@ -46,8 +43,7 @@ struct ActionServer::Impl : std::enable_shared_from_this<ActionServer::Impl> {
   const ServerConfig config;
   ActionHandler& handler;
   Logger& log;
-  tcp::acceptor acceptor;
-  asio::steady_timer retry;
+  Listener listener;
   std::map<int, std::shared_ptr<Session>> active;   // by session number
   std::function<void()> on_stopped;
   int sessions = 0;
@@ -237,45 +233,23 @@ void Session::end(std::string how) {
 }
 
 void ActionServer::Impl::accept() {
-  auto self = shared_from_this();
-  acceptor.async_accept([this, self](error_code ec, tcp::socket socket) {
-    if (stopping) return;
-    if (ec) {
-      if (ec == asio::error::operation_aborted) return;
-      // Out of descriptors, say: try again a little later rather than spin.
-      log.warn("accepting a connection failed: {}", ec.message());
-      retry.expires_after(std::chrono::milliseconds(100));
-      retry.async_wait([this, self](error_code e) {
-        if (!e && !stopping) accept();
+  listener.start(
+      [this](const std::string& peer) -> std::optional<std::string> {
+        if (static_cast<int>(active.size()) >= config.max_clients) {
+          const SessionInfo& first = active.begin()->second->info();
+          return config.max_clients == 1
+                     ? fmt::format("already serving client {} ({})", first.number, first.peer)
+                     : fmt::format("already serving {} clients", active.size());
+        }
+        return handler.refusal(SessionInfo{sessions + 1, peer});
+      },
+      [this](tcp::socket socket, std::string peer) {
+        SessionInfo info{++sessions, peer};
+        log.info("client {} connected from {}", info.number, peer);
+        auto s = std::make_shared<Session>(shared_from_this(), std::move(socket), info);
+        active[info.number] = s;
+        s->start();
       });
-      return;
-    }
-    error_code e;
-    std::string peer = endpoint_text(socket.remote_endpoint(e));
-    if (e) peer = "an unknown peer";
-    SessionInfo info{sessions + 1, peer};
-    std::optional<std::string> refused;
-    if (static_cast<int>(active.size()) >= config.max_clients) {
-      const SessionInfo& first = active.begin()->second->info();
-      refused = config.max_clients == 1
-                    ? fmt::format("already serving client {} ({})", first.number, first.peer)
-                    : fmt::format("already serving {} clients", active.size());
-    } else {
-      refused = handler.refusal(info);
-    }
-    if (refused) {
-      log.warn("refusing a connection from {}: {}", peer, *refused);
-      socket.shutdown(tcp::socket::shutdown_both, e);
-      socket.close(e);
-    } else {
-      ++sessions;
-      log.info("client {} connected from {}", info.number, peer);
-      auto s = std::make_shared<Session>(shared_from_this(), std::move(socket), info);
-      active[info.number] = s;
-      s->start();
-    }
-    if (!stopping) accept();
-  });
 }
 
 void ActionServer::Impl::session_ended(const Session& s) {
@@ -290,9 +264,7 @@ void ActionServer::Impl::session_ended(const Session& s) {
 void ActionServer::Impl::shutdown(std::string how) {
   if (stopping) return;
   stopping = true;
-  error_code ignored;
-  acceptor.close(ignored);
-  retry.cancel();
+  listener.close();
   std::map<int, std::shared_ptr<Session>> ending = active;   // end() edits `active`
   for (auto& [number, s] : ending) s->end(how);
   if (on_stopped) {
@@ -313,36 +285,12 @@ ActionServer::~ActionServer() {
 }
 
 bool ActionServer::listen() {
-  Impl& m = *impl_;
-  error_code ec;
-  asio::ip::address address = asio::ip::make_address(m.config.host, ec);
-  if (ec) {
-    m.log.error("cannot listen on {}: not an IP address", m.config.host);
-    return false;
-  }
-  tcp::endpoint where(address, m.config.port);
-  const std::string place = fmt::format("{}:{}", m.config.host, m.config.port);
-  m.acceptor.open(where.protocol(), ec);
-  if (!ec) m.acceptor.set_option(tcp::acceptor::reuse_address(true), ec);
-  if (!ec) m.acceptor.bind(where, ec);
-  if (!ec) m.acceptor.listen(asio::socket_base::max_listen_connections, ec);
-  if (ec) {
-    std::string why = ec == asio::error::address_in_use
-                          ? "the port is already taken (is another server running?)"
-                          : ec.message();
-    m.log.error("cannot listen on {}: {}", place, why);
-    return false;
-  }
-  m.log.notice("listening on {}", endpoint_text(m.acceptor.local_endpoint(ec)));
-  m.accept();
+  if (!impl_->listener.open(impl_->config, "server")) return false;
+  impl_->accept();
   return true;
 }
 
-std::uint16_t ActionServer::port() const {
-  error_code ec;
-  tcp::endpoint e = impl_->acceptor.local_endpoint(ec);
-  return ec ? 0 : e.port();
-}
+std::uint16_t ActionServer::port() const { return impl_->listener.port(); }
 
 void ActionServer::close_session(int number, std::string how) {
   auto it = impl_->active.find(number);

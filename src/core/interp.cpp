@@ -9,6 +9,7 @@
 #include <cstring>
 
 #include "core/code.hpp"
+#include "core/interrupts.hpp"
 #include "core/utf8.hpp"
 
 namespace ergo {
@@ -155,7 +156,11 @@ Value Interp::builtin(std::string_view name) const {
 // ---------------------------------------------------------------------------
 
 void Interp::safe_point() {
-  if (current_ == &main_thread_ && break_requested.exchange(0)) throw_exn(*this, ExnKind::Break, "user break");
+  if (current_ == &main_thread_) {
+    int b = break_requested.exchange(0);
+    if (b >= kBreakSignalBase) exit_on_signal(*this, b - kBreakSignalBase);
+    if (b) throw_exn(*this, ExnKind::Break, "user break");
+  }
   if (current_->kill_requested) throw ThreadKilled{};
   if (gil.waiting() > 0) gil.maybe_yield(*this, *current_);
 }
@@ -193,6 +198,13 @@ std::string Interp::format_srcloc(SrcLoc loc) const {
 Value Interp::current_output() { return as_generic(param_current_output)->vals[0]; }
 Value Interp::current_error() { return as_generic(param_current_error)->vals[0]; }
 Value Interp::current_input() { return as_generic(param_current_input)->vals[0]; }
+
+void exit_on_signal(Interp& I, int signo) {
+  if (I.hooks.flush_standard_output) I.hooks.flush_standard_output(I);
+  std::fflush(stdout);
+  std::fflush(stderr);
+  std::_Exit(128 + signo);
+}
 
 // ---------------------------------------------------------------------------
 // Allocation helpers

@@ -88,10 +88,13 @@ class Evaluator {
 //                  ERGO: the action being evaluated)
 //   show_value     how error messages show a value (the printer's print
 //                  style; Racket's error value->string handler)
+//   flush_standard_output  flush the standard output and error ports (the
+//                  data layer's), before the process exits on a signal
 struct CoreHooks {
   void (*store_hook)(Interp& I, Value cell, Value v) = nullptr;
   std::vector<void (*)(Interp& I, Value exn)> exn_annotators;
   std::string (*show_value)(Interp& I, Value v, PrintStyle style) = nullptr;
+  void (*flush_standard_output)(Interp& I) = nullptr;
 };
 
 class Interp : public RootScanner {
@@ -216,6 +219,9 @@ class Interp : public RootScanner {
   // --- misc state ---
   std::vector<std::string> command_line_args;
   uint64_t gensym_counter = 0;
+  // Set once set-cdr! changes a pair that list? had marked as the start of a
+  // proper list: from then on list? ignores its marks (runtime/list_prims.cpp).
+  bool list_memo_off = false;
   RandomState random_state;       // see runtime/random.cpp
   // Values held by the Interp itself (ports, parameters, struct types...).
   RootedValues roots;

@@ -314,6 +314,10 @@ void install_standard_ports(Interp& I) {
   I.param_current_input = make_param(I.stdin_port);
 
   I.own_extension(std::make_unique<StandardPortsFlusher>(I));
+  I.hooks.flush_standard_output = [](Interp& I) {
+    port_of(I.stdout_port)->flush();
+    port_of(I.stderr_port)->flush();
+  };
 }
 
 }  // namespace ergo

@@ -18,8 +18,9 @@ const Installer kRuntimeFamilies[] = {
     {"structs", register_struct_primitives, {}},         // struct_prims.cpp
     {"ports", register_io_primitives, {}},               // io_prims.cpp
     {"format", register_format_primitives, {}},          // format.cpp
-    {"system", register_misc_primitives, {}},            // misc_prims.cpp
+    {"time and environment", register_misc_primitives, {}},  // misc_prims.cpp
     {"pretty-printing", register_print_primitives, {}},  // print_prims.cpp
+    {"process context", register_system_primitives, {}},  // system_prims.cpp
     {"sequences", register_sequence_primitives, {}},     // sequences.cpp (for the `for` forms)
 };
 }  // namespace

@@ -24,6 +24,7 @@ void register_io_primitives(Interp& I);
 void register_format_primitives(Interp& I);
 void register_misc_primitives(Interp& I);
 void register_print_primitives(Interp& I);
+void register_system_primitives(Interp& I);
 void register_sequence_primitives(Interp& I);
 
 extern const Layer kRuntimeLayer;

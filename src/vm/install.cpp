@@ -12,6 +12,8 @@ constexpr const char* kSchemeLibrary[] = {
     "ergo/prelude.scm",  // raise, handlers, dynamic-wind, call/cc, parameterize...
     "ergo/lists.scm",   "ergo/vectors.scm", "ergo/hashes.scm",
     "ergo/arrays.scm",  "ergo/structs.scm", "ergo/ports.scm",
+    "ergo/r7rs.scm",     // R7RS names and forms
+    "ergo/functions.scm", "ergo/libraries.scm", "ergo/match.scm",
 };
 
 const Installer kVmFamilies[] = {

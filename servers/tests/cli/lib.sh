@@ -39,7 +39,7 @@ wait_until() {
 gone() { ! kill -0 "$1" 2>/dev/null; }
 
 # listening_or_gone LOG PID: the log says "listening on", or the process has ended.
-listening_or_gone() { grep -q 'listening on' "$1" || gone "$2"; }
+listening_or_gone() { grep -qs 'listening on' "$1" || gone "$2"; }
 
 # start_server NAME COMMAND...: runs the command in the background with its
 # stderr in $TMP/NAME.log and stdout in $TMP/NAME.out, waits (at most 10 s,
@@ -83,6 +83,17 @@ read_reply() {
   IFS= read -r -t 10 -u "$1" REPLY
 }
 
+# eof_on FD: the game closes the connection: reading it (past any reports)
+# comes to the end of the stream within 10 s.
+eof_on() {
+  local status line
+  while :; do
+    IFS= read -r -t 10 -u "$1" line
+    status=$?
+    [ "$status" = 0 ] || break
+  done
+  [ "$status" = 1 ]
+}
 # corpus_dir SOURCE-DIR: where the book's programs are (the conformance corpus
 # next to the checkout, or $ERGO_CONFORMANCE); prints nothing when absent.
 corpus_dir() {
