@@ -18,6 +18,7 @@ find_library(GMP_LIBRARY gmp REQUIRED)
 find_path(GMP_INCLUDE_DIR gmp.h REQUIRED)
 find_package(Threads REQUIRED)
 find_package(Boost 1.74 REQUIRED)
+find_package(asmjit REQUIRED CONFIG)   # the native tier's assembler (src/jit)
 
 # --- the Scheme libraries of lib/ergo, compiled into the binary -------------
 # Load order matters: each file may use what the earlier ones define.
@@ -50,7 +51,7 @@ add_library(ergo_core STATIC ${ERGO_SOURCES} "${ERGO_EMBEDDED_CPP}")
 target_include_directories(ergo_core
   PUBLIC "${CMAKE_SOURCE_DIR}/include"
   PRIVATE "${CMAKE_SOURCE_DIR}/src" ${GMP_INCLUDE_DIR})
-target_link_libraries(ergo_core PUBLIC Threads::Threads PRIVATE PkgConfig::LIBEDIT ${GMP_LIBRARY} Boost::boost)
+target_link_libraries(ergo_core PUBLIC Threads::Threads PRIVATE PkgConfig::LIBEDIT ${GMP_LIBRARY} Boost::boost asmjit::asmjit)
 target_compile_options(ergo_core PRIVATE -Wall -Wextra -Wno-unused-parameter -fno-strict-aliasing)
 
 add_executable(ergo "${CMAKE_SOURCE_DIR}/src/app/main.cpp")

@@ -12,6 +12,7 @@ libboost-dev
 libboost-system-dev
 libfmt-dev
 catch2
+libasmjit-dev
 tmux
 graphviz
 "

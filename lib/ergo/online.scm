@@ -9,7 +9,7 @@
 ;;;         one); #f is skipped; eof, a value that is not an action, or an
 ;;;         error stops the run.
 ;;;   'out: take the next action from its own channel, call the writer on
-;;;         it, sleep 0.1 s; an error stops the run.
+;;;         it, rest (see below); an error stops the run.
 ;;; The run (the machine's hooks, see src/online/online_run.cpp) takes every
 ;;; action waiting on exog-chan before each step, hands each endogenous
 ;;; action to every 'out thread in turn, and at (:wait) blocks on exog-chan.
@@ -17,18 +17,33 @@
 ;;; with an exn:fail naming the interface; the threads are killed at the end
 ;;; of every run.
 
-(define %exog-interfaces '())  ; (thunk . expression), newest first
+(define %exog-interfaces '())  ; (thunk expression rest), newest first
 (define %endo-interfaces '())
 
-(define (%add-interface! dir thunk expr)
+;; The rest: after writing an action, an 'out interface pauses before it
+;; takes the next one. The original system rests 0.1 s, which caps a robot at
+;; 10 endogenous actions a second and adds up to 0.1 s to a reaction; the
+;; book's transcripts show that pace. The rest of an interface is, in order:
+;; its own (define-interface 'out expr #:rest seconds), the #:rest of the
+;; ergo-do that runs it, and %default-interface-rest.
+(define %default-interface-rest 0.1)
+
+(define (%check-rest who secs)
+  (unless (or (not secs) (and (real? secs) (>= secs 0)))
+    (raise-argument-error who "(>=/c 0)" secs))
+  secs)
+
+(define (%add-interface! dir thunk expr rest)
+  (%check-rest 'define-interface rest)
   (case dir
-    ((in) (set! %exog-interfaces (cons (cons thunk expr) %exog-interfaces)))
-    ((out) (set! %endo-interfaces (cons (cons thunk expr) %endo-interfaces)))
+    ((in) (set! %exog-interfaces (cons (list thunk expr rest) %exog-interfaces)))
+    ((out) (set! %endo-interfaces (cons (list thunk expr rest) %endo-interfaces)))
     (else (error 'define-interface "expected 'in or 'out, given: ~e" dir))))
 
 (define-syntax define-interface
   (syntax-rules ()
-    ((_ dir expr) (%add-interface! dir (lambda () expr) 'expr))))
+    ((_ dir expr) (%add-interface! dir (lambda () expr) 'expr #f))
+    ((_ dir expr #:rest secs) (%add-interface! dir (lambda () expr) 'expr secs))))
 
 (define (read-exogenous)
   (display "Act: ")
@@ -65,7 +80,7 @@
   (let ((s (format "~s" v)))
     (if (> (string-length s) 60) (string-append (substring s 0 57) "...") s)))
 
-(define (%ergo-do-online program)
+(define (%ergo-do-online program [run-rest #f])
   (define exog %exog-interfaces)
   (define endo %endo-interfaces)
   (define exog-chan (make-channel))
@@ -76,7 +91,7 @@
   (define (describe dir entries entry)
     ;; interfaces are numbered in the order of their definitions, from 1
     (format "'~a interface ~a, (define-interface '~a ~a)," dir (length (memq entry entries)) dir
-            (%describe-value (cdr entry))))
+            (%describe-value (cadr entry))))
   (define (fail! what)
     (unless failure (set! failure what)))
   (define (check-failure)
@@ -103,6 +118,7 @@
                   (else (channel-put exog-chan a) (loop))))))))
   (define (endo-loop entry chan)
     (define name (describe 'out endo entry))
+    (define rest (or (caddr entry) run-rest %default-interface-rest))
     (define (stopped e)
       (fail! (format "~a failed: ~a" name (error-text e)))
       (sync/timeout 0 (channel-put-evt exog-chan wake))
@@ -114,7 +130,9 @@
           (error (format "the expression gave ~a, not a procedure of one argument" (%describe-value writer))))
         (let loop ()
           (let ((a (channel-get chan)))
-            (when a (writer a) (sleep 0.1))
+            (when a
+              (writer a)
+              (when (> rest 0) (sleep rest)))
             (loop))))))
   (define (apply-exogenous)
     (check-failure)

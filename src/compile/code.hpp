@@ -25,7 +25,19 @@ struct CodeInfo {
   uint32_t max_stack;   // operand stack depth needed above the frame
   uint32_t nfree;       // free variables captured by closures of this code
   SrcLoc loc;           // where the lambda is
+  // The native tier (vm/native_abi.hpp, src/jit): machine code for this
+  // Code, or null. native_entry takes a call from native code (see
+  // jit/x64_abi.hpp) and checks the argument count, native_known follows
+  // that check (for callers that know it); both only for simple procedures.
+  // native_body runs from the first instruction once the frame is set up.
+  const void* native_entry;
+  const void* native_known;
+  const void* native_body;
+  uint32_t hotness;     // calls and loop iterations counted by the interpreter
+  uint8_t native_state; // NativeState
 };
+
+enum NativeState : uint8_t { kNativeNone = 0, kNativeCompiled, kNativeRefused };
 
 // Code vals layout.
 enum CodeVal : uint32_t {

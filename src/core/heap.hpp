@@ -113,6 +113,12 @@ class Heap {
     return g;
   }
 
+  // The allocation cursor, for native code that inlines allocate's fast path
+  // (src/jit): the same rules, including no inline allocation under stress.
+  char** bump_slot() { return &bump_; }
+  char** limit_slot() { return &limit_; }
+  bool stress() const { return stress_ != 0; }
+
   // --- write barrier: see invariant 2 ---
   void write_barrier(Object* holder) {
     if (!(holder->header & kLogged)) log_object(holder);

@@ -14,6 +14,7 @@
 #include "ergo/bat.hpp"
 #include "ergo/ergo.hpp"
 #include "expand/macros.hpp"
+#include "jit/native_tier.hpp"
 #include "online/online_run.hpp"
 #include "online/tcp.hpp"
 #include "online/threads.hpp"
@@ -108,6 +109,7 @@ Interp::Interp() : symbols(heap), roots(heap), inflight(heap, kFalse) {
   register_thread_primitives(*this);
   register_tcp_primitives(*this);
   register_online_run(*this);
+  register_native_tier(*this);
   for (auto& ip : kInlinePrims) {
     Value p = builtin(ip.name);
     inline_originals_[ip.op] = p;

@@ -23,6 +23,7 @@ struct Scope;
 enum class PrintStyle;
 using PrintHook = std::function<void(Interp&, std::string&, Value, PrintStyle)>;
 struct ErgoState;
+class NativeTierApi;
 
 // State of the pseudo-random generator behind `random` (runtime/random.cpp:
 // MRG32k3a, two components of three 32-bit values each).
@@ -207,6 +208,7 @@ class Interp : public RootScanner {
   RandomState random_state;       // see runtime/random.cpp
   ErgoState* ergo = nullptr;      // owned, see ergo/
   OnlineState* online = nullptr;  // owned, see online/
+  NativeTierApi* native_tier = nullptr;  // owned (an extension), see jit/; null when off
   // Values held by the Interp itself (ports, parameters, struct types...).
   RootedValues roots;
 

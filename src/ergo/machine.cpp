@@ -582,15 +582,18 @@ Value Machine::run(Value program) {
   }
 }
 
-// (ergo-do [#:mode m] program)
+// (ergo-do [#:mode m] [#:rest seconds] program): #:rest is the pause of the
+// 'out interfaces of an online run after each action (lib/ergo/online.scm).
 Value p_ergo_do(Interp& I, Value* a, int n) {
   Value mode = I.intern("first");
+  Value rest = kFalse;
   Value program = kUndefined;
   for (int i = 0; i < n; ++i) {
     if (is_keyword(a[i]) && i + 1 < n) {
-      if (keyword_name(a[i]) != "mode")
-        throw_contract(I, "ergo-do", "unknown keyword #:" + std::string(keyword_name(a[i])));
-      mode = a[++i];
+      std::string_view k = keyword_name(a[i]);
+      if (k == "mode") mode = a[++i];
+      else if (k == "rest") rest = a[++i];
+      else throw_contract(I, "ergo-do", "unknown keyword #:" + std::string(k));
     } else {
       program = a[i];
     }
@@ -607,7 +610,7 @@ Value p_ergo_do(Interp& I, Value* a, int n) {
   if (m == DoMode::Online) {
     Value online = I.global_value("%ergo-do-online");
     if (online.is_undefined()) throw_exn(I, ExnKind::Fail, "ergo-do: online execution is not available");
-    return I.call1(online, program);
+    return I.call2(online, program, rest);
   }
   return run_program(I, program, m, nullptr);
 }
@@ -636,6 +639,6 @@ Value run_program(Interp& I, Value program, DoMode mode, OnlineHooks* online, Br
   return m.run(program);
 }
 
-void register_machine(Interp& I) { I.define_primitive("ergo-do", p_ergo_do, 1, 3, kPrimKeywords); }
+void register_machine(Interp& I) { I.define_primitive("ergo-do", p_ergo_do, 1, 5, kPrimKeywords); }
 
 }  // namespace ergo

@@ -72,6 +72,8 @@ class Gil {
 
   // Number of threads waiting to acquire (read at VM safe points).
   int waiting() const { return waiting_.load(std::memory_order_relaxed); }
+  // The counter itself, which native code reads at its safe points (src/jit).
+  const std::atomic<int>* waiting_counter() const { return &waiting_; }
 
   // The mutex protecting the lock state; condition waits of blocking
   // operations (channels, thread-wait) use it with their own condvars.

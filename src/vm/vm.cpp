@@ -47,6 +47,12 @@ Vm::Vm(Interp& interp, size_t stack_bytes) : I(interp) {
   sp_ = stack_base_;
   level_base_ = stack_base_;
   raise_proc = kFalse;
+  native_.vm = this;
+  native_.interp = &I;
+  native_.stack_base = stack_base_;
+  native_.stack_limit = &stack_limit_;
+  native_.inline_originals = I.inline_originals();
+  native_.error = &native_error_;
   I.heap.add_root_scanner(this);
 }
 
@@ -112,7 +118,7 @@ std::vector<SrcLoc> Vm::backtrace(size_t max_frames) const {
     fp = stack_base_ + rfp.as_fixnum();
     Value cf = fp[-1];
     if (!is_closure(cf)) break;
-    pc = code_info(closure_code(cf))->insns + rpc.as_fixnum();
+    pc = code_info(closure_code(cf))->insns + return_bytecode_offset(rpc);
   }
   return out;
 }
@@ -300,6 +306,20 @@ Value Vm::run(Value* entry_slot, int entry_argc) {
   const Value* orig = I.inline_originals();
   uint32_t fb_word = 0;  // the inline-primitive instruction being turned into a call
 
+  // The native tier (null when off): where to enter it, and the value a
+  // landing receives.
+  NativeTierApi* tier = I.native_tier;
+  const void* native_target = nullptr;
+  Value native_value;
+  // Count a use of code; at the threshold, compile it. True when it has
+  // native code now.
+  auto becomes_native = [&](Value code) {
+    CodeInfo* c = code_info(code);
+    if (c->native_state != kNativeNone) return false;
+    if (++c->hotness < tier->threshold) return false;
+    return tier->compile(code);
+  };
+
 #define SYNC() (sp_ = sp, fp_ = fp, pc_ = pc)
 #define PUSH(v) (*sp++ = (v))
 #define POP() (*--sp)
@@ -357,6 +377,11 @@ Value Vm::run(Value* entry_slot, int entry_argc) {
         ci = nci;
         K = nci->consts;
         pc = nci->insns;
+        if (tier && (nci->native_body || becomes_native(code))) {
+          native_target = nci->native_body;
+          native_value = kVoid;
+          goto enter_native;
+        }
         NEXT();
       }
       if (is_primitive(f)) {
@@ -564,11 +589,61 @@ Value Vm::run(Value* entry_slot, int entry_argc) {
         return r;
       }
       fp = stack_base_ + ret_fp.as_fixnum();
+      if (uint64_t landing = return_native_offset(ret_pc)) {
+        // the caller is native code: its landing takes the value
+        native_target = static_cast<const char*>(native_.arena_base) + landing;
+        native_value = r;
+        goto enter_native;
+      }
       ci = code_info(closure_code(fp[-1]));
       K = ci->consts;
       pc = ci->insns + ret_pc.as_fixnum();
       PUSH(r);
       NEXT();
+
+    enter_native: {
+      // Run native code until it gives control back (vm/native_abi.hpp).
+      SYNC();
+      NativeExit ex = tier->enter(native_, native_target, fp, native_value);
+      switch (ex) {
+        case NativeExit::Interpret:
+          fp = native_.fp;
+          ci = code_info(closure_code(fp[-1]));
+          K = ci->consts;
+          pc = ci->insns + native_.pc;
+          sp = native_.sp;
+          NEXT();
+        case NativeExit::Call:
+          call_slot = native_.call_slot;
+          argc = native_.argc;
+          ret_fp = native_.ret_fp;
+          ret_pc = native_.ret_pc;
+          tail = true;
+          goto do_call;
+        case NativeExit::Return:
+          r = native_.value;
+          sp = native_.sp;
+          ret_fp = native_.ret_fp;
+          ret_pc = native_.ret_pc;
+          goto do_return;
+        case NativeExit::Throw: {
+          fp = native_.fp;
+          ci = code_info(closure_code(fp[-1]));
+          K = ci->consts;
+          pc = ci->insns + native_.pc;
+          sp = native_.sp;
+          e_base = sp;
+          e_tail = native_.tail;
+          e_ret_fp = native_.ret_fp;
+          e_ret_pc = native_.ret_pc;
+          SYNC();
+          std::exception_ptr err = native_error_;
+          native_error_ = nullptr;
+          std::rethrow_exception(err);
+        }
+      }
+      NEXT();
+    }
 
     L_NOP:
       ++pc;
@@ -795,6 +870,11 @@ Value Vm::run(Value* entry_slot, int entry_argc) {
         e_base = sp; e_tail = false;
         SYNC();
         I.safe_point();
+      }
+      if (tier && (ci->native_body || becomes_native(closure_code(fp[-1])))) {
+        native_target = ci->native_body;
+        native_value = kVoid;
+        goto enter_native;
       }
       NEXT();
     }

@@ -6,6 +6,7 @@
 
 #include "compile/code.hpp"
 #include "core/interp.hpp"
+#include "vm/native_abi.hpp"
 #include "vm/opcodes.hpp"
 
 namespace ergo {
@@ -79,6 +80,7 @@ class Vm : public RootScanner {
 
  private:
   friend class Interp;
+  friend struct NativeHelpers;  // src/jit: the helpers native code calls read and set the synchronised state
   Value run(Value* callee_slot, int argc);
   [[noreturn]] void throw_not_procedure(Value f, Value* args, int argc);
   void adapt_arguments(Value callee, Value code, Value* args, int argc);
@@ -107,6 +109,10 @@ class Vm : public RootScanner {
   const uint32_t* pc_ = nullptr;
   int level_ = 0;
   Value* level_base_ = nullptr;  // sp at the start of the innermost run
+
+  // Shared with native code (vm/native_abi.hpp).
+  NativeContext native_;
+  std::exception_ptr native_error_;  // the exception of a NativeExit::Throw
 };
 
 }  // namespace ergo

@@ -1,13 +1,16 @@
 #!/bin/bash
-# run.sh — measure the benchmarks and print markdown tables for docs/benchmarks.md.
+# run.sh — measure every benchmark and print the markdown tables of docs/benchmarks.md.
 #
 #   tests/bench/run.sh [ergo-binary] [shared-bench-dir] [rounds]
 #
-# In-process time: the best, over the rounds, of the cpu time that
-# (time (bench)) prints inside one process. Whole process: the best user+system
-# time and the peak resident memory of separate processes, from /usr/bin/time.
-# CPU time rather than elapsed time keeps the figures meaningful on a shared,
-# loaded machine. Racket and Guile are measured when installed. Rounds default to 3.
+# Every time is the cpu time that (time EXPR) prints inside the process (for
+# Guile, the same figure from get-internal-run-time), the median over `rounds`
+# separate processes (default 3); every memory figure is the peak resident
+# size of the median run, from /usr/bin/time. CPU time rather than elapsed
+# time keeps the figures meaningful on a shared, loaded machine. ergo runs
+# with its native tier on (the default) and off (ERGO_JIT=0); racket and
+# guile-3.0 run the same Scheme files in the same run. The online section
+# opens loopback TCP ports.
 set -u
 here=$(cd "$(dirname "$0")" && pwd)
 ergo=${1:-$here/../../build/ergo}
@@ -15,107 +18,104 @@ shared=${2:-$here/../../../shared/bench}
 rounds=${3:-3}
 ergo=$(cd "$(dirname "$ergo")" && pwd)/$(basename "$ergo")
 shared=$(cd "$shared" && pwd)
-book=$(cd "$shared/../conformance/book" 2>/dev/null && pwd)
-
-best_inproc() {   # best_inproc CMD... : best cpu time printed by (time ...)
-  local best=""
-  for _ in $(seq "$rounds"); do
-    local t
-    t=$("$@" 2>/dev/null | sed -n 's/.*cpu time: \([0-9]*\).*/\1/p' | tail -1)
-    [ -z "$t" ] && { echo "-"; return; }
-    if [ -z "$best" ] || [ "$t" -lt "$best" ]; then best=$t; fi
-  done
-  echo "$best"
-}
-
-best_process() {  # best_process CMD... : "seconds KB" of the run with least cpu time
-  local best="" mem=""
-  for _ in $(seq "$rounds"); do
-    local out
-    local tf
-    tf=$(mktemp)
-    if ! /usr/bin/time -o "$tf" -f '%U %S %M' "$@" >/dev/null 2>/dev/null; then
-      rm -f "$tf"; echo "- -"; return
-    fi
-    out=$(tail -1 "$tf"); rm -f "$tf"
-    read -r u s m <<<"$out"
-    [ -z "${m:-}" ] && { echo "- -"; return; }
-    local t
-    t=$(awk "BEGIN{printf \"%.2f\", $u + $s}")
-    if [ -z "$best" ] || awk "BEGIN{exit !($t < $best)}"; then best=$t; mem=$m; fi
-  done
-  echo "$best $mem"
-}
-
+book=$(cd "$shared/../conformance/book/Examples" 2>/dev/null && pwd)
 scratch=$(mktemp -d)
 trap 'rm -rf "$scratch"' EXIT
 
-# The original ERGO on Racket CS, in-process ms, as given with the targets.
-declare -A reference=([deterministic]=544 [while-loop]=913 [choose-first]=1711
-  [backtrack]=578 [star]=377 [count]=232 [grocery]=121 [lift]=121
-  [sonar]=2280 [bayes]=300 ["jealous husbands (main)"]=124
-  ["striped tower, ergo-genplan"]=92300 ["12 bars, ergo-gendo"]=760
-  ["pousse, first move at depth 6"]=2040)
-
-row() {  # row NAME DIR FILE EXPR : one table row
-  local name=$1 dir=$2 file=$3 expr=$4
-  local ref=${reference[$name]:-}
-  ( cd "$scratch" || exit 1   # plans write tmp.dot into the current directory
-    ms=$(best_inproc "$ergo" -f "$dir/$file" -e "(time $expr)")
-    read -r secs kb <<<"$(best_process "$ergo" -f "$dir/$file" -e "$expr")"
-    mb=$([ "$kb" = "-" ] && echo "-" || awk "BEGIN{printf \"%.0f\", $kb/1024}")
-    ratio="-"
-    if [ -n "$ref" ] && [ "$ms" != "-" ]; then
-      ratio=$(awk "BEGIN{printf \"%.1fx\", $ref / ($ms > 0 ? $ms : 1)}")
-    fi
-    echo "| $name | ${ref:--} | $ms | $ratio | $secs | $mb |" )
+# measure CMD... : "ms KB" — median in-process cpu ms over the rounds, and the
+# peak memory of that run ("- -" if the command fails or prints no time).
+measure() {
+  local runs=()
+  for _ in $(seq "$rounds"); do
+    local tf out t kb
+    tf=$(mktemp)
+    out=$( (cd "$scratch" && /usr/bin/time -o "$tf" -f '%M' "$@" 2>/dev/null) ) || { rm -f "$tf"; echo "- -"; return; }
+    t=$(sed -n 's/.*cpu time: \([0-9]*\).*/\1/p' <<<"$out" | tail -1)
+    kb=$(tail -1 "$tf"); rm -f "$tf"
+    [ -z "$t" ] && { echo "- -"; return; }
+    runs+=("$t $kb")
+  done
+  printf '%s\n' "${runs[@]}" | sort -n | sed -n "$(( (rounds + 1) / 2 ))p"
 }
 
-echo "## ERGO benchmarks"
+ratio() { awk -v a="$1" -v b="$2" 'BEGIN{ if (a == "-" || b == "-" || b + 0 == 0) print "-"; else printf "%.1fx", a / b }'; }
+mb() { awk -v k="$1" 'BEGIN{ if (k == "-") print "-"; else printf "%.0f", k / 1024 }'; }
+jit_off() { ERGO_JIT=0 "$@"; }
+
+# --- ERGO programs -----------------------------------------------------------
+# The original ERGO on Racket CS, in-process ms on this machine kind, as given
+# with the targets; its peak memory is known for choose-first (396 MB) and is
+# at least that of Racket CS alone, 137 MB, for every other row.
+declare -A reference=([pousse]=1950 [backtrack]=541 [star]=334 [while-loop]=893
+  [deterministic]=572 [count]=199 [choose-first]=1295 [12bars]=760
+  [grocery]=121 [lift]=121 [sonar]=2280 [bayes]=300 [jealous]=124 [striped]=92300)
+declare -A reference_mb=([choose-first]=396)
+
+ergo_row() {  # ergo_row KEY LABEL DIR FILE EXPR
+  local key=$1 label=$2 dir=$3 file=$4 expr=$5
+  local ref=${reference[$key]:--} refmb=${reference_mb[$key]:-137}
+  read -r ms kb <<<"$(measure "$ergo" -f "$dir/$file" -e "(time $expr)")"
+  read -r ms0 _ <<<"$(measure jit_off "$ergo" -f "$dir/$file" -e "(time $expr)")"
+  local up aim memaim
+  up=$(ratio "$ref" "$ms")
+  aim=$(awk -v u="${up%x}" 'BEGIN{ if (u == "-") print "-"; else print (u >= 5 ? "yes" : "no") }')
+  memaim=$(awk -v k="$kb" -v r="$refmb" 'BEGIN{ if (k == "-") print "-"; else print (k / 1024 <= r / 2 ? "yes" : "no") }')
+  echo "| $label | $ref | $ms | $ms0 | $up | $aim | $(mb "$kb") | $memaim |"
+}
+
+echo "## ERGO programs"
 echo
-echo "| program | Racket ERGO ms | in-process cpu ms | speed-up | whole process cpu s | peak memory MB |"
-echo "|---|---:|---:|---:|---:|---:|"
+echo "In-process cpu ms, median of $rounds; \"original\" is the original ERGO on Racket CS."
+echo "Peak memory is the whole process; the original's is at least 137 MB (Racket CS alone), 396 MB for choose-first."
+echo
+echo "| program | original ms | ours ms | ours, ERGO_JIT=0 | speed-up | 5x? | peak MB | at most half? |"
+echo "|---|---:|---:|---:|---:|---|---:|---|"
 for b in deterministic while-loop choose-first backtrack star count grocery lift sonar bayes; do
-  [ -f "$shared/$b.scm" ] && row "$b" "$shared" "$b.scm" "(bench)"
+  [ -f "$shared/$b.scm" ] && ergo_row "$b" "$b" "$shared" "$b.scm" "(bench)"
 done
 if [ -n "$book" ]; then
-  row "jealous husbands (main)" "$book/Examples/PlanningExamples" jealous-main.scm "(main)"
-  row "fox, hen, grain (main)" "$book/Examples/PlanningExamples" farmer.scm "(main)"
-  row "striped tower, ergo-genplan" "$book/Examples/PlanningExamples" striped.scm "(void (main))"
-  row "12 bars, ergo-gendo" "$book/Examples/PlanningExamples" prog-12bars.scm "(void (main))"
-  row "pousse, first move at depth 6" "$book/Examples/GameExamples" pousse-main.scm \
+  ergo_row jealous "jealous husbands (main)" "$book/PlanningExamples" jealous-main.scm "(main)"
+  ergo_row striped "striped tower, ergo-genplan" "$book/PlanningExamples" striped.scm "(void (main))"
+  ergo_row 12bars "12 bars, ergo-gendo" "$book/PlanningExamples" prog-12bars.scm "(void (main))"
+  ergo_row pousse "pousse, first move at depth 6" "$book/GameExamples" pousse-main.scm \
     "((ergo-generate-move winner all-moves #t #:static static #:depth 6 #:infinity 512))"
 fi
-echo
-echo "Loading the 10^6 states of sonar.scm and bayes.scm (define-states; whole process cpu s, peak memory MB;"
-echo "Racket ERGO: sonar 0.87 s, bayes 1.48 s):"
-echo
-echo "| program | load cpu s | peak memory MB |"
-echo "|---|---:|---:|"
-for b in sonar bayes; do
-  [ -f "$shared/$b.scm" ] || continue
-  read -r secs kb <<<"$(cd "$shared" && best_process "$ergo" -f "$b.scm")"
-  mb=$([ "$kb" = "-" ] && echo "-" || awk "BEGIN{printf \"%.0f\", $kb/1024}")
-  echo "| $b | $secs | $mb |"
-done
-echo
-startup=$(for _ in $(seq 20); do
-  /usr/bin/time -f '%e' "$ergo" -e '(void)' 2>&1 >/dev/null | tail -1; done | sort -n | head -1)
-echo "Start-up, an empty program (best elapsed of 20 processes): $startup s"
 
+# --- classic Scheme programs ---------------------------------------------------
 echo
-echo "## Scheme benchmarks (tests/bench/scheme), whole process cpu s"
+echo "## Classic Scheme programs (tests/bench/classic)"
 echo
-echo "| program | ergo | racket | guile |"
-echo "|---|---:|---:|---:|"
-cd "$here/scheme" || exit 1
-for b in fib tak nqueens deriv strings hashes; do
-  read -r e _ <<<"$(best_process "$ergo" -f "$b.scm" -e '(bench)')"
-  r="-"; g="-"
-  if command -v racket >/dev/null; then read -r r _ <<<"$(best_process racket -f "$b.scm" -e '(bench)')"; fi
-  if command -v guile >/dev/null; then
-    guile -l guile-compat.scm -l "$b.scm" -c '(bench)' >/dev/null 2>&1  # compile once
-    read -r g _ <<<"$(best_process guile -l guile-compat.scm -l "$b.scm" -c '(bench)')"
+echo "In-process cpu ms, median of $rounds, the same files in the same run."
+echo
+echo "| program | ours ms | ours, ERGO_JIT=0 | Guile 3 | Racket CS | ours / Guile | within 1.5x of Guile? | faster than Guile? |"
+echo "|---|---:|---:|---:|---:|---:|---|---|"
+cd "$here/classic" || exit 1
+for b in fib tak ack nqueens mazefun primes deriv; do
+  read -r e _ <<<"$(measure "$ergo" -f "$here/classic/$b.scm" -e '(time (bench))')"
+  read -r e0 _ <<<"$(measure jit_off "$ergo" -f "$here/classic/$b.scm" -e '(time (bench))')"
+  g="-"; r="-"
+  if command -v guile-3.0 >/dev/null; then
+    guile-3.0 -l guile-prelude.scm -l "$b.scm" -c '(bench)' >/dev/null 2>&1  # compile once
+    read -r g _ <<<"$(measure guile-3.0 -l "$here/classic/guile-prelude.scm" -l "$here/classic/$b.scm" -c '(time (bench))')"
   fi
-  echo "| $b | $e | $r | $g |"
+  if command -v racket >/dev/null; then
+    read -r r _ <<<"$(measure racket -f "$here/classic/$b.scm" -e '(time (bench))')"
+  fi
+  q=$(ratio "$e" "$g")
+  within=$(awk -v q="${q%x}" 'BEGIN{ if (q == "-") print "-"; else print (q <= 1.5 ? "yes" : "no") }')
+  faster=$(awk -v q="${q%x}" 'BEGIN{ if (q == "-") print "-"; else print (q < 1 ? "yes" : "no") }')
+  echo "| $b | $e | $e0 | $g | $r | $q | $within | $faster |"
 done
+
+# --- start-up -------------------------------------------------------------------
+echo
+startup=$(for _ in $(seq 21); do
+  /usr/bin/time -f '%e' "$ergo" -e '(void)' 2>&1 >/dev/null | tail -1; done | sort -n)
+echo "Start-up, an empty program (\`ergo -e '(void)'\`, elapsed over 21 processes):" \
+  "best $(head -1 <<<"$startup") s, median $(sed -n 11p <<<"$startup") s."
+
+# --- online ----------------------------------------------------------------------
+echo
+echo "## Online reaction time (tests/bench/online)"
+echo
+"$here/online/run.sh" "$ergo"

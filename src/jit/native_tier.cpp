@@ -1,0 +1,50 @@
+// native_tier.cpp — the native tier's policy: when to compile, and the arena and trampoline it owns.
+#include "jit/native_tier.hpp"
+
+#include <cstdlib>
+#include <cstring>
+
+#include "compile/code.hpp"
+
+namespace ergo {
+
+namespace {
+
+constexpr size_t kArenaBytes = size_t(1) << 30;  // reserved, committed as written
+constexpr uint32_t kDefaultThreshold = 2;
+
+}  // namespace
+
+NativeTier::NativeTier(Interp& interp) : I(interp), arena_(kArenaBytes), pinned_(interp.heap) {
+  const char* t = std::getenv("ERGO_JIT_THRESHOLD");
+  threshold = t && std::atoi(t) > 0 ? uint32_t(std::atoi(t)) : kDefaultThreshold;
+  if (arena_.ok()) emit_x64_trampoline(arena_, &enter_, &stubs_);
+}
+
+bool NativeTier::compile(Value code) {
+  CodeInfo* ci = code_info(code);
+  if (ci->native_state != kNativeNone) return ci->native_state == kNativeCompiled;
+  std::string why;
+  if (!enter_ || !compile_x64(I, arena_, stubs_, pinned_, code, &why)) {
+    ci->native_state = kNativeRefused;
+    ++refused_;
+    last_refusal_ = enter_ ? why : "no executable memory";
+    return false;
+  }
+  ++compiled_;
+  return true;
+}
+
+void register_native_tier(Interp& I) {
+#if defined(__x86_64__)
+  const char* e = std::getenv("ERGO_JIT");
+  if (e && std::strcmp(e, "0") == 0) return;
+  auto tier = std::make_unique<NativeTier>(I);
+  I.native_tier = tier.get();
+  I.extensions.push_back(std::move(tier));
+#else
+  (void)I;
+#endif
+}
+
+}  // namespace ergo

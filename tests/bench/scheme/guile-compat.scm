@@ -1,2 +1,0 @@
-;;; guile-compat.scm — the Racket procedure names the benchmarks use, for Guile.
-(define (make-hash) (make-hash-table))
