@@ -547,6 +547,7 @@ void X64Compiler::emit_call(uint32_t pc, int argc, bool tail) {
 
   // Anything else: the interpreter makes the call, returning here.
   a_.bind(vm_call);
+  set_return();  // (before the frame is overwritten)
   if (tail) {
     move_down();
     a_.lea(kTmp, local(-1));
@@ -555,7 +556,6 @@ void X64Compiler::emit_call(uint32_t pc, int argc, bool tail) {
   }
   a_.mov(CTX(call_slot), kTmp);
   a_.mov(x86::dword_ptr(kCtx, int32_t(offsetof(NativeContext, argc))), imm(argc));
-  set_return();
   a_.mov(CTX(ret_fp), kRetFp);
   a_.mov(CTX(ret_pc), kRetPc);
   a_.mov(x86::eax, imm(uint32_t(NativeExit::Call)));
