@@ -48,3 +48,17 @@ endforeach()
 # The REPL in a real terminal (needs tmux; skipped otherwise).
 add_test(NAME repl-tty COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/repl-tty.sh $<TARGET_FILE:ergo>)
 set_tests_properties(repl-tty PROPERTIES SKIP_RETURN_CODE 77)
+
+# The EV3 robot managers (servers/ev3, Python): pytest units and ergo end to end.
+add_subdirectory(ev3)
+
+# The native tier: every Scheme test file with it off and with every
+# procedure compiled must print the same (tests/jit/differential.sh); and the
+# conformance cases of the Scheme and offline ERGO chapters (1-5) with the
+# native tier off (the whole corpus passes so too, in about four times as long).
+add_test(NAME jit-differential COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/jit/differential.sh $<TARGET_FILE:ergo>)
+add_test(NAME conformance-jit-off
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/conformance/run-conformance.sh $<TARGET_FILE:ergo>
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(conformance-jit-off PROPERTIES ENVIRONMENT "ERGO_JIT=0;ONLY=^(ch1|ch2|ch3|ch4|ch5)-"
+                     RESOURCE_LOCK tcp-port-8123)

@@ -15,6 +15,7 @@ catch2
 libasmjit-dev
 tmux
 graphviz
+python3-pytest
 "
 missing=""
 for p in $PACKAGES; do

@@ -3,9 +3,9 @@
 
 #include <exception>
 
-#include "compile/code.hpp"
-#include "runtime/equal.hpp"
-#include "runtime/numbers.hpp"
+#include "core/code.hpp"
+#include "data/equal.hpp"
+#include "data/numbers.hpp"
 #include "vm/vm.hpp"
 
 namespace ergo {

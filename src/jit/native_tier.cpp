@@ -4,7 +4,7 @@
 #include <cstdlib>
 #include <cstring>
 
-#include "compile/code.hpp"
+#include "core/code.hpp"
 
 namespace ergo {
 

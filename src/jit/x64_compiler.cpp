@@ -7,11 +7,11 @@
 #include <unordered_set>
 #include <vector>
 
-#include "compile/code.hpp"
+#include "core/code.hpp"
 #include "jit/bytecode_shape.hpp"
 #include "jit/native_helpers.hpp"
 #include "jit/x64_abi.hpp"
-#include "vm/opcodes.hpp"
+#include "compile/opcodes.hpp"
 
 namespace ergo {
 
@@ -288,6 +288,22 @@ class X64Compiler {
   void check_fixnum(const x86::Gp& r, Label fail) {
     a_.test(r.r8(), imm(1));
     a_.jz(fail);
+  }
+  // The test has jumped to `no` when the answer is #f and falls through when
+  // it is #t: branch (fused with a JUMPF) or make the boolean in kTmp.
+  void bool_result(Label no, bool fuse, Label on_true, Label on_false) {
+    if (fuse) {
+      a_.jmp(on_true);
+      a_.bind(no);
+      a_.jmp(on_false);
+      return;
+    }
+    Label done = a_.newLabel();
+    a_.mov(x86::eax, imm(imm_bits(kTrue)));
+    a_.jmp(done);
+    a_.bind(no);
+    a_.mov(x86::eax, imm(imm_bits(kFalse)));
+    a_.bind(done);
   }
   // kTmp = #t if the condition code cc holds, else #f.
   void bool_from_cc(x86::CondCode cc) {
@@ -673,24 +689,13 @@ void X64Compiler::emit_inline(uint32_t pc, Op op, bool fuse, uint32_t jump_targe
     }
     case OP_P_PAIRP: case OP_P_SYMBOLP: {
       Type t = op == OP_P_PAIRP ? Type::Pair : Type::Symbol;
+      Label no = a_.newLabel();
       load_a();
-      if (fuse) {
-        a_.test(x86::al, imm(7));
-        a_.jnz(on_false);
-        a_.cmp(x86::byte_ptr(kTmp), imm(type_byte(t)));
-        a_.jne(on_false);
-      } else {
-        Label no = a_.newLabel(), done = a_.newLabel();
-        a_.test(x86::al, imm(7));
-        a_.jnz(no);
-        a_.cmp(x86::byte_ptr(kTmp), imm(type_byte(t)));
-        a_.jne(no);
-        a_.mov(x86::eax, imm(imm_bits(kTrue)));
-        a_.jmp(done);
-        a_.bind(no);
-        a_.mov(x86::eax, imm(imm_bits(kFalse)));
-        a_.bind(done);
-      }
+      a_.test(x86::al, imm(7));
+      a_.jnz(no);
+      a_.cmp(x86::byte_ptr(kTmp), imm(type_byte(t)));
+      a_.jne(no);
+      bool_result(no, fuse, on_true, on_false);
       break;
     }
     case OP_P_EQ:
@@ -704,7 +709,7 @@ void X64Compiler::emit_inline(uint32_t pc, Op op, bool fuse, uint32_t jump_targe
       // both numbers on the heap are not
       load_a();
       load_b();
-      Label yes = a_.newLabel(), no = a_.newLabel(), done = a_.newLabel();
+      Label yes = a_.newLabel(), no = a_.newLabel();
       a_.cmp(kTmp, kTmp2);
       a_.je(yes);
       if (op == OP_P_EQV) {
@@ -714,31 +719,16 @@ void X64Compiler::emit_inline(uint32_t pc, Op op, bool fuse, uint32_t jump_targe
         a_.jnz(no);
         a_.movzx(kTmp3.r32(), x86::byte_ptr(kTmp));
         // numbers on the heap compare by value
-        a_.cmp(kTmp3.r32(), imm(type_byte(Type::Flonum)));
-        a_.je(slow_path);
-        a_.cmp(kTmp3.r32(), imm(type_byte(Type::Bignum)));
-        a_.je(slow_path);
-        a_.cmp(kTmp3.r32(), imm(type_byte(Type::Ratnum)));
-        a_.je(slow_path);
+        for (Type t : {Type::Flonum, Type::Bignum, Type::Ratnum}) {
+          a_.cmp(kTmp3.r32(), imm(type_byte(t)));
+          a_.je(slow_path);
+        }
         a_.jmp(no);
       } else {
         a_.jmp(slow_path);
       }
-      if (fuse) {
-        a_.bind(no);
-        a_.jmp(on_false);
-        a_.bind(yes);
-        a_.jmp(on_true);
-        // (done unused)
-        a_.bind(done);
-      } else {
-        a_.bind(yes);
-        a_.mov(x86::eax, imm(imm_bits(kTrue)));
-        a_.jmp(done);
-        a_.bind(no);
-        a_.mov(x86::eax, imm(imm_bits(kFalse)));
-        a_.bind(done);
-      }
+      a_.bind(yes);
+      bool_result(no, fuse, on_true, on_false);
       break;
     }
     case OP_P_ADD: case OP_P_SUB: {
@@ -809,32 +799,28 @@ void X64Compiler::emit_inline(uint32_t pc, Op op, bool fuse, uint32_t jump_targe
       check_fixnum_range(slow_path);
       break;
     case OP_P_VECTOR_REF:
-      load_a();
-      load_b();
-      check_type(kTmp, Type::Vector, slow_path);
-      check_fixnum(kTmp2, slow_path);
-      a_.sar(kTmp2, imm(1));
-      a_.js(slow_path);
-      a_.mov(kTmp3.r32(), x86::dword_ptr(kTmp, 8));
-      a_.cmp(kTmp2, kTmp3);
-      a_.jae(slow_path);
-      a_.mov(kTmp, x86::ptr(kTmp, kTmp2, 3, kValsOffset));
-      break;
     case OP_P_VECTOR_SET: {
-      const Operand& X = vs_[args_at + 2];
+      // kTmp: the vector, kTmp2: the index, checked against its length
+      bool set = op == OP_P_VECTOR_SET;
       load_a();
       load_b();
       check_type(kTmp, Type::Vector, slow_path);
-      a_.test(x86::byte_ptr(kTmp, 1), imm(1 << kVectorImmutableBit));
-      a_.jnz(slow_path);
+      if (set) {
+        a_.test(x86::byte_ptr(kTmp, 1), imm(1 << kVectorImmutableBit));
+        a_.jnz(slow_path);
+      }
       check_fixnum(kTmp2, slow_path);
       a_.sar(kTmp2, imm(1));
       a_.js(slow_path);
       a_.mov(kTmp3.r32(), x86::dword_ptr(kTmp, 8));
       a_.cmp(kTmp2, kTmp3);
       a_.jae(slow_path);
+      if (!set) {
+        a_.mov(kTmp, x86::ptr(kTmp, kTmp2, 3, kValsOffset));
+        break;
+      }
       a_.lea(kTmp2, x86::ptr(kTmp, kTmp2, 3, kValsOffset));
-      store(x86::qword_ptr(kTmp2), X, args_at + 2, kTmp4);
+      store(x86::qword_ptr(kTmp2), vs_[args_at + 2], args_at + 2, kTmp4);
       write_barrier(kTmp);
       a_.mov(x86::eax, imm(imm_bits(kVoid)));
       break;

@@ -40,7 +40,7 @@ measure() {
 
 ratio() { awk -v a="$1" -v b="$2" 'BEGIN{ if (a == "-" || b == "-" || b + 0 == 0) print "-"; else printf "%.1fx", a / b }'; }
 mb() { awk -v k="$1" 'BEGIN{ if (k == "-") print "-"; else printf "%.0f", k / 1024 }'; }
-jit_off() { ERGO_JIT=0 "$@"; }
+
 
 # --- ERGO programs -----------------------------------------------------------
 # The original ERGO on Racket CS, in-process ms on this machine kind, as given
@@ -55,7 +55,7 @@ ergo_row() {  # ergo_row KEY LABEL DIR FILE EXPR
   local key=$1 label=$2 dir=$3 file=$4 expr=$5
   local ref=${reference[$key]:--} refmb=${reference_mb[$key]:-137}
   read -r ms kb <<<"$(measure "$ergo" -f "$dir/$file" -e "(time $expr)")"
-  read -r ms0 _ <<<"$(measure jit_off "$ergo" -f "$dir/$file" -e "(time $expr)")"
+  read -r ms0 _ <<<"$(measure env ERGO_JIT=0 "$ergo" -f "$dir/$file" -e "(time $expr)")"
   local up aim memaim
   up=$(ratio "$ref" "$ms")
   aim=$(awk -v u="${up%x}" 'BEGIN{ if (u == "-") print "-"; else print (u >= 5 ? "yes" : "no") }')
@@ -92,7 +92,7 @@ echo "|---|---:|---:|---:|---:|---:|---|---|"
 cd "$here/classic" || exit 1
 for b in fib tak ack nqueens mazefun primes deriv; do
   read -r e _ <<<"$(measure "$ergo" -f "$here/classic/$b.scm" -e '(time (bench))')"
-  read -r e0 _ <<<"$(measure jit_off "$ergo" -f "$here/classic/$b.scm" -e '(time (bench))')"
+  read -r e0 _ <<<"$(measure env ERGO_JIT=0 "$ergo" -f "$here/classic/$b.scm" -e '(time (bench))')"
   g="-"; r="-"
   if command -v guile-3.0 >/dev/null; then
     guile-3.0 -l guile-prelude.scm -l "$b.scm" -c '(bench)' >/dev/null 2>&1  # compile once
