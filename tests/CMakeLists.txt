@@ -62,3 +62,6 @@ add_test(NAME conformance-jit-off
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(conformance-jit-off PROPERTIES ENVIRONMENT "ERGO_JIT=0;ONLY=^(ch1|ch2|ch3|ch4|ch5)-"
                      RESOURCE_LOCK tcp-port-8123)
+
+# The CarChase project (projects/carchase): its Unity scripts and its drivers.
+add_subdirectory(carchase)

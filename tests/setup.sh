@@ -15,7 +15,11 @@ catch2
 libasmjit-dev
 tmux
 graphviz
+chromium
+python3
 python3-pytest
+mono-mcs
+mono-runtime
 "
 missing=""
 for p in $PACKAGES; do

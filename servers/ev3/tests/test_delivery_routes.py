@@ -3,6 +3,7 @@ import pytest
 
 from conftest import Signals
 from ev3sim.roadmap import BOOK_MAP, ADJACENCY, angle_difference
+from sexp import Symbol
 
 ROADS = [(x, ori) for x, ns in sorted(ADJACENCY.items()) for ori, y in enumerate(ns) if y is not None]
 TURN_STEPS = {'left': -1, 'right': 1, 'around': 2}
@@ -42,11 +43,13 @@ class Robot(object):
     def leave(self):
         count = len(self.signals.actions) + 1
         self.manager.do_leave_location()
+        self.sim.clock.release()            # waits for the robot, as a session waits for ERGO
         assert self.signals.wait(count) == ('arrive-at-location!', [])
         return self.world.snapshot()
 
     def turn(self, direction):
         self.manager.do_turn(direction)
+        self.sim.clock.release()
         return self.world.snapshot()
 
 
@@ -85,7 +88,7 @@ def test_a_long_route_with_an_imperfectly_calibrated_robot(simulation, monkeypat
     robot = Robot(simulation, monkeypatch, wheel_error=wheel_error, track_error=track_error)
     location, ori = 1, 1
     visited = []
-    for goal in (9, 3, 11, 1):
+    for goal in (9, 3, 11, 10, 8, 1):
         for nxt in find_path(location, goal)[1:]:
             direction = get_direction(location, ori, nxt)
             if direction:
@@ -112,7 +115,7 @@ def test_a_second_leave_while_moving_is_refused(simulation, monkeypatch):
     assert 'turn! while the robot is still following a road' in str(e.value)
     assert robot.signals.wait(1) == ('arrive-at-location!', [])
     with pytest.raises(ActionError) as e:
-        robot.manager.do_turn('up')
+        robot.manager.do_turn(Symbol('up'))
     assert 'turn! takes left, right or around, not up' in str(e.value)
 
 
