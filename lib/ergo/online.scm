@@ -137,11 +137,13 @@
     (for-each kill-thread threads)
     (eprintf "Stopping all interface monitors.\n"))
   (eprintf "Starting monitors for ~a exogenous and ~a endogenous interfaces.\n" (length exog) (length endo))
-  (for-each (lambda (entry chan) (set! threads (cons (thread (lambda () (endo-loop entry chan))) threads)))
-            endo endo-chans)
-  (for-each (lambda (entry) (set! threads (cons (thread (lambda () (exog-loop entry))) threads)))
-            exog)
+  ;; the handler is in place before the first monitor starts, so that a break
+  ;; arriving while they start still stops the ones already running
   (with-handlers (((lambda (e) #t) (lambda (e) (stop-threads) (raise e))))
+    (for-each (lambda (entry chan) (set! threads (cons (thread (lambda () (endo-loop entry chan))) threads)))
+              endo endo-chans)
+    (for-each (lambda (entry) (set! threads (cons (thread (lambda () (exog-loop entry))) threads)))
+              exog)
     (%ergo-run-online program apply-exogenous send-endogenous wait-for-exogenous)
     ;; let every writer finish (each takes #f once it is done with the last action)
     (for-each (lambda (chan) (channel-put chan #f) (check-failure)) endo-chans))
