@@ -51,3 +51,6 @@ set_tests_properties(repl-tty PROPERTIES SKIP_RETURN_CODE 77)
 
 # The EV3 robot managers (servers/ev3, Python): pytest units and ergo end to end.
 add_subdirectory(ev3)
+
+# The CarChase project (projects/carchase): its Unity scripts and its drivers.
+add_subdirectory(carchase)

@@ -17,6 +17,8 @@ graphviz
 chromium
 python3
 python3-pytest
+mono-mcs
+mono-runtime
 "
 missing=""
 for p in $PACKAGES; do
