@@ -18,6 +18,7 @@ find_library(GMP_LIBRARY gmp REQUIRED)
 find_path(GMP_INCLUDE_DIR gmp.h REQUIRED)
 find_package(Threads REQUIRED)
 find_package(Boost 1.74 REQUIRED)
+find_package(asmjit REQUIRED CONFIG)   # the native tier's assembler (src/jit)
 
 # --- the Scheme files of lib/ergo, compiled into the binary -------------------
 # Which files a program loads, and in what order, is its installer table's
@@ -48,6 +49,7 @@ set(ERGO_LAYERS
   "runtime:runtime"     # the Scheme builtins, by family
   "front:expand compile"  # macro expansion and the compiler
   "vm:vm"               # the bytecode machine, calls, continuations
+  "native:jit"          # the native tier: bytecode compiled to machine code
   "ergo:ergo"           # the ERGO engine
   "online:online"       # threads, channels, TCP, online interfaces
   "api:api"             # the embedding API (include/ergo/)
@@ -69,7 +71,7 @@ foreach(entry ${ERGO_LAYERS})
   target_include_directories(layer_${layer}
     PUBLIC "${CMAKE_SOURCE_DIR}/include"
     PRIVATE "${CMAKE_SOURCE_DIR}/src" ${GMP_INCLUDE_DIR})
-  target_link_libraries(layer_${layer} PRIVATE Threads::Threads PkgConfig::LIBEDIT Boost::boost)
+  target_link_libraries(layer_${layer} PRIVATE Threads::Threads PkgConfig::LIBEDIT Boost::boost asmjit::asmjit)
   target_compile_options(layer_${layer} PRIVATE -Wall -Wextra -Wno-unused-parameter -fno-strict-aliasing)
   list(APPEND ERGO_LAYER_TARGETS layer_${layer})
 endforeach()
@@ -96,7 +98,7 @@ function(ergo_program_library name table)
   target_include_directories(${name}
     PUBLIC "${CMAKE_SOURCE_DIR}/include"
     PRIVATE "${CMAKE_SOURCE_DIR}/src" ${GMP_INCLUDE_DIR})
-  target_link_libraries(${name} PUBLIC Threads::Threads PkgConfig::LIBEDIT ${GMP_LIBRARY} PRIVATE Boost::boost)
+  target_link_libraries(${name} PUBLIC Threads::Threads PkgConfig::LIBEDIT ${GMP_LIBRARY} asmjit::asmjit PRIVATE Boost::boost)
   target_compile_options(${name} PRIVATE -Wall -Wextra -Wno-unused-parameter -fno-strict-aliasing)
 endfunction()
 
@@ -106,10 +108,11 @@ add_executable(ergo "${CMAKE_SOURCE_DIR}/src/app/main.cpp")
 target_link_libraries(ergo PRIVATE ergo_core)
 target_compile_options(ergo PRIVATE -Wall -Wextra)
 
-# The plain Scheme program, without the ERGO and online layers: the proof
+# The plain Scheme program (with the native tier), without the ERGO and
+# online layers: the proof
 # that the layers below ERGO stand on their own. Same objects, no second
 # compilation.
-ergo_layer_objects(ERGO_SCHEME_OBJECTS vm)
+ergo_layer_objects(ERGO_SCHEME_OBJECTS native)
 ergo_program_library(ergo_scheme_core scheme ${ERGO_SCHEME_OBJECTS}
   $<TARGET_OBJECTS:layer_api> $<TARGET_OBJECTS:layer_app>)
 add_executable(ergo-scheme "${CMAKE_SOURCE_DIR}/src/app/main.cpp")

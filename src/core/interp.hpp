@@ -17,6 +17,7 @@ namespace ergo {
 
 class Vm;
 class Compiler;
+class NativeTierApi;
 // Racket's three printing styles (the printer is print/printer.hpp).
 enum class PrintStyle {
   Display,  // (display v): strings and characters raw
@@ -223,6 +224,8 @@ class Interp : public RootScanner {
   // proper list: from then on list? ignores its marks (runtime/list_prims.cpp).
   bool list_memo_off = false;
   RandomState random_state;       // see runtime/random.cpp
+  // The native tier (vm/native_abi.hpp; installed by src/jit), or null when off.
+  NativeTierApi* native_tier = nullptr;
   // Values held by the Interp itself (ports, parameters, struct types...).
   RootedValues roots;
 

@@ -3,6 +3,7 @@
 #include "compile/install.hpp"
 #include "data/install.hpp"
 #include "ergo/install.hpp"
+#include "jit/install.hpp"
 #include "online/install.hpp"
 #include "print/install.hpp"
 #include "runtime/install.hpp"
@@ -11,7 +12,7 @@
 namespace ergo {
 
 namespace {
-const Layer* const kLayers[] = {&kDataLayer, &kTextLayer, &kRuntimeLayer, &kFrontLayer, &kVmLayer, &kErgoLayer, &kOnlineLayer};
+const Layer* const kLayers[] = {&kDataLayer, &kTextLayer, &kRuntimeLayer, &kFrontLayer, &kVmLayer, &kNativeLayer, &kErgoLayer, &kOnlineLayer};
 }  // namespace
 
 std::span<const Layer* const> program_layers() { return kLayers; }
