@@ -1,5 +1,5 @@
 // ErgoServerTests.cs — the ErgoServer over real loopback sockets: actions in, reports out, faults.
-using System.Collections.Generic;
+using System;
 
 public static class ErgoServerTests {
     static ErgoServer StartServer() {
@@ -7,6 +7,16 @@ public static class ErgoServerTests {
         s.log = message => { };
         s.Start();
         return s;
+    }
+
+    // Runs a check against a server on a free port, stopped whatever happens.
+    static void WithServer(Action<ErgoServer> check) {
+        ErgoServer server = StartServer();
+        try {
+            check(server);
+        } finally {
+            server.Stop();
+        }
     }
 
     // Runs frames (Update) until one takes an action; returns it, or null.
@@ -22,8 +32,7 @@ public static class ErgoServerTests {
 
     [Check("server: the actions come one a frame, in order")]
     public static void OneActionPerFrame() {
-        ErgoServer s = StartServer();
-        try {
+        WithServer(s => {
             using (var ergo = new Loopback(s.Port)) {
                 ergo.Send("go!\nright-turn!\n");
                 Assert.Equal("go!", NextAction(s), "the first action");
@@ -34,29 +43,23 @@ public static class ErgoServerTests {
                 Assert.True(!s.hasData, "no third action");
                 Assert.Equal(null, s.getEndogenous(), "nothing to get");
             }
-        } finally {
-            s.Stop();
-        }
+        });
     }
 
     [Check("server: blank lines and comments are no actions; others are handed on as they are")]
     public static void BlankAndUnknown() {
-        ErgoServer s = StartServer();
-        try {
+        WithServer(s => {
             using (var ergo = new Loopback(s.Port)) {
                 ergo.Send("\n  ; nothing\n  fly!  \nstop!\n");
                 Assert.Equal("fly!", NextAction(s), "an unknown action, trimmed (the car ignores it)");
                 Assert.Equal("stop!", NextAction(s), "then stop!");
             }
-        } finally {
-            s.Stop();
-        }
+        });
     }
 
     [Check("server: signalExogenous sends a line to the program")]
     public static void Reports() {
-        ErgoServer s = StartServer();
-        try {
+        WithServer(s => {
             using (var ergo = new Loopback(s.Port)) {
                 Assert.True(Loopback.WaitUntil(() => s.connected), "the program is connected");
                 s.signalExogenous(ErgoProtocol.ObjectDetected(42.5));
@@ -64,15 +67,12 @@ public static class ErgoServerTests {
                 Assert.Equal("(object-detect! 42.5)", ergo.ReadLine(), "the first report");
                 Assert.Equal("(object-detect! 0)", ergo.ReadLine(), "the second report");
             }
-        } finally {
-            s.Stop();
-        }
+        });
     }
 
     [Check("server: a dropped program is replaced by the next; reports made meanwhile are dropped")]
     public static void DroppedClient() {
-        ErgoServer s = StartServer();
-        try {
+        WithServer(s => {
             using (var first = new Loopback(s.Port)) {
                 first.Send("go!\n");
                 Assert.Equal("go!", NextAction(s), "the first program's action");
@@ -86,15 +86,12 @@ public static class ErgoServerTests {
                 s.signalExogenous(ErgoProtocol.ObjectGone);
                 Assert.Equal("(object-detect! 0)", second.ReadLine(), "only the report made after it came");
             }
-        } finally {
-            s.Stop();
-        }
+        });
     }
 
     [Check("server: garbage closes the connection; the next program drives")]
     public static void Garbage() {
-        ErgoServer s = StartServer();
-        try {
+        WithServer(s => {
             using (var bad = new Loopback(s.Port)) {
                 bad.Send("go!\n\u0000\u0001\u00ff junk\n");
                 Assert.True(bad.ClosedByServer(), "the server closes the connection");
@@ -104,15 +101,12 @@ public static class ErgoServerTests {
                 good.Send("reverse!\n");
                 Assert.Equal("reverse!", NextAction(s), "the next program is served");
             }
-        } finally {
-            s.Stop();
-        }
+        });
     }
 
     [Check("server: a second program is closed at once; the first drives on")]
     public static void SecondClient() {
-        ErgoServer s = StartServer();
-        try {
+        WithServer(s => {
             using (var first = new Loopback(s.Port)) {
                 Assert.True(Loopback.WaitUntil(() => s.connected), "the first program is connected");
                 using (var second = new Loopback(s.Port)) {
@@ -121,9 +115,7 @@ public static class ErgoServerTests {
                 first.Send("go!\n");
                 Assert.Equal("go!", NextAction(s), "the first program is still served");
             }
-        } finally {
-            s.Stop();
-        }
+        });
     }
 
     [Check("server: Stop closes the connection and frees the port")]
