@@ -9,8 +9,9 @@
 # ends, with the game's result line. With --unity, connects the driver to the
 # Unity game, which must be running already. --driver book (the default) is
 # the book's u3d-car.scm; evasive is evasive-car.scm. --trace shows the
-# actions sent and received. ERGO and CARCHASE_SERVER name the programs when
-# they are not in build/ beside projects/.
+# actions sent and received (not over the terminal view, which the driver's
+# output would garble). ERGO and CARCHASE_SERVER name the programs when they
+# are not in build/ beside projects/.
 set -u
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)

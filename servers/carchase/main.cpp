@@ -56,17 +56,12 @@ servers::OptionSpec spec() {
       [](servers::OptionSpec& s) {
         s.value("--seed", "N", "the terrain and starts (default: random; the log says which)")
             .value("--rocks", "N", "how many rocks (default 14)")
-            .value("--patrol", "WHO",
-                   "who drives the Patrol car: chaser (scripted), keyboard (the arrow keys,\n"
-                   "in the terminal view) or parked (default: keyboard in the terminal view,\n"
-                   "chaser otherwise)")
+            .value("--patrol", "WHO", "chaser, keyboard (the terminal view's default) or parked")
             .value("--speed", "FACTOR", "how many times faster than real time the game runs (default 1)")
             .value("--time-limit", "SECONDS", "end the game after this much game time (default: none)")
-            .value("--view", "KIND",
-                   "terminal (the field drawn in the terminal) or lines (a log on stderr);\n"
-                   "default: terminal when stdout is a terminal")
+            .value("--view", "KIND", "terminal (the default on a terminal) or lines (a log on stderr)")
             .flag("--trace", "log where the cars are every game second")
-            .flag("--exit-at-end", "in the terminal view, exit when the game ends instead of waiting for q");
+            .flag("--exit-at-end", "in the terminal view, exit at the end rather than wait for q");
       });
 }
 

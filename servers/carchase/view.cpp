@@ -103,8 +103,9 @@ std::vector<std::string> render(const Game& game, const ViewText& text, int rows
   std::string report = game.last_report().empty() ? "none" : game.last_report();
   lines.push_back(fmt::format("driver: {} | last: {} | report: {}", text.driver, last, report));
   lines.push_back(text.help);
-  for (std::string& l : lines)
-    if (!color && static_cast<int>(l.size()) > columns) l.resize(columns);
+  // The status lines are plain text: cut to the width, so none wraps.
+  for (std::size_t i = lines.size() - kStatusRows; i < lines.size(); ++i)
+    if (static_cast<int>(lines[i].size()) > columns) lines[i].resize(columns);
   return lines;
 }
 
