@@ -1,6 +1,7 @@
 // native_tier.cpp — the native tier's policy: when to compile, and the arena and trampoline it owns.
 #include "jit/native_tier.hpp"
 
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 
@@ -19,6 +20,7 @@ NativeTier::NativeTier(Interp& interp) : I(interp), arena_(kArenaBytes), pinned_
   const char* t = std::getenv("ERGO_JIT_THRESHOLD");
   threshold = t && std::atoi(t) > 0 ? uint32_t(std::atoi(t)) : kDefaultThreshold;
   if (arena_.ok()) emit_x64_trampoline(arena_, &enter_, &stubs_);
+  if (const char* m = std::getenv("ERGO_JIT_MAP")) map_ = std::fopen(m, "w");
 }
 
 bool NativeTier::compile(Value code) {
@@ -32,7 +34,21 @@ bool NativeTier::compile(Value code) {
     return false;
   }
   ++compiled_;
+  if (map_) {
+    // start, size and name of the code, as perf's map files have them
+    const uint8_t* start = static_cast<const uint8_t*>(ci->native_entry ? ci->native_entry : ci->native_body);
+    const uint8_t* end = arena_.cursor();
+    Value name = code_name(code);
+    std::fprintf(map_, "%lx %lx %s\n", static_cast<unsigned long>(reinterpret_cast<uintptr_t>(start)),
+                 static_cast<unsigned long>(end - start),
+                 is_symbol(name) ? std::string(symbol_name(name)).c_str() : "lambda");
+    std::fflush(map_);
+  }
   return true;
+}
+
+NativeTier::~NativeTier() {
+  if (map_) std::fclose(map_);
 }
 
 void register_native_tier(Interp& I) {

@@ -1,6 +1,7 @@
 // native_tier.hpp — the native tier: which procedures are compiled to machine code, and running them.
 #pragma once
 
+#include <cstdio>
 #include <string>
 
 #include "core/interp.hpp"
@@ -15,10 +16,14 @@ namespace ergo {
 // asks for a compilation at the threshold; the code is compiled once, and
 // what cannot be compiled stays interpreted. ERGO_JIT=0 turns the tier off
 // (every procedure is interpreted); ERGO_JIT_THRESHOLD=N sets the threshold
-// (1 compiles every procedure at its first call, which the tests use).
+// (1 compiles every procedure at its first call, which the tests use);
+// ERGO_JIT_MAP=file writes where each compiled procedure's code is, one
+// "start size name" line each (hexadecimal, as perf's map files), for
+// profilers (tools/native-profile.py reads it with callgrind's output).
 class NativeTier : public NativeTierApi, public Interp::Extension {
  public:
   explicit NativeTier(Interp& I);
+  ~NativeTier() override;
 
   bool compile(Value code) override;
   NativeExit enter(NativeContext& ctx, const void* target, Value* fp, Value value) override {
@@ -43,6 +48,7 @@ class NativeTier : public NativeTierApi, public Interp::Extension {
   size_t compiled_ = 0;
   size_t refused_ = 0;
   std::string last_refusal_;
+  std::FILE* map_ = nullptr;
 };
 
 // Install the native tier in I unless ERGO_JIT=0 (or the machine is not

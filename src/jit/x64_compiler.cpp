@@ -2,6 +2,8 @@
 #include "jit/x64_compiler.hpp"
 
 #include <cstddef>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <functional>
 #include <unordered_set>
@@ -1116,6 +1118,15 @@ bool X64Compiler::run(std::string* why) {
   uint64_t base = uint64_t(reinterpret_cast<uintptr_t>(arena_.cursor()));
   Environment env = Environment::host();
   holder_.init(env, base);
+  // ERGO_JIT_DUMP=name: the assembly of the procedures whose name contains it, on stderr
+  FileLogger logger(stderr);
+  if (const char* d = std::getenv("ERGO_JIT_DUMP")) {
+    Value name = code_name(code_);
+    if (is_symbol(name) && symbol_name(name).find(d) != std::string_view::npos) {
+      std::fprintf(stderr, "; native code of %s\n", std::string(symbol_name(name)).c_str());
+      holder_.setLogger(&logger);
+    }
+  }
   holder_.attach(&a_);
   block_.resize(ci_->ninsns);
   for (uint32_t pc = 0; pc < ci_->ninsns; ++pc)

@@ -63,6 +63,27 @@ Value Vm::apply(Value proc, const Value* args, int argc) {
 
   ++level_;
   level_base_ = base;
+  if (I.native_tier && is_closure(proc)) {
+    // A compiled procedure (the common case of the ERGO machine's thunks):
+    // straight into its machine code; the dispatch loop only if it exits
+    // otherwise than by returning its value.
+    const CodeInfo* ci = code_info(closure_code(proc));
+    Value* fp = base + 1;
+    if (ci->native_body && ci->simple && argc == int(ci->nreq) &&
+        fp + ci->frame_slots + ci->max_stack + 1 <= stack_limit_ && !attention_pending()) {
+      uint32_t np = ci->nparams;
+      fp[np] = Value::fixnum(0);
+      fp[np + 1] = Value::fixnum(-1);
+      for (uint32_t i = np + 2; i < ci->frame_slots; ++i) fp[i] = kUndefined;
+      sp_ = fp + ci->frame_slots;
+      fp_ = fp;
+      pc_ = ci->insns;
+      NativeExit ex = I.native_tier->enter(native_, ci->native_body, fp, kVoid);
+      if (ex == NativeExit::Return && native_.ret_pc.as_fixnum() < 0) return native_.value;
+      resume_native_exit_ = ex;
+      resume_native_ = true;
+    }
+  }
   return run(base, argc);
 }
 

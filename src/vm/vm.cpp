@@ -38,7 +38,12 @@ Value Vm::run(Value* entry_slot, int entry_argc) {
   // Return in progress (continuation invocation).
   Value r = kVoid;
 
-  enum class Resume { Call, Return, Dispatch } resume = Resume::Call;
+  enum class Resume { Call, Return, Dispatch, NativeExit } resume = Resume::Call;
+  ::ergo::NativeExit native_exit = resume_native_exit_;
+  if (resume_native_) {
+    resume_native_ = false;
+    resume = Resume::NativeExit;
+  }
   Value pending_raise;  // set by the catch clauses below (a C++ error to raise)
   bool pending_continuable = false;
 
@@ -80,6 +85,7 @@ Value Vm::run(Value* entry_slot, int entry_argc) {
         case Resume::Call: goto do_call;
         case Resume::Return: goto do_return;
         case Resume::Dispatch: NEXT();
+        case Resume::NativeExit: goto native_exit;
       }
 
     do_call: {
@@ -167,7 +173,10 @@ Value Vm::run(Value* entry_slot, int entry_argc) {
     enter_native: {
       // Run native code until it gives control back (vm/native_abi.hpp).
       SYNC();
-      switch (tier->enter(native_, native_target, fp, native_value)) {
+      native_exit = tier->enter(native_, native_target, fp, native_value);
+    }
+    native_exit: {
+      switch (native_exit) {
         case NativeExit::Interpret:
           fp = native_.fp;
           ci = code_info(closure_code(fp[-1]));

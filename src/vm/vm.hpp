@@ -156,6 +156,9 @@ class Vm : public RootScanner {
   // Shared with native code (vm/native_abi.hpp).
   NativeContext native_;
   std::exception_ptr native_error_;  // the exception of a NativeExit::Throw
+  // apply ran native code that exited: run() starts by handling that exit.
+  bool resume_native_ = false;
+  NativeExit resume_native_exit_ = NativeExit::Return;
 };
 
 }  // namespace ergo
