@@ -9,6 +9,11 @@
 ;;;         read at once; the program's other actions stay in the program;
 ;;;   'in   the answers to feel, look, smell and listen come back as the exogenous actions
 ;;;         (set-energy! x), (set-view! x), (set-aroma! x) and (set-sound! x).
+;;; Beyond the book: the action (script! (a1 a2 ...)) sends the world actions a1 a2 ... one
+;;; after another, in one step of the program, and is answered by one exogenous action
+;;; (script-done! ((a1 answer1) (a2 answer2) ...)). A script stops early: after an action
+;;; that fails, before a forward when the look just before it saw a wall, and after a smell
+;;; that found acorns (unless a pick comes next).
 ;;; When the server closes the connection (the game is over, or our squirrel is out of it),
 ;;; the program ends. With $SW_TRACE set, every action and its answer go to stderr.
 
@@ -22,6 +27,19 @@
     (cond ((not given) 8123)
           ((string->number given))
           (else (error 'sw-connect! "not a port number: ~a" given)))))
+
+;; The answers to a script's actions, as far as it goes (see above); `ask` sends one action.
+(define (sw-run-script acts ask)
+  (let loop ((acts acts) (done '()))
+    (if (null? acts)
+        (reverse done)
+        (let* ((act (car acts)) (answer (ask act)) (done (cons (list act answer) done))
+               (next (and (pair? (cdr acts)) (cadr acts))))
+          (if (or (eq? answer 'fail)
+                  (and (eq? answer 'wall) (eq? next 'forward))
+                  (and (eq? act 'smell) (pair? answer) (> (car answer) 0) next (not (eq? next 'pick))))
+              (reverse done)
+              (loop (cdr acts) done))))))
 
 ;; The server has closed the connection: nothing more for this squirrel to do.
 (define (sw-gone)
@@ -44,13 +62,17 @@
     (eprintf "Squirrel ~a ready to go\n" sw-name)
     ;; the reader waits for what the writer hears
     (define-interface 'in (lambda () (channel-get reports)))
+    (define (ask act)   ; one action to the world, and its answer
+      (displayln act to-world)
+      (let ((answer (read from-world)))
+        (when (eof-object? answer) (sw-gone))
+        (when trace? (eprintf "~a: ~a -> ~a\n" sw-name act answer))
+        answer))
     (define-interface 'out
       (lambda (act)
-        (when (memq act sw-actions)
-          (displayln act to-world)
-          (let ((answer (read from-world)))
-            (when (eof-object? answer) (sw-gone))
-            (when trace? (eprintf "~a: ~a -> ~a\n" sw-name act answer))
-            (when (eq? answer 'fail) (eprintf "Warning: Action ~a failed\n" act))
-            (let ((report (hash-ref sw-reports act #f)))
-              (when report (channel-put reports (list report answer))))))))))
+        (cond ((memq act sw-actions)
+               (let ((answer (ask act)) (report (hash-ref sw-reports act #f)))
+                 (when (eq? answer 'fail) (eprintf "Warning: Action ~a failed\n" act))
+                 (when report (channel-put reports (list report answer)))))
+              ((and (pair? act) (eq? (car act) 'script!))
+               (channel-put reports (list 'script-done! (sw-run-script (cadr act) ask)))))))))

@@ -57,3 +57,7 @@ set_tests_properties(servers-squirrel-book PROPERTIES
 add_test(NAME servers-squirrel-browser
          COMMAND /usr/bin/python3 ${SERVERS_CLI}/squirrel-world-browser.py $<TARGET_FILE:squirrel-world>)
 set_tests_properties(servers-squirrel-browser PROPERTIES TIMEOUT 120)
+# projects/squirrels/tournament: two short games and the table.
+add_test(NAME servers-squirrel-tournament
+         COMMAND bash ${SERVERS_CLI}/squirrel-tournament.sh ${CMAKE_SOURCE_DIR} $<TARGET_FILE:ergo> $<TARGET_FILE:squirrel-world>)
+set_tests_properties(servers-squirrel-tournament PROPERTIES TIMEOUT 180)

@@ -58,6 +58,19 @@ check "all four were in play to the end, each having acted" \
 check "the names arrived (Skwirl took its port from the environment)" \
   bash -c "grep -q 'Squirrel Skwirl ready to go' '$TMP/p2.err' && grep -q 'Connecting to the Squirrel World at localhost:$PORT' '$TMP/p2.err'"
 
+# The forager alone (projects/squirrels/forager-main.scm), on the actions clock: it maps the
+# world, gathers four acorns on one cell and wins, the same way every time.
+start_server solo "$SERVER" 0 --seed 87 --clock actions --pace 8 --view none || exit 1
+(cd "$TMP" && timeout 90 "$ERGO" -f "$SQ/forager-main.scm" -m "$PORT" >"$TMP/forager.out" 2>"$TMP/forager.err")
+status=$?
+check "the forager ends when it has won: status 0" [ "$status" = 0 ]
+wait_game "$PID"
+check "... and so does the game" [ "$STATUS" = 0 ]
+check "the log says so" grep -q 'Nutty wins at time [0-9]*: 4 acorns at' "$TMP/solo.log"
+check "the result line: won, after eating two acorns on the way" \
+  grep -qF '(squirrel-world (seed 87) (time 7772) (end won) (winner Nutty) (squirrels (Nutty won (acorns 0) (eaten 2) (energy 307) (actions 657))' "$TMP/solo.out"
+check "it never walked into a wall" bash -c "! grep -q 'walks into a wall' '$TMP/solo.log'"
+
 # A bad port is a clear error.
 (cd "$TMP" && timeout 20 "$ERGO" -f "$SQ/simple-main.scm" -m eighty >"$TMP/bad.out" 2>"$TMP/bad.err")
 status=$?
