@@ -9,6 +9,7 @@ add_library(servers_common STATIC
   common/datum.cpp
   common/datum_reader.cpp
   common/line_splitter.cpp
+  common/listening.cpp
   common/options.cpp
   common/seed.cpp
   common/server_options.cpp

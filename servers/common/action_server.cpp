@@ -12,6 +12,7 @@
 #include <boost/asio.hpp>
 
 #include "line_splitter.hpp"
+#include "listening.hpp"
 
 namespace servers {
 
@@ -314,25 +315,11 @@ ActionServer::~ActionServer() {
 
 bool ActionServer::listen() {
   Impl& m = *impl_;
+  if (std::optional<std::string> why = open_acceptor(m.acceptor, m.config.host, m.config.port)) {
+    m.log.error("cannot listen on {}:{}: {}", m.config.host, m.config.port, *why);
+    return false;
+  }
   error_code ec;
-  asio::ip::address address = asio::ip::make_address(m.config.host, ec);
-  if (ec) {
-    m.log.error("cannot listen on {}: not an IP address", m.config.host);
-    return false;
-  }
-  tcp::endpoint where(address, m.config.port);
-  const std::string place = fmt::format("{}:{}", m.config.host, m.config.port);
-  m.acceptor.open(where.protocol(), ec);
-  if (!ec) m.acceptor.set_option(tcp::acceptor::reuse_address(true), ec);
-  if (!ec) m.acceptor.bind(where, ec);
-  if (!ec) m.acceptor.listen(asio::socket_base::max_listen_connections, ec);
-  if (ec) {
-    std::string why = ec == asio::error::address_in_use
-                          ? "the port is already taken (is another server running?)"
-                          : ec.message();
-    m.log.error("cannot listen on {}: {}", place, why);
-    return false;
-  }
   m.log.notice("listening on {}", endpoint_text(m.acceptor.local_endpoint(ec)));
   m.accept();
   return true;

@@ -11,6 +11,8 @@
 #include <boost/beast/http.hpp>
 #include <boost/beast/websocket.hpp>
 
+#include "listening.hpp"
+
 namespace servers::squirrels {
 
 namespace asio = boost::asio;
@@ -251,20 +253,8 @@ WebView::~WebView() { close(); }
 
 bool WebView::listen() {
   Impl& m = *impl_;
-  error_code ec;
-  asio::ip::address address = asio::ip::make_address(m.host, ec);
-  if (ec) {
-    m.log.error("cannot serve the browser view on {}: not an IP address", m.host);
-    return false;
-  }
-  tcp::endpoint where(address, m.port);
-  m.acceptor.open(where.protocol(), ec);
-  if (!ec) m.acceptor.set_option(tcp::acceptor::reuse_address(true), ec);
-  if (!ec) m.acceptor.bind(where, ec);
-  if (!ec) m.acceptor.listen(asio::socket_base::max_listen_connections, ec);
-  if (ec) {
-    std::string why = ec == asio::error::address_in_use ? "the port is already taken" : ec.message();
-    m.log.error("cannot serve the browser view on {}:{}: {}", m.host, m.port, why);
+  if (std::optional<std::string> why = open_acceptor(m.acceptor, m.host, m.port)) {
+    m.log.error("cannot serve the browser view on {}:{}: {}", m.host, m.port, *why);
     return false;
   }
   m.log.notice("the browser view is at http://{}:{}/", m.host, port());

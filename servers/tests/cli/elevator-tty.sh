@@ -5,19 +5,7 @@
 ERGO=$1 ELEV=$2 SRC=$3
 command -v tmux >/dev/null || { echo "tmux is not installed: skipped"; exit 77; }
 . "$(dirname "$0")/lib.sh"
-SOCK="$TMP/tmux.sock"
-tm() { tmux -S "$SOCK" "$@"; }
-trap 'tm kill-server 2>/dev/null; cleanup' EXIT
-
-# shows TEXT: the terminal shows TEXT now (the screen is kept in $TMP/screen).
-shows() { tm capture-pane -p -t 0 >"$TMP/screen" 2>/dev/null && grep -qF -- "$1" "$TMP/screen"; }
-
-# screen_has TEXT: waits (at most 15 s) until the terminal shows TEXT.
-screen_has() {
-  wait_until 15 shows "$1" && return 0
-  echo "the screen never showed '$1'; it shows:"; cat "$TMP/screen"
-  return 1
-}
+. "$(dirname "$0")/tmux.sh"
 
 # start_in_terminal ROWS COMMAND: runs the shell command in a new terminal of
 # 80 columns and ROWS rows, its stderr in $TMP/err; when it ends, its exit
@@ -27,8 +15,6 @@ start_in_terminal() {
   tm new-session -d -x 80 -y "$1" "$2 2>'$TMP/err'; echo EXIT=\$? >'$TMP/status'; sleep 60"
 }
 
-# wait_status SECONDS: waits (at most SECONDS) for $TMP/status to be written.
-wait_status() { wait_until "$1" test -s "$TMP/status"; }
 
 # The actions come through a pipe held open, so the first screen is stable.
 mkfifo "$TMP/actions"

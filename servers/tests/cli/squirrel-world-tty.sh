@@ -4,17 +4,7 @@
 # moves as clients play, the log under the board, a terminal too small, --hold, and q.
 SERVER=$1
 . "$(dirname "$0")/lib.sh"
-SOCK="$TMP/tmux.sock"
-tm() { tmux -S "$SOCK" "$@"; }
-trap 'tm kill-server 2>/dev/null; cleanup' EXIT
-
-# shows TEXT: the terminal shows TEXT now (the screen is kept in $TMP/screen).
-shows() { tm capture-pane -p -t 0 >"$TMP/screen" 2>/dev/null && grep -qF -- "$1" "$TMP/screen"; }
-screen_has() {
-  wait_until 15 shows "$1" && return 0
-  echo "the screen never showed '$1'; it shows:"; cat "$TMP/screen"
-  return 1
-}
+. "$(dirname "$0")/tmux.sh"
 # cell X Y: what the board shows in cell (X,Y) (two characters: content, then what is east).
 cell() { sed -n "$((3 + $2))p" "$TMP/screen" | cut -c$((2 + 2 * $1))-$((3 + 2 * $1)); }
 # shows_cell X Y GLYPH: the content of cell (X,Y) is GLYPH now.
@@ -31,7 +21,6 @@ start_in_terminal() {
   rm -f "$TMP/status"
   tm new-session -d -x "$1" -y "$2" "$3; echo EXIT=\$? >'$TMP/status'; sleep 60"
 }
-wait_status() { wait_until "$1" test -s "$TMP/status"; }
 # port_of LOG: the game's port, once the log names it.
 port_of() {
   wait_until 10 grep -qs 'listening on' "$1" || { echo "no port in $1:"; cat "$1"; return 1; }

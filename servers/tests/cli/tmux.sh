@@ -1,0 +1,18 @@
+# tmux.sh — helpers for the tests that run a program in a real terminal (tmux); sourced
+# after lib.sh. The terminal's server lives in $TMP and is killed at the end.
+SOCK="$TMP/tmux.sock"
+tm() { tmux -S "$SOCK" "$@"; }
+trap 'tm kill-server 2>/dev/null; cleanup' EXIT
+
+# shows TEXT: the terminal shows TEXT now (the screen is kept in $TMP/screen).
+shows() { tm capture-pane -p -t 0 >"$TMP/screen" 2>/dev/null && grep -qF -- "$1" "$TMP/screen"; }
+
+# screen_has TEXT: waits (at most 15 s) until the terminal shows TEXT.
+screen_has() {
+  wait_until 15 shows "$1" && return 0
+  echo "the screen never showed '$1'; it shows:"; cat "$TMP/screen"
+  return 1
+}
+
+# wait_status SECONDS: waits (at most SECONDS) for $TMP/status (EXIT=N) to be written.
+wait_status() { wait_until "$1" test -s "$TMP/status"; }
