@@ -12,11 +12,14 @@ libboost-dev
 libboost-system-dev
 libfmt-dev
 catch2
+libasmjit-dev
 tmux
 graphviz
 chromium
 python3
 python3-pytest
+mono-mcs
+mono-runtime
 "
 missing=""
 for p in $PACKAGES; do

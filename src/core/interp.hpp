@@ -23,6 +23,7 @@ struct Scope;
 enum class PrintStyle;
 using PrintHook = std::function<void(Interp&, std::string&, Value, PrintStyle)>;
 struct ErgoState;
+class NativeTierApi;
 
 // State of the pseudo-random generator behind `random` (runtime/random.cpp:
 // MRG32k3a, two components of three 32-bit values each).
@@ -204,9 +205,13 @@ class Interp : public RootScanner {
   // --- misc state ---
   std::vector<std::string> command_line_args;
   uint64_t gensym_counter = 0;
+  // Set once set-cdr! changes a pair that list? had marked as the start of a
+  // proper list: from then on list? ignores its marks (runtime/list_prims.cpp).
+  bool list_memo_off = false;
   RandomState random_state;       // see runtime/random.cpp
   ErgoState* ergo = nullptr;      // owned, see ergo/
   OnlineState* online = nullptr;  // owned, see online/
+  NativeTierApi* native_tier = nullptr;  // owned (an extension), see jit/; null when off
   // Values held by the Interp itself (ports, parameters, struct types...).
   RootedValues roots;
 
