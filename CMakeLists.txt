@@ -33,6 +33,7 @@ set(ERGO_SCHEME_LIBS
   ergo/functions.scm
   ergo/libraries.scm
   ergo/match.scm
+  ergo/sets.scm
   ergo/states.scm
   ergo/online.scm
 )

@@ -23,6 +23,8 @@ enum class SeqKind : int {
   Hash,      // a: hash table, b: HashMode
   Indexed,   // a: the underlying sequence (elements paired with 0, 1, ...)
   Value,     // a: the one element
+  Cycle,     // a: vector of the elements repeated forever, b: their count
+  Parallel,  // a: list of the sequences iterated in lockstep
 };
 
 enum HashMode : int { kHashBoth = 0, kHashKeys = 1, kHashValues = 2, kHashPairs = 3 };
@@ -134,6 +136,7 @@ Value indexed_limit(Interp& I, Value s) {
         if (range_is_exact(s)) return exact_range_count(I, seq_field(s, 1), seq_field(s, 2), seq_field(s, 3));
         return positive_infinity(I);
       case SeqKind::Naturals: return positive_infinity(I);
+      case SeqKind::Cycle: return seq_field(s, 2) == Value::fixnum(0) ? Value::fixnum(0) : positive_infinity(I);
       case SeqKind::Vector:
       case SeqKind::String: return seq_field(s, 4);
       default: break;
@@ -149,6 +152,7 @@ Value indexed_ref(Interp& I, Value s, Value i) {
     switch (seq_kind(s)) {
       case SeqKind::Range: return num::add(I, seq_field(s, 1), num::mul(I, i, seq_field(s, 3)));
       case SeqKind::Naturals: return num::add(I, seq_field(s, 1), i);
+      case SeqKind::Cycle: return vector_data(seq_field(s, 1))[i.as_fixnum() % seq_field(s, 2).as_fixnum()];
       case SeqKind::Vector:
       case SeqKind::String: {
         int64_t k = seq_field(s, 2).as_fixnum() + i.as_fixnum() * seq_field(s, 3).as_fixnum();
@@ -172,15 +176,57 @@ void hash_rows(Interp& I, Value h, int mode, RootedValues& out) {
   });
 }
 
+int64_t list_length_of(Value l) {
+  int64_t n = 0;
+  for (; is_pair(l); l = cdr(l)) ++n;
+  return n;
+}
+
 // How many values each element of a sequence has (1, or 2 for hashes and
 // in-indexed), for the arity errors.
 int values_per_element(Value s) {
   if (is_hash(s)) return 2;
   if (is_sequence_object(s)) {
     if (seq_kind(s) == SeqKind::Indexed) return 2;
+    if (seq_kind(s) == SeqKind::Parallel) return int(list_length_of(seq_field(s, 1)));
     if (seq_kind(s) == SeqKind::Hash && seq_field(s, 2) == Value::fixnum(kHashBoth)) return 2;
   }
   return 1;
+}
+
+// The rows of (in-parallel s ...): one element of each sequence, as many
+// rows as the shortest finite sequence has.
+void parallel_rows(Interp& I, Value par, RootedValues& rows, const std::string& who) {
+  RootedValues seqs(I.heap), columns(I.heap);
+  int64_t shortest = -1;
+  for (Value l = seq_field(par, 1); is_pair(l); l = cdr(l)) {
+    Value seq = car(l);
+    if (is_sequence_object(seq) && seq_kind(seq) != SeqKind::List && seq_kind(seq) != SeqKind::Hash &&
+        seq_kind(seq) != SeqKind::Indexed && seq_kind(seq) != SeqKind::Parallel &&
+        is_flonum(indexed_limit(I, seq))) {
+      seqs.push_back(seq);  // infinite: read by index
+      continue;
+    }
+    RootedValues items(I.heap);
+    sequence_elements(I, seq, items, who);
+    seqs.push_back(I.list_from(items.vec().data(), items.size()));
+    if (shortest < 0 || int64_t(items.size()) < shortest) shortest = int64_t(items.size());
+  }
+  if (shortest < 0) throw_contract(I, "in-parallel", "all the sequences are infinite");
+  for (int64_t i = 0; i < shortest; ++i) {
+    RootedValues row(I.heap);
+    for (size_t k = 0; k < seqs.size(); ++k) {
+      Value seq = seqs[k];
+      if (is_pair(seq)) {
+        row.push_back(car(seq));
+        seqs[k] = cdr(seq);
+      } else {
+        row.push_back(indexed_ref(I, seq, Value::fixnum(i)));
+      }
+    }
+    // two values make a (first . second) row, more a list (see %for-seq-rows)
+    rows.push_back(row.size() == 2 ? I.heap.cons(row[0], row[1]) : I.list_from(row.vec().data(), row.size()));
+  }
 }
 
 // --- the runtime of the generic clause expansion ----------------------------
@@ -215,6 +261,8 @@ Value p_for_seq(Interp& I, Value* a, int) {
       }
       case SeqKind::Indexed: result_arity(I, 1, 2);
       case SeqKind::Value: return I.list({seq_field(s, 1)});
+      case SeqKind::Cycle: return s;
+      case SeqKind::Parallel: result_arity(I, 1, values_per_element(s));
     }
   }
   if (num::is_number(s) && num::is_exact_integer(s) && num::sign(I, s, "for") >= 0) return s;  // bignum count
@@ -256,6 +304,9 @@ Value p_for_seq_rows(Interp& I, Value* a, int) {
   } else if (n == 2 && is_sequence_object(s) && seq_kind(s) == SeqKind::Hash &&
              seq_field(s, 2) == Value::fixnum(kHashBoth)) {
     hash_rows(I, seq_field(s, 1), kHashBoth, rows);
+    ok = true;
+  } else if (is_sequence_object(s) && seq_kind(s) == SeqKind::Parallel && values_per_element(s) == n) {
+    parallel_rows(I, s, rows, print_to_string(I, a[2], PrintStyle::Display));
     ok = true;
   } else if (n == 2 && is_sequence_object(s) && seq_kind(s) == SeqKind::Indexed) {
     RootedValues items(I.heap);
@@ -408,6 +459,26 @@ Value p_in_indexed(Interp& I, Value* a, int) {
 }
 Value p_in_value(Interp& I, Value* a, int) { return make_sequence(I, SeqKind::Value, false, a[0]); }
 
+// (in-cycle s ...): the elements of the sequences, one after the other, forever.
+Value p_in_cycle(Interp& I, Value* a, int n) {
+  RootedValues items(I.heap);
+  for (int i = 0; i < n; ++i) {
+    if (!is_sequence_value(I, a[i])) throw_wrong_type(I, "in-cycle", "sequence?", a[i]);
+    sequence_elements(I, a[i], items, "in-cycle");
+  }
+  Value v = I.make_vector(items.size(), kFalse);
+  for (size_t i = 0; i < items.size(); ++i) vector_data(v)[i] = items[i];
+  return make_sequence(I, SeqKind::Cycle, false, v, Value::fixnum(int64_t(items.size())));
+}
+
+// (in-parallel s ...): the sequences in lockstep, one value per sequence.
+Value p_in_parallel(Interp& I, Value* a, int n) {
+  for (int i = 0; i < n; ++i)
+    if (!is_sequence_value(I, a[i])) throw_wrong_type(I, "in-parallel", "sequence?", a[i]);
+  if (n == 1) return a[0];
+  return make_sequence(I, SeqKind::Parallel, false, I.list_from(a, size_t(n)));
+}
+
 Value p_sequence_p(Interp& I, Value* a, int) { return Value::boolean(is_sequence_value(I, a[0])); }
 
 Value p_sequence_to_list(Interp& I, Value* a, int) {
@@ -442,6 +513,8 @@ const PrimDef kSequencePrims[] = {
     {"in-hash-pairs", p_in_hash_pairs, 1, 1},
     {"in-indexed", p_in_indexed, 1, 1},
     {"in-value", p_in_value, 1, 1},
+    {"in-cycle", p_in_cycle, 0, -1},
+    {"in-parallel", p_in_parallel, 0, -1},
     {"sequence?", p_sequence_p, 1, 1},
     {"sequence->list", p_sequence_to_list, 1, 1},
 };
