@@ -61,14 +61,14 @@
 ;; (known? e): known to be true: e in every possible state.
 (define-syntax known?
   (syntax-rules ()
-    ((_ e) (%ergo-known-in (%ergo-states) e))))
+    ((_ e) (%ergo-known-in (%ergo-states-for 'known?) e))))
 
 ;; (possible-values e): the values of e in the states, without repetitions
 ;; (equal?), first occurrences first.
 (define-syntax possible-values
   (syntax-rules ()
     ((_ e)
-     (let ((sc (%ergo-scan (%ergo-states))) (seen (make-hash)))
+     (let ((sc (%ergo-scan (%ergo-states-for 'possible-values))) (seen (make-hash)))
        (let loop ((out '()))
          (if (%ergo-next! sc)
              (let ((v e))
@@ -84,7 +84,7 @@
 (define-syntax %ergo-weighted
   (syntax-rules ()
     ((_ what finish who x)
-     (let* ((s (%ergo-states)) (k (%ergo-fluent-of (lambda () x))))
+     (let* ((s (%ergo-states-for 'who)) (k (%ergo-fluent-of (lambda () x))))
        (if k
            (%ergo-column-stat s k 'what 'who)
            (let ((sc (%ergo-scan s)))
@@ -106,7 +106,7 @@
 (define-syntax belief
   (syntax-rules ()
     ((_ e)
-     (let* ((s (%ergo-states)) (k (%ergo-fluent-of (lambda () e))))
+     (let* ((s (%ergo-states-for 'belief)) (k (%ergo-fluent-of (lambda () e))))
        (if k
            (%ergo-column-stat s k 'belief 'belief)
            (let ((sc (%ergo-scan s)))
@@ -115,7 +115,7 @@
                  (when (%ergo-acc-next! sc (if e 1 0)) (loop))))
              (%ergo-scan-mean sc 'belief)))))
     ((_ e c)
-     (let ((sc (%ergo-scan (%ergo-states))))
+     (let ((sc (%ergo-scan (%ergo-states-for 'belief))))
        (when (%ergo-next! sc)
          (let loop ()
            (when (%ergo-cond-next! sc e c) (loop))))

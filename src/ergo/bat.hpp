@@ -143,6 +143,9 @@ class ErgoState : public Interp::Extension, public RootScanner {
 
   // The possible states (define-states): #f while there is one state.
   Value states = kFalse;
+  // Whether define-states has run: known?, possible-values and the other
+  // knowledge forms are errors before it, as in the original system.
+  bool states_defined = false;
 
   void scan_roots(Heap& heap) override;
 

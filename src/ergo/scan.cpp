@@ -302,8 +302,20 @@ Value p_column_stat(Interp& I, Value* a, int) {
 
 Value p_states(Interp& I, Value*, int) { return ergo_state(I).states; }
 
+// (%ergo-states-for 'who): the states for a knowledge form, which is an
+// error (a student's mistake) when define-states has never run.
+Value p_states_for(Interp& I, Value* a, int) {
+  ErgoState& E = ergo_state(I);
+  if (!E.states_defined) {
+    std::string who = is_symbol(a[0]) ? std::string(symbol_name(a[0])) : "knowledge form";
+    throw_exn(I, ExnKind::Fail, who + ": there are no possible states; define them with define-states first");
+  }
+  return E.states;
+}
+
 const PrimDef kScanPrims[] = {
     {"%ergo-states", p_states, 0, 0},
+    {"%ergo-states-for", p_states_for, 1, 1},
     {"%ergo-scan", p_scan, 1, 1},
     {"%ergo-next!", p_next, 1, 1},
     {"%ergo-next-all!", p_next_all, 1, 1},

@@ -91,6 +91,7 @@ Value p_states_end(Interp& I, Value*, int) {
   E.building_on = false;
   Value set = states::make_set(I, cols.vec().data(), w, n);
   E.set_states(set);
+  E.states_defined = true;
   if (n > 0) states::load(I, set, 0);
   return kVoid;
 }

@@ -136,5 +136,13 @@ contains "REPL ,exit stops reading" "" "$repl_out"
 if [[ "$repl_out" == *10* ]]; then echo "FAIL REPL evaluated a form after ,exit"; failures=$((failures + 1)); fi
 contains "unknown REPL command" "unknown REPL command ,frob" "$(printf ',frob\n' | "$ergo" -i 2>&1)"
 
+# student mistakes: the knowledge forms without define-states are errors, not answers
+for form in "(known? (= x 1))" "(possible-values x)" "(belief (= x 1))" "(sample-mean x)"; do
+  out=$("$ergo" -e "(define-fluents x 1)" -e "$form" 2>&1); rc=$?
+  contains "$form without define-states" "there are no possible states; define them with define-states first" "$out"
+  check "$form without define-states: status" "1" "$rc"
+done
+check "known? after define-states" "#t" "$("$ergo" -e "(define-states ((v '(1 2))) x v)" -e "(known? (> x 0))")"
+
 echo "$((count - failures)) passed, $failures failed"
 [ "$failures" -eq 0 ]
