@@ -11,6 +11,9 @@ endif()
 set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g")
 
 option(ERGO_BUILD_TESTS "Build the test suite" ON)
+include(cmake/sanitize.cmake)
+include(cmake/coverage.cmake)
+include(cmake/fuzz.cmake)
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBEDIT REQUIRED IMPORTED_TARGET libedit)
@@ -65,3 +68,8 @@ endif()
 
 # --- the robot managers of servers/ (separate programs, in build/servers/) ------
 add_subdirectory(servers)
+
+# --- fuzz targets (ERGO_FUZZ=ON, clang) ------------------------------------------
+if(ERGO_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()

@@ -29,6 +29,10 @@ set_tests_properties(conformance PROPERTIES RESOURCE_LOCK tcp-port-8123)
 # The command line and the piped REPL, end to end.
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/run-cli-tests.sh $<TARGET_FILE:ergo>)
 
+# Hostile and careless input: deep nesting, NUL, bad UTF-8, runaway macros, exit statuses.
+add_test(NAME hostile-inputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/hostile-inputs.sh $<TARGET_FILE:ergo>)
+set_tests_properties(hostile-inputs PROPERTIES TIMEOUT 600)
+
 # Every program of examples/ against its expected output.
 add_test(NAME examples COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/examples/run-example-tests.sh $<TARGET_FILE:ergo>)
 

@@ -14,6 +14,9 @@ libfmt-dev
 catch2
 tmux
 graphviz
+python3
+clang
+libclang-rt-14-dev
 "
 missing=""
 for p in $PACKAGES; do

@@ -1,6 +1,8 @@
 // engine.hpp — the public embedding API: one Engine owns an ERGO interpreter.
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <string>
@@ -57,6 +59,28 @@ class Engine {
   // from a signal handler.
   void request_break();
 
+  // A budget of evaluation steps for the calls that follow: each procedure
+  // call, loop iteration and macro expansion spends one. An evaluation that
+  // finds the budget spent stops (Scheme handlers cannot catch it) and fails
+  // with last_error() starting "out of fuel"; later ones fail the same way
+  // until set_fuel or clear_fuel. Without a budget evaluation costs nothing extra;
+  // with one, calls take the VM's slower path.
+  void set_fuel(uint64_t steps);
+  void clear_fuel();
+  // The steps left, or UINT64_MAX without a budget.
+  uint64_t fuel_left() const;
+
+  // The deepest nesting of data accepted in text given to eval, eval_to_string
+  // and load_file, and by Scheme's `read` on file and string ports (10000
+  // unless set; the command line sets 10^7). Deeper input fails with a read
+  // error naming the place. TCP peers have their own, lower bound.
+  void set_read_depth_limit(size_t depth);
+
+  // How deeply macro uses may expand one inside another (100000 unless set):
+  // a macro that expands into a use of itself for ever stops with a syntax
+  // error naming it, rather than running until memory is exhausted.
+  void set_macro_expansion_limit(size_t depth);
+
   // The implementation (for the project's own tools and tests).
   Interp& interp() { return *interp_; }
 
@@ -65,6 +89,11 @@ class Engine {
   std::unique_ptr<Interp> interp_;
   std::string last_error_;
 };
+
+// End the process with status at once, as the command line does: no
+// destructors run, so threads blocked in an interpreter cannot outlive it.
+// Flush first (Engine::flush). A coverage build writes its counters here.
+[[noreturn]] void exit_process(int status);
 
 // The version string printed by `ergo --version`.
 const char* version();

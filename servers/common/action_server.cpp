@@ -11,6 +11,7 @@
 
 #include <boost/asio.hpp>
 
+#include "datum.hpp"
 #include "line_splitter.hpp"
 
 namespace servers {
@@ -30,7 +31,51 @@ std::string endpoint_text(const tcp::endpoint& e) {
   return e.address().to_string() + ":" + std::to_string(e.port());
 }
 
+// A refused connection: the reason is sent, the sending side shut, and what
+// the client had already sent is drained (up to a second), so that closing
+// does not reset the connection before the client reads the reason.
+class Refusal : public std::enable_shared_from_this<Refusal> {
+ public:
+  Refusal(tcp::socket socket, std::string line)
+      : socket_(std::move(socket)), timer_(socket_.get_executor()), line_(std::move(line)) {}
+  void start() {
+    auto self = shared_from_this();
+    asio::async_write(socket_, asio::buffer(line_), [this, self](error_code ec, std::size_t) {
+      error_code ignored;
+      if (ec) return close();
+      socket_.shutdown(tcp::socket::shutdown_send, ignored);
+      timer_.expires_after(std::chrono::seconds(1));
+      timer_.async_wait([this, self](error_code e) {
+        if (!e) close();
+      });
+      drain();
+    });
+  }
+
+ private:
+  void drain() {
+    auto self = shared_from_this();
+    socket_.async_read_some(asio::buffer(buffer_), [this, self](error_code ec, std::size_t) {
+      if (ec) return close();
+      drain();
+    });
+  }
+  void close() {
+    error_code ignored;
+    timer_.cancel();
+    socket_.close(ignored);
+  }
+  tcp::socket socket_;
+  asio::steady_timer timer_;
+  std::string line_;
+  std::array<char, 4096> buffer_{};
+};
+
 }  // namespace
+
+std::string refusal_line(std::string_view why) { return "(refused " + string_literal(why) + ")\n"; }
+
+std::string idle_timeout_line(std::string_view why) { return "(timeout " + string_literal(why) + ")\n"; }
 
 class Session;
 
@@ -67,6 +112,8 @@ class Session : public std::enable_shared_from_this<Session> {
 
  private:
   void read_more();
+  void arm_idle_timer();
+  void time_out();
   void serve_next();
   void respond(Response r);
   void write(std::string text, Response r);
@@ -75,6 +122,7 @@ class Session : public std::enable_shared_from_this<Session> {
   std::shared_ptr<ActionServer::Impl> server_;
   tcp::socket socket_;
   asio::steady_timer timer_;
+  asio::steady_timer idle_;   // runs beside a pending read only (see arm_idle_timer)
   SessionInfo info_;
   LineSplitter splitter_;
   std::deque<LineSplitter::Line> lines_;
@@ -82,6 +130,7 @@ class Session : public std::enable_shared_from_this<Session> {
   bool eof_ = false;
   bool ended_ = false;
   bool held_ = false;   // waiting for ActionHandler::ready
+  bool timing_out_ = false;   // the time-out line is being sent; reads are ignored
 };
 
 namespace {
@@ -101,6 +150,7 @@ Session::Session(std::shared_ptr<ActionServer::Impl> server, tcp::socket socket,
     : server_(std::move(server)),
       socket_(std::move(socket)),
       timer_(socket_.get_executor()),
+      idle_(socket_.get_executor()),
       info_(std::move(info)),
       splitter_(server_->config.max_line) {}
 
@@ -118,8 +168,10 @@ void Session::start() {
 
 void Session::read_more() {
   auto self = shared_from_this();
+  arm_idle_timer();
   socket_.async_read_some(asio::buffer(buffer_), [this, self](error_code ec, std::size_t n) {
-    if (ended_) return;
+    if (ended_ || timing_out_) return;
+    idle_.cancel();
     std::vector<LineSplitter::Line> got;
     if (n > 0) splitter_.feed(buffer_.data(), n, got);
     for (auto& l : got) lines_.push_back(std::move(l));
@@ -135,6 +187,31 @@ void Session::read_more() {
       }
     }
     serve_next();
+  });
+}
+
+// The idle timer is the one exception to "one operation at a time": it runs
+// only while a read waits for the client, and when it fires the read's
+// results are ignored from then on (timing_out_).
+void Session::arm_idle_timer() {
+  const auto limit = server_->config.idle_timeout;
+  if (limit.count() <= 0) return;
+  auto self = shared_from_this();
+  idle_.expires_after(limit);
+  idle_.async_wait([this, self](error_code ec) {
+    if (ec || ended_ || timing_out_) return;
+    time_out();
+  });
+}
+
+void Session::time_out() {
+  timing_out_ = true;
+  const auto limit = server_->config.idle_timeout;
+  std::string why = fmt::format("no line from the client for {} s", limit.count() / 1000.0);
+  auto self = shared_from_this();
+  auto data = std::make_shared<std::string>(idle_timeout_line(why));
+  asio::async_write(socket_, asio::buffer(*data), [this, self, data, why](error_code, std::size_t) {
+    end("timed out: " + why);
   });
 }
 
@@ -229,6 +306,7 @@ void Session::end(std::string how) {
   ended_ = true;
   error_code ignored;
   timer_.cancel();
+  idle_.cancel();
   socket_.shutdown(tcp::socket::shutdown_both, ignored);
   socket_.close(ignored);
   server_->handler.finalize(info_, how);
@@ -265,8 +343,7 @@ void ActionServer::Impl::accept() {
     }
     if (refused) {
       log.warn("refusing a connection from {}: {}", peer, *refused);
-      socket.shutdown(tcp::socket::shutdown_both, e);
-      socket.close(e);
+      std::make_shared<Refusal>(std::move(socket), refusal_line(*refused))->start();
     } else {
       ++sessions;
       log.info("client {} connected from {}", info.number, peer);

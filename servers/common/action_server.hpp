@@ -26,7 +26,16 @@ struct ServerConfig {
   std::size_t max_line = 64 * 1024; // longer lines are discarded and reported
   bool once = false;                // stop after the first session ends
   int max_clients = 1;              // sessions served at once; more are refused
+  // A client that sends no line for this long, while the server waits for
+  // one, is told so and closed (0: wait for ever).
+  std::chrono::milliseconds idle_timeout{0};
 };
+
+// The lines a client is sent before the server closes it on its own
+// initiative: they read as Scheme data, so an ERGO program that reads them as
+// an exogenous action fails naming the reason.
+std::string refusal_line(std::string_view why);      // (refused "why")
+std::string idle_timeout_line(std::string_view why); // (timeout "why")
 
 // What the server does in answer to one line: after `delay` (the time the
 // action takes), it sends each reply as one line, then calls `after` (if set),
@@ -69,7 +78,9 @@ class ActionHandler {
 
 // Listens on config.host:config.port and serves up to config.max_clients
 // clients at once, each in its own session; a client that connects beyond
-// that is told nothing and closed (the log says so). Runs on the io_context
+// that (or that the handler refuses) is sent refusal_line and closed, and the
+// log says so. With config.idle_timeout, a session whose client stays silent
+// that long is sent idle_timeout_line and ended. Runs on the io_context
 // it is given, which the caller runs (and may share with other work).
 class ActionServer {
  public:

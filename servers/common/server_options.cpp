@@ -16,6 +16,7 @@ OptionSpec server_option_spec(std::string program, std::string summary,
   own(s);
   if (with_once) s.flag("--once", "exit when the first client leaves");
   s.value("--max-line", "BYTES", "the longest line accepted (default 65536)")
+      .value("--idle-timeout", "SECONDS", "close a client silent for that long (default: never)")
       .flag("--quiet", "log only warnings and errors");
   return s;
 }
@@ -38,6 +39,11 @@ Result<ServerConfig> server_config(const ParsedOptions& o) {
     Result<long long> n = parse_integer(o.get("--max-line", ""), "--max-line", 16, 1 << 30);
     if (!n) return R::failure(n.error());
     config.max_line = static_cast<std::size_t>(*n);
+  }
+  if (o.has("--idle-timeout")) {
+    Result<double> t = parse_real(o.get("--idle-timeout", ""), "--idle-timeout", 0.001, 1e6);
+    if (!t) return R::failure(t.error());
+    config.idle_timeout = std::chrono::milliseconds(static_cast<long long>(*t * 1000 + 0.5));
   }
   return config;
 }

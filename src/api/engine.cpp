@@ -38,6 +38,8 @@ bool Engine::guarded(const std::function<void()>& f) {
     last_error_ = "out of memory";
   } catch (ThreadKilled&) {
     last_error_ = "the main thread was killed";
+  } catch (OutOfFuel&) {
+    last_error_ = "out of fuel: the evaluation used up its budget of steps";
   }
   // The dynamic state of the failed evaluation is gone.
   I.vm().handlers = kNull;
@@ -96,6 +98,16 @@ bool Engine::call_main(const std::vector<std::string>& args) {
     print_result(I, v);
   });
 }
+
+void Engine::set_fuel(uint64_t steps) { interp_->set_fuel(steps); }
+
+void Engine::clear_fuel() { interp_->clear_fuel(); }
+
+uint64_t Engine::fuel_left() const { return interp_->fuel_limited() ? interp_->fuel_left() : UINT64_MAX; }
+
+void Engine::set_read_depth_limit(size_t depth) { interp_->limits.read_depth = depth; }
+
+void Engine::set_macro_expansion_limit(size_t depth) { interp_->limits.macro_expansion_depth = depth; }
 
 void Engine::set_command_line_arguments(const std::vector<std::string>& args) { interp_->command_line_args = args; }
 

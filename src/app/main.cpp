@@ -71,7 +71,10 @@ struct Job {
 
 void report(ergo::Engine& engine) {
   engine.flush();
-  std::fprintf(stderr, "%s\n", engine.last_error().c_str());
+  // Written by length: a message may hold NUL characters (a symbol read from a NUL byte).
+  const std::string& msg = engine.last_error();
+  std::fwrite(msg.data(), 1, msg.size(), stderr);
+  std::fputc('\n', stderr);
   std::fflush(stderr);
 }
 
@@ -90,6 +93,7 @@ void run(Job* job) {
   // output is flushed, so threads still blocked (online interfaces) cannot
   // outlive the interpreter they belong to.
   ergo::Engine& engine = *new ergo::Engine;
+  engine.set_read_depth_limit(10000000);  // files and -e text are the user's own: a generous bound
   install_signal_handlers(engine);
   bool want_repl = args.empty();
   for (size_t i = 0; i < args.size(); ++i) {
@@ -162,7 +166,5 @@ int main(int argc, char** argv) {
     pthread_join(t, nullptr);
   }
   pthread_attr_destroy(&attr);
-  std::fflush(stdout);
-  std::fflush(stderr);
-  std::_Exit(job.status);
+  ergo::exit_process(job.status);
 }

@@ -234,6 +234,8 @@ Value Analyzer::expand_head(Value form, Scope* s, bool* expanded) {
   Resolution r = resolve(car(form), s);
   if (r.kind != Resolution::LocalMacro && r.kind != Resolution::GlobalMacro) return form;
   *expanded = true;
+  I.safe_point();
+  if (++expansion_depth_ > I.limits.macro_expansion_depth) expansion_too_deep(form);
   Value out = I.expand_macro(r.macro, form, r.kind == Resolution::GlobalMacro);
   // Keep the use's location on the expansion when it has none.
   if (is_pair(out) && !out.as_object()->has(kPairHasLoc) && form.as_object()->has(kPairHasLoc)) {
@@ -243,7 +245,29 @@ Value Analyzer::expand_head(Value form, Scope* s, bool* expanded) {
   return root(out);
 }
 
+void Analyzer::expansion_too_deep(Value form) {
+  Value head = is_pair(form) ? car(form) : form;
+  std::string name = is_identifier(head) ? std::string(symbol_name(identifier_symbol(head))) : "?";
+  std::string msg = name + ": macro expansion too deep: more than " +
+                    std::to_string(I.limits.macro_expansion_depth) +
+                    " nested expansions (does the macro expand into a use of itself without end?)";
+  std::string where = I.format_srcloc(Compiler::location_of(form));
+  throw_exn(I, ExnKind::Syntax, where.empty() ? msg : where + ": " + msg);
+}
+
+void Analyzer::too_deeply_nested(Value form) {
+  std::string msg = "compile: expression nested too deeply (the C++ stack is nearly used up)";
+  std::string where = I.format_srcloc(Compiler::location_of(form));
+  throw_exn(I, ExnKind::Syntax, where.empty() ? msg : where + ": " + msg);
+}
+
 Node* Analyzer::analyze(Value form, Scope* s) {
+  struct RestoreDepth {
+    size_t& depth;
+    size_t saved;
+    ~RestoreDepth() { depth = saved; }
+  } restore{expansion_depth_, expansion_depth_};
+  if (__builtin_expect(I.native_stack_low(), 0)) too_deeply_nested(form);
   for (;;) {
     if (is_identifier(form)) {
       Resolution r = resolve(form, s);
@@ -325,11 +349,16 @@ Node* Analyzer::analyze_body(Value forms, Scope* outer, Value whole) {
   Scope* s = new_scope(outer);
   std::vector<BodyItem> items;
   RootedValues pending(I.heap);  // forms still to examine, in order (a stack, reversed)
+  std::vector<size_t> pending_depth;  // expansion_depth_ at which each was found
   {
     std::vector<Value> fl;
     for (Value l = forms; is_pair(l); l = cdr(l)) fl.push_back(car(l));
-    for (auto it = fl.rbegin(); it != fl.rend(); ++it) pending.push_back(*it);
+    for (auto it = fl.rbegin(); it != fl.rend(); ++it) {
+      pending.push_back(*it);
+      pending_depth.push_back(expansion_depth_);
+    }
   }
+  const size_t body_depth = expansion_depth_;
   bool any_def = false;
   Value sym_define = I.sym.define;
   Value sym_begin = I.intern("begin");
@@ -342,6 +371,8 @@ Node* Analyzer::analyze_body(Value forms, Scope* outer, Value whole) {
   while (!pending.empty()) {
     Value f = pending.back();
     pending.pop_back();
+    expansion_depth_ = pending_depth.back();
+    pending_depth.pop_back();
     bool expanded = true;
     while (expanded) f = expand_head(f, s, &expanded);
     if (is_pair(f) && is_identifier(car(f))) {
@@ -352,7 +383,10 @@ Node* Analyzer::analyze_body(Value forms, Scope* outer, Value whole) {
         Value spliced = is_include ? root(I.include_forms(f)) : cdr(f);
         std::vector<Value> sub;
         for (Value l = spliced; is_pair(l); l = cdr(l)) sub.push_back(car(l));
-        for (auto it = sub.rbegin(); it != sub.rend(); ++it) pending.push_back(*it);
+        for (auto it = sub.rbegin(); it != sub.rend(); ++it) {
+          pending.push_back(*it);
+          pending_depth.push_back(expansion_depth_);
+        }
         continue;
       }
       if (refers_to(h, s, sym_define)) {
@@ -408,6 +442,7 @@ Node* Analyzer::analyze_body(Value forms, Scope* outer, Value whole) {
     item.form = root(f);
     items.push_back(item);
   }
+  expansion_depth_ = body_depth;
   if (items.empty() || items.back().var || items.back().is_values) {
     // Racket: a body must end with an expression
     std::string msg = "begin (possibly implicit): the last form is not an expression";

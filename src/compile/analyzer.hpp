@@ -70,8 +70,17 @@ class Analyzer {
   Resolution resolve(Value id, Scope* s);
   // Does identifier id, in scope s, mean the top-level keyword sym (else, =>)?
   bool refers_to(Value id, Scope* s, Value sym);
-  // Expand the macro use at the head of form, if any; sets *expanded.
+  // Expand the macro use at the head of form, if any; sets *expanded. Each
+  // expansion is a safe point (Ctrl-C, the step budget) and deepens
+  // expansion_depth, bounded by Interp::limits.macro_expansion_depth.
   Value expand_head(Value form, Scope* s, bool* expanded);
+  // The syntax error for a use expanded more deeply than the limit allows.
+  // It names the macro and where it was used, but does not print the
+  // expansion, which may be exponentially large as a tree.
+  [[noreturn]] void expansion_too_deep(Value form);
+  // The syntax error for code nested so deeply that analyzing it would
+  // overflow the C++ stack (Interp::native_stack_low).
+  [[noreturn]] void too_deeply_nested(Value form);
 
   // Constant node (the value is rooted for the compilation).
   Node* constant(Value v, Value where = Value());
@@ -111,6 +120,10 @@ class Analyzer {
 
  private:
   Node* analyze_application(Value form, Scope* s);
+  // Macro expansions on the way from the top-level form to the form being
+  // analyzed (restored as analyze returns). A chain of expansions at one
+  // place counts each step.
+  size_t expansion_depth_ = 0;
   RootedValues roots_;
   std::vector<std::unique_ptr<Scope>> scopes_;
   std::unordered_set<const Scope*> known_scopes_;

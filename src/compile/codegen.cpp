@@ -214,7 +214,14 @@ class Emitter {
     }
   }
 
+  std::string where_of(Node* n) {
+    std::string w = I.format_srcloc(n->loc);
+    return w.empty() ? w : w + ": ";
+  }
+
   void gen(Node* n, Ctx ctx) {
+    if (__builtin_expect(I.native_stack_low(), 0))
+      throw_exn(I, ExnKind::Syntax, where_of(n) + "compile: expression nested too deeply (the C++ stack is nearly used up)");
     switch (n->kind) {
       case NodeKind::Const: {
         if (ctx == Ctx::Effect) return;
@@ -454,11 +461,12 @@ class Emitter {
 Value Emitter::finish() {
   Heap& h = I.heap;
   Generic* insns = h.make_generic(Type::Bytes, 0, uint32_t(code.size() * 4));
-  std::memcpy(insns->raw(), code.data(), code.size() * 4);
+  // (an empty vector's data() may be null, which memcpy must not be given)
+  if (!code.empty()) std::memcpy(insns->raw(), code.data(), code.size() * 4);
   Generic* cv = h.make_generic(Type::Vector, uint32_t(consts.size()), 0);
   for (size_t i = 0; i < consts.size(); ++i) cv->vals[i] = consts[i];
   Generic* sm = h.make_generic(Type::Bytes, 0, uint32_t(srcmap.size() * 8));
-  std::memcpy(sm->raw(), srcmap.data(), srcmap.size() * 8);
+  if (!srcmap.empty()) std::memcpy(sm->raw(), srcmap.data(), srcmap.size() * 8);
   Generic* kws = h.make_generic(Type::Vector, uint32_t(lam->keywords.size()), 0);
   Generic* req = h.make_generic(Type::Vector, uint32_t(lam->keywords.size()), 0);
   for (size_t i = 0; i < lam->keywords.size(); ++i) {

@@ -52,6 +52,11 @@ Value Compiler::expand_once(Value form, bool* expanded) {
   return A.expand_head(form, nullptr, expanded);
 }
 
+void Compiler::expansion_too_deep(Value form) {
+  Analyzer A(I, *this);
+  A.expansion_too_deep(form);
+}
+
 void Compiler::syntax_error(Value form, const std::string& message) {
   Analyzer A(I, *this);
   A.bad_syntax(form, message);

@@ -46,6 +46,8 @@ class Compiler {
 
   // The closure of the Scheme procedure that raises syntax errors uniformly.
   [[noreturn]] void syntax_error(Value form, const std::string& message);
+  // Analyzer::expansion_too_deep, for the top level's own expansion loop.
+  [[noreturn]] void expansion_too_deep(Value form);
 
   Interp& interp() { return I; }
 

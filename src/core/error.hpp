@@ -66,6 +66,11 @@ struct OutOfMemory : std::exception {
   const char* what() const noexcept override { return "out of memory"; }
 };
 
+// Thrown at a safe point when the step budget (Interp::set_fuel) is spent.
+// Not a Scheme exception: no handler sees it; VM runs unwind as for a killed
+// thread, and the Engine reports it.
+struct OutOfFuel {};
+
 // Raise `payload` as a Scheme exception (raise).
 [[noreturn]] void throw_raise(Interp& I, Value payload, bool continuable = false);
 

@@ -1,6 +1,7 @@
 // heap.cpp — the mark-region collector with sticky mark bits (see heap.hpp).
 #include "core/heap.hpp"
 
+#include <pthread.h>
 #include <sys/mman.h>
 
 #include <algorithm>
@@ -80,6 +81,20 @@ void Heap::set_stress(unsigned every_n) {
 
 void Heap::remove_root_scanner(RootScanner* s) {
   scanners_.erase(std::remove(scanners_.begin(), scanners_.end(), s), scanners_.end());
+}
+
+void init_thread_stack_bounds(ThreadStack& s) {
+  pthread_attr_t attr;
+  if (pthread_getattr_np(pthread_self(), &attr) != 0) return;
+  void* addr;
+  size_t size;
+  if (pthread_attr_getstack(&attr, &addr, &size) == 0) {
+    s.base = static_cast<char*>(addr) + size;
+    // A stack smaller than twice the reserve keeps half of itself free.
+    size_t reserve = size > 2 * kNativeStackReserve ? kNativeStackReserve : size / 2;
+    s.recursion_limit = static_cast<char*>(addr) + reserve;
+  }
+  pthread_attr_destroy(&attr);
 }
 
 void Heap::remove_thread_stack(ThreadStack* t) {
@@ -286,7 +301,17 @@ Object* Heap::find_object(uintptr_t addr) const {
   return nullptr;
 }
 
-void Heap::mark_range_conservative(const void* begin, const void* end) {
+// Under AddressSanitizer, "fake stacks" (detect_stack_use_after_return) would
+// move C++ locals off the thread's stack, out of reach of the conservative
+// scan, and the collector would free objects still in use. They stay off;
+// leak detection is off too, since the command line ends with _Exit and
+// leaves its Engine to the operating system by design. ASAN_OPTIONS in the
+// environment still override these defaults.
+#if ERGO_ASAN
+extern "C" const char* __asan_default_options() { return "detect_stack_use_after_return=0:detect_leaks=0"; }
+#endif
+
+ERGO_NO_SANITIZE_ADDRESS void Heap::mark_range_conservative(const void* begin, const void* end) {
   auto p = reinterpret_cast<const uintptr_t*>(reinterpret_cast<uintptr_t>(begin) & ~uintptr_t(7));
   auto e = reinterpret_cast<const uintptr_t*>(end);
   for (; p < e; ++p) {

@@ -14,6 +14,21 @@ namespace ergo {
 
 class Heap;
 
+// Conservative scanning reads every word of a stack range, including the
+// redzones AddressSanitizer puts between locals: the one function that does it
+// is built without address checks (its reads are checked by find_object).
+#define ERGO_NO_SANITIZE_ADDRESS __attribute__((no_sanitize_address))
+#if defined(__SANITIZE_ADDRESS__)
+#define ERGO_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define ERGO_ASAN 1
+#endif
+#endif
+#ifndef ERGO_ASAN
+#define ERGO_ASAN 0
+#endif
+
 // The collector (heap.cpp) is a non-moving, mark-region collector in the
 // style of Immix with "sticky" mark bits for generations:
 //
@@ -52,10 +67,22 @@ class RootScanner {
 // The C++ stack of one interpreter thread, scanned conservatively.
 struct ThreadStack {
   void* base = nullptr;       // highest address of the stack (stacks grow down)
+  // The lowest address C++ code that recurses over nested input may reach:
+  // the end of the stack plus kNativeStackReserve (null when unknown). See
+  // Interp::native_stack_low.
+  void* recursion_limit = nullptr;
   void* saved_sp = nullptr;   // set while the thread is parked outside the interpreter
   std::jmp_buf saved_regs{};  // callee-saved registers at park time
   bool parked = false;
 };
+
+// What stays free below ThreadStack::recursion_limit: room for the frames
+// that report the error (formatting a message, unwinding), and for the larger
+// frames of sanitizer builds.
+constexpr size_t kNativeStackReserve = size_t(1) << 20;
+
+// Sets base and recursion_limit from the calling thread's own stack.
+void init_thread_stack_bounds(ThreadStack& s);
 
 struct HeapStats {
   size_t minor_collections = 0;
@@ -159,7 +186,7 @@ class Heap {
   void mark_range(const Value* begin, const Value* end) {
     for (auto p = begin; p < end; ++p) mark_value(*p);
   }
-  void mark_range_conservative(const void* begin, const void* end);
+  ERGO_NO_SANITIZE_ADDRESS void mark_range_conservative(const void* begin, const void* end);
 
   // Register an object whose finalizer (raw NativeSlot) must run when it dies.
   void register_finalizer(Object* o);

@@ -55,18 +55,10 @@ std::string dirname_of(const std::string& path) {
 
 Interp::Interp() : symbols(heap), roots(heap), inflight(heap, kFalse) {
   heap.add_root_scanner(this);
+  // The conservative scan covers the whole stack of the thread that creates
+  // the Interp (the frame address is the fallback when it cannot be known).
   main_thread_.stack.base = __builtin_frame_address(0);
-  // The conservative scan covers this thread's stack up to the frame that
-  // created the Interp; the CLI creates it near the base of its thread.
-  {
-    pthread_attr_t attr;
-    if (pthread_getattr_np(pthread_self(), &attr) == 0) {
-      void* addr;
-      size_t size;
-      if (pthread_attr_getstack(&attr, &addr, &size) == 0) main_thread_.stack.base = static_cast<char*>(addr) + size;
-      pthread_attr_destroy(&attr);
-    }
-  }
+  init_thread_stack_bounds(main_thread_.stack);
   main_thread_.is_main = true;
   heap.add_thread_stack(&main_thread_.stack);
   gil.acquire(*this, main_thread_);
@@ -223,7 +215,22 @@ uint8_t Interp::inline_op_for(Value cell, int argc) const {
 
 Value Interp::apply(Value proc, const Value* args, int argc) { return current_->vm->apply(proc, args, argc); }
 
+void Interp::set_fuel(uint64_t steps) {
+  if (!fuel_limited_) attention.fetch_add(1);
+  fuel_limited_ = true;
+  fuel_left_ = steps;
+}
+
+void Interp::clear_fuel() {
+  if (fuel_limited_) attention.fetch_sub(1);
+  fuel_limited_ = false;
+}
+
 void Interp::safe_point() {
+  if (fuel_limited_) {
+    if (fuel_left_ == 0) throw OutOfFuel{};
+    --fuel_left_;
+  }
   if (current_ == &main_thread_ && break_requested.exchange(0)) throw_exn(*this, ExnKind::Break, "user break");
   if (current_->kill_requested) throw ThreadKilled{};
   if (gil.waiting() > 0) gil.maybe_yield(*this, *current_);
@@ -231,8 +238,9 @@ void Interp::safe_point() {
 
 Value Interp::eval(Value datum) {
   RootedValue keep(heap, datum);
-  for (;;) {
+  for (size_t steps = 0;; ++steps) {
     bool expanded = false;
+    if (steps >= limits.macro_expansion_depth) compiler_->expansion_too_deep(datum);
     Value form = compiler_->expand_once(datum, &expanded);
     if (expanded) {
       datum = form;

@@ -10,6 +10,7 @@
 
 #include "core/error.hpp"
 #include "core/heap.hpp"
+#include "core/limits.hpp"
 #include "core/symbols.hpp"
 #include "online/gil.hpp"
 
@@ -95,9 +96,36 @@ class Interp : public RootScanner {
   std::atomic<int> break_requested{0};
   // Pending events for safe points (kill-thread requests not yet handled).
   std::atomic<int> attention{0};
-  // Called by the VM at a safe point when another thread waits for the GIL
-  // or a break is pending.
+  // Called by the VM at a safe point when another thread waits for the GIL,
+  // a break is pending or a step budget is set (attention is then kept up).
   void safe_point();
+
+  // --- the step budget (fuel) ---
+  // With a budget of n steps, the n+1-th safe point reached (a procedure
+  // entered or a loop iteration through the slow path of the VM's call, a
+  // macro expanded) throws OutOfFuel, which Scheme handlers cannot catch:
+  // the evaluation ends at the Engine, and every later one too until the
+  // budget is set again. The check costs nothing without a budget: the
+  // budget keeps `attention` raised, so only the safe points' slow path
+  // (taken anyway for breaks and thread switches) counts.
+  void set_fuel(uint64_t steps);
+  void clear_fuel();
+  bool fuel_limited() const { return fuel_limited_; }
+  uint64_t fuel_left() const { return fuel_left_; }
+
+  // --- bounds on runaway input (core/limits.hpp) ---
+  Limits limits;
+  // True when the running thread's C++ stack is nearly used up (past its
+  // ThreadStack::recursion_limit): C++ code that recurses over nested input
+  // (the analyzer, code generation, nested VM runs) checks it and raises an
+  // error instead of overflowing the stack.
+  bool native_stack_low() const {
+    const char* sp = static_cast<const char*>(__builtin_frame_address(0));
+    const char* lim = static_cast<const char*>(current_->stack.recursion_limit);
+    // Only on the stack the bounds describe (an Engine may be used from
+    // another thread than the one that made it).
+    return lim && sp < lim && sp + kNativeStackReserve >= lim;
+  }
   Compiler& compiler() { return *compiler_; }
 
   // --- globals ---
@@ -217,6 +245,8 @@ class Interp : public RootScanner {
   void scan_roots(Heap& heap) override;
 
  private:
+  bool fuel_limited_ = false;
+  uint64_t fuel_left_ = 0;
   std::unique_ptr<Vm> vm_;  // the main thread's
   ThreadContext main_thread_;
   ThreadContext* current_ = &main_thread_;

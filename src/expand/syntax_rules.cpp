@@ -303,6 +303,7 @@ class Expander {
     }
     Value cur = in;
     for (size_t i = 0; i < reps; ++i, cur = cdr(cur)) {
+      tick();
       Bindings inner;
       if (!match(sub, car(cur), inner)) return false;
       for (size_t k = 0; k < vars.size(); ++k) {
@@ -353,6 +354,7 @@ class Expander {
     RootedValues out(I.heap);
     Value l = t;
     while (is_pair(l)) {
+      tick();
       Value sub = car(l), after = cdr(l);
       int k = 0;
       while (!escaped && is_pair(after) && m.is_ellipsis(car(after))) {
@@ -391,6 +393,7 @@ class Expander {
         }
     }
     for (size_t i = 0; i < n; ++i) {
+      tick();
       Env inner = env;
       for (auto& e : inner)
         for (uint64_t d : ds)
@@ -401,6 +404,13 @@ class Expander {
       if (k > 1) repeat(sub, k - 1, inner, escaped, out, form);
       else out.push_back(instantiate(sub, inner, escaped, form));
     }
+  }
+
+  // One expansion may do work exponential in the expansion depth (a macro
+  // that doubles its argument list at every step): a safe point every 4096
+  // elements lets Ctrl-C and the step budget stop it.
+  void tick() {
+    if ((++work_ & 4095) == 0) I.safe_point();
   }
 
   [[noreturn]] void fail(Value form, const std::string& msg) {
@@ -417,6 +427,7 @@ class Expander {
   Value env_token;
   RootedValues fresh;  // lists made from vectors, aliases
   std::map<uint64_t, Value> renames;
+  uint32_t work_ = 0;  // elements matched and instantiated (see tick)
 };
 
 }  // namespace

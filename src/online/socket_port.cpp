@@ -23,6 +23,7 @@ namespace {
 SocketPort::SocketPort(Interp& interp, std::string name, int fd, unsigned direction)
     : FdPort(std::move(name), fd, direction, true), I(interp) {
   set_blocking(&interp);
+  set_read_depth_limit(interp.limits.peer_read_depth);  // data from a peer is untrusted
 }
 
 void SocketPort::close() {

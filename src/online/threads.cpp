@@ -62,15 +62,7 @@ void* thread_main(void* arg) {
   std::shared_ptr<ThreadRecord> rec = static_cast<ThreadHandle*>(arg)->rec;
   delete static_cast<ThreadHandle*>(arg);
   Interp& I = rec->I;
-  {
-    pthread_attr_t attr;
-    if (pthread_getattr_np(pthread_self(), &attr) == 0) {
-      void* addr;
-      size_t size;
-      if (pthread_attr_getstack(&attr, &addr, &size) == 0) rec->ctx.stack.base = static_cast<char*>(addr) + size;
-      pthread_attr_destroy(&attr);
-    }
-  }
+  init_thread_stack_bounds(rec->ctx.stack);
   I.gil.acquire(I, rec->ctx);
   I.heap.add_thread_stack(&rec->ctx.stack);
   rec->vm = std::make_unique<Vm>(I, kThreadSchemeStack);
@@ -83,6 +75,7 @@ void* thread_main(void* arg) {
   } catch (SchemeError& e) {
     if (!rec->ctx.kill_requested) report_thread_error(I, e.payload);
   } catch (ThreadKilled&) {
+  } catch (OutOfFuel&) {  // the step budget ends every thread, silently
   } catch (ContinuationJump&) {
   }
   rec->vm.reset();

@@ -3,6 +3,7 @@
 
 #include "runtime/numbers.hpp"
 #include "runtime/port.hpp"
+#include "read/printer.hpp"
 
 namespace ergo {
 
@@ -75,17 +76,26 @@ Value p_bytes_set(Interp& I, Value* a, int n) {
   return kVoid;
 }
 
+// The optional [start end] arguments a[k], a[k+1] of who over b.
+void byte_range(Interp& I, const char* who, Value b, Value* a, int n, int k, size_t* start, size_t* end) {
+  size_t len = bytes_length(b);
+  int64_t s = 0, e = int64_t(len);
+  if (n > k && (!num::to_int64(a[k], &s) || s < 0)) throw_wrong_type(I, who, "exact-nonnegative-integer?", a[k]);
+  if (n > k + 1 && (!num::to_int64(a[k + 1], &e) || e < 0))
+    throw_wrong_type(I, who, "exact-nonnegative-integer?", a[k + 1]);
+  if (size_t(s) > len || size_t(e) > len || e < s)
+    throw_contract(I, who, "index is out of range\n  starting index: " + std::to_string(s) +
+                               "\n  ending index: " + std::to_string(e) + "\n  valid range: [0, " +
+                               std::to_string(len) + "]");
+  *start = size_t(s);
+  *end = size_t(e);
+}
+
 Value p_subbytes(Interp& I, Value* a, int n) {
   check_bytes(I, "subbytes", a[0]);
-  size_t len = bytes_length(a[0]);
-  int64_t s = 0, e = int64_t(len);
-  if (!num::to_int64(a[1], &s) || s < 0) throw_wrong_type(I, "subbytes", "exact-nonnegative-integer?", a[1]);
-  if (n > 2 && (!num::to_int64(a[2], &e) || e < 0)) throw_wrong_type(I, "subbytes", "exact-nonnegative-integer?", a[2]);
-  if (size_t(s) > len || size_t(e) > len || e < s)
-    throw_contract(I, "subbytes", "index is out of range\n  starting index: " + std::to_string(s) +
-                                      "\n  ending index: " + std::to_string(e) + "\n  valid range: [0, " +
-                                      std::to_string(len) + "]");
-  return make_bytes_from(I, bytes_data(a[0]) + s, size_t(e - s));
+  size_t s, e;
+  byte_range(I, "subbytes", a[0], a, n, 1, &s, &e);
+  return make_bytes_from(I, bytes_data(a[0]) + s, e - s);
 }
 
 Value p_bytes_append(Interp& I, Value* a, int n) {
@@ -131,20 +141,22 @@ Value p_bytes_eq(Interp& I, Value* a, int n) {
   return kTrue;
 }
 
-// (bytes->string/utf-8 b [err-char start end]): invalid sequences raise
-// unless err-char is given.
+// (bytes->string/utf-8 b [err-char start end]): a byte that does not start a
+// well-formed sequence (utf8_decode) raises, or becomes err-char when given.
 Value p_bytes_to_string_utf8(Interp& I, Value* a, int n) {
-  check_bytes(I, "bytes->string/utf-8", a[0]);
-  std::string_view text(reinterpret_cast<const char*>(bytes_data(a[0])), bytes_length(a[0]));
-  std::u32string s = utf8_decode(text);
-  bool has_err_char = n > 1 && a[1].is_char();
-  if (!has_err_char && utf8_encode(s) != text) {
-    throw_contract(I, "bytes->string/utf-8", "string is not a well-formed UTF-8 encoding\n  string: " +
-                                                 std::string(text));
+  const char* who = "bytes->string/utf-8";
+  check_bytes(I, who, a[0]);
+  if (n > 1 && !a[1].is_char() && !a[1].is_false()) throw_wrong_type(I, who, "(or/c char? #f)", a[1]);
+  size_t start, end;
+  byte_range(I, who, a[0], a, n, 2, &start, &end);
+  std::string_view text(reinterpret_cast<const char*>(bytes_data(a[0])) + start, end - start);
+  bool well_formed;
+  std::u32string s = utf8_decode(text, n > 1 && a[1].is_char() ? a[1].as_char() : 0xfffd, &well_formed);
+  if (!well_formed && !(n > 1 && a[1].is_char())) {
+    Value part = make_bytes_from(I, text.data(), text.size());
+    throw_contract(I, who, "byte string is not a well-formed UTF-8 encoding\n  byte string: " +
+                               print_to_string(I, part, PrintStyle::Write));
   }
-  if (has_err_char)
-    for (char32_t& c : s)
-      if (c == 0xfffd) c = a[1].as_char();
   return I.make_string(std::u32string_view(s));
 }
 

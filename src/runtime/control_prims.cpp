@@ -1,6 +1,7 @@
 // control_prims.cpp — procedures of control: apply, values, continuations, errors, parameters.
 #include <chrono>
 
+#include "core/process_exit.hpp"
 #include "compile/code.hpp"
 #include "compile/compiler.hpp"
 #include "read/printer.hpp"
@@ -237,16 +238,14 @@ Value p_procedure_arity_includes(Interp& I, Value* a, int) {
   return kTrue;
 }
 
+// (exit [v]): Racket's default exit handler: the status is v when v is an
+// exact integer from 1 to 255, and 0 for anything else.
 Value p_exit(Interp& I, Value* a, int n) {
   int code = 0;
-  if (n > 0) {
-    int64_t c;
-    if (num::to_int64(a[0], &c)) code = int(c & 0xff);
-    else if (a[0].is_false()) code = 1;
-  }
+  int64_t c;
+  if (n > 0 && a[0].is_fixnum() && num::to_int64(a[0], &c) && c >= 1 && c <= 255) code = int(c);
   flush_all_output_ports(I);
-  std::fflush(nullptr);
-  std::_Exit(code);
+  exit_process(code);
 }
 
 Value p_gensym(Interp& I, Value* a, int n) {

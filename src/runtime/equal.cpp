@@ -105,7 +105,7 @@ bool equal(Interp& I, Value a, Value b) {
   std::vector<std::pair<Value, Value>> todo;
   todo.emplace_back(a, b);
   while (!todo.empty()) {
-    auto [x, y] = todo.back();
+    Value x = todo.back().first, y = todo.back().second;
     todo.pop_back();
     for (;;) {
       if (eqv(x, y)) break;

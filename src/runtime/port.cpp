@@ -30,26 +30,41 @@ void utf8_append(std::string& out, char32_t c) {
   }
 }
 
-std::u32string utf8_decode(std::string_view s) {
+size_t utf8_decode_one(const char* p, size_t avail, char32_t* cp) {
+  auto b = [&](size_t k) { return static_cast<unsigned char>(p[k]); };
+  unsigned char c = b(0);
+  *cp = 0xfffd;
+  if (c < 0x80) {
+    *cp = c;
+    return 1;
+  }
+  size_t n;
+  char32_t v, min;
+  if (c >= 0xc2 && c <= 0xdf) { n = 2; v = c & 0x1f; min = 0x80; }
+  else if (c >= 0xe0 && c <= 0xef) { n = 3; v = c & 0x0f; min = 0x800; }
+  else if (c >= 0xf0 && c <= 0xf4) { n = 4; v = c & 0x07; min = 0x10000; }
+  else return 1;  // a continuation byte, C0, C1 or F5..FF
+  if (avail < n) return 1;
+  for (size_t k = 1; k < n; ++k) {
+    if ((b(k) >> 6) != 2) return 1;
+    v = (v << 6) | (b(k) & 0x3f);
+  }
+  if (v < min || v > 0x10ffff || (v >= 0xd800 && v <= 0xdfff)) return 1;  // overlong, too big, a surrogate
+  *cp = v;
+  return n;
+}
+
+std::u32string utf8_decode(std::string_view s, char32_t replacement, bool* well_formed) {
   std::u32string out;
   out.reserve(s.size());
+  if (well_formed) *well_formed = true;
   for (size_t i = 0; i < s.size();) {
-    unsigned char c = static_cast<unsigned char>(s[i]);
     char32_t cp;
-    size_t n;
-    if (c < 0x80) { cp = c; n = 1; }
-    else if ((c >> 5) == 6) { cp = c & 0x1f; n = 2; }
-    else if ((c >> 4) == 14) { cp = c & 0x0f; n = 3; }
-    else if ((c >> 3) == 30) { cp = c & 0x07; n = 4; }
-    else { out.push_back(0xfffd); ++i; continue; }
-    if (i + n > s.size()) { out.push_back(0xfffd); break; }
-    bool ok = true;
-    for (size_t k = 1; k < n; ++k) {
-      unsigned char d = static_cast<unsigned char>(s[i + k]);
-      if ((d >> 6) != 2) { ok = false; break; }
-      cp = (cp << 6) | (d & 0x3f);
+    size_t n = utf8_decode_one(s.data() + i, s.size() - i, &cp);
+    if (n == 1 && cp == 0xfffd) {
+      cp = replacement;
+      if (well_formed) *well_formed = false;
     }
-    if (!ok) { out.push_back(0xfffd); ++i; continue; }
     out.push_back(cp);
     i += n;
   }
@@ -144,46 +159,41 @@ int Port::peek_byte_at(size_t skip) {
 }
 
 namespace {
-// Number of continuation bytes after a UTF-8 lead byte, or -1 if c cannot
-// start a sequence.
-int utf8_trailing(int c) {
-  if (c < 0x80) return 0;
-  if ((c >> 5) == 6) return 1;
-  if ((c >> 4) == 14) return 2;
-  if ((c >> 3) == 30) return 3;
-  return -1;
+// The length of the UTF-8 sequence a lead byte announces (1 for bytes that
+// cannot start one: utf8_decode_one then rejects them).
+size_t utf8_announced_length(int c) {
+  if (c >= 0xc2 && c <= 0xdf) return 2;
+  if (c >= 0xe0 && c <= 0xef) return 3;
+  if (c >= 0xf0 && c <= 0xf4) return 4;
+  return 1;
 }
 }  // namespace
 
+// Both decode with utf8_decode_one: a byte that does not start a
+// well-formed sequence is one U+FFFD, and decoding resumes at the next byte.
 int32_t Port::read_char() {
-  int c = read_byte();
-  if (c < 0x80) return c;
-  int n = utf8_trailing(c);
-  if (n < 0) return 0xfffd;
-  int32_t cp = c & (0x3f >> n);
-  for (int k = 0; k < n; ++k) {
-    int d = peek_byte();
-    if (d < 0 || (d >> 6) != 2) return 0xfffd;
-    read_byte();
-    cp = (cp << 6) | (d & 0x3f);
+  int c = peek_byte();
+  if (c < 0x80) {
+    if (c >= 0) read_byte();
+    return c;
   }
-  return cp;
+  size_t want = utf8_announced_length(c);
+  size_t avail = buffered() >= want ? want : ensure(want);
+  char32_t cp;
+  size_t n = utf8_decode_one(inbuf_.data() + inpos_, std::min(avail, want), &cp);
+  for (size_t k = 0; k < n; ++k) read_byte();
+  return int32_t(cp);
 }
 
 int32_t Port::peek_char() {
   int c = peek_byte();
   if (c < 0x80) return c;
-  int n = utf8_trailing(c);
-  if (n < 0) return 0xfffd;
+  size_t want = utf8_announced_length(c);
   // The rest of a character is in the buffer or arrives with it.
-  if (buffered() < size_t(n) + 1 && ensure(size_t(n) + 1) < size_t(n) + 1) return 0xfffd;
-  int32_t cp = c & (0x3f >> n);
-  for (int k = 1; k <= n; ++k) {
-    int d = static_cast<unsigned char>(inbuf_[inpos_ + k]);
-    if ((d >> 6) != 2) return 0xfffd;
-    cp = (cp << 6) | (d & 0x3f);
-  }
-  return cp;
+  size_t avail = buffered() >= want ? want : ensure(want);
+  char32_t cp;
+  utf8_decode_one(inbuf_.data() + inpos_, std::min(avail, want), &cp);
+  return int32_t(cp);
 }
 
 bool Port::read_until(char delim, std::string& out) {

@@ -93,6 +93,11 @@ class Port {
   // Blocking device I/O releases I's lock (see above); null: never released.
   void set_blocking(Interp* I) { blocking_ = I; }
 
+  // The deepest nesting `read` accepts from this port; 0 means the Interp's
+  // limits.read_depth. Ports on TCP peers set Interp::limits.peer_read_depth.
+  size_t read_depth_limit() const { return read_depth_limit_; }
+  void set_read_depth_limit(size_t depth) { read_depth_limit_ = depth; }
+
  protected:
   // The output mutex, taken without holding the interpreter lock while
   // another thread has it (that thread may be waiting for the device).
@@ -109,6 +114,7 @@ class Port {
   unsigned direction_;
   bool closed_ = false;
   size_t column_ = 0;
+  size_t read_depth_limit_ = 0;
   std::mutex out_mutex_;
 
  private:
@@ -191,7 +197,14 @@ inline bool is_input_port(Value v) { return is_port(v) && port_of(v)->is_input()
 inline bool is_output_port(Value v) { return is_port(v) && port_of(v)->is_output(); }
 
 void utf8_append(std::string& out, char32_t c);
-std::u32string utf8_decode(std::string_view s);
+// Strict UTF-8, as Racket decodes: overlong forms, encoded surrogates, code
+// points over 10FFFF and stray bytes are not characters. utf8_decode_one
+// reads one sequence from p[0..avail) into *cp and returns its length; at a
+// byte that does not start a well-formed sequence it returns 1 with U+FFFD.
+// utf8_decode turns each such byte into `replacement` and clears
+// *well_formed if given.
+size_t utf8_decode_one(const char* p, size_t avail, char32_t* cp);
+std::u32string utf8_decode(std::string_view s, char32_t replacement = 0xfffd, bool* well_formed = nullptr);
 std::string utf8_encode(std::u32string_view s);
 
 // File output ports that are still open are flushed when the process exits,

@@ -38,6 +38,11 @@ inline ContInfo* cont_info(Value k) { return reinterpret_cast<ContInfo*>(as_gene
 // ---------------------------------------------------------------------------
 
 Value Vm::apply(Value proc, const Value* args, int argc) {
+  // A primitive that calls Scheme nests a run on the C++ stack: recursion
+  // through such primitives is bounded by that stack, not the Scheme one.
+  if (__builtin_expect(I.native_stack_low(), 0))
+    throw_exn(I, ExnKind::OutOfMemory,
+              "out of memory: Scheme recursion through primitives too deep (the C++ stack is nearly used up)");
   Value* base = sp_;
   rearm_stack_reserve(base);
   if (base + argc + 1 + 64 > stack_limit_) check_stack(base + argc + 1 + 64);

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "core/process_exit.hpp"
 #include "vm/vm.hpp"
 
 namespace ergo {
@@ -53,7 +54,7 @@ void Vm::check_stack(Value* top) {
     if (stack_limit_ == stack_hard_limit_) {
       std::fprintf(stderr, "ergo: out of memory: the Scheme stack is exhausted while handling a stack overflow\n");
       std::fflush(stderr);
-      std::_Exit(70);
+      exit_process(70);
     }
     stack_limit_ = stack_hard_limit_;
     throw_exn(I, ExnKind::OutOfMemory,

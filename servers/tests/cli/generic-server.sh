@@ -1,7 +1,7 @@
 #!/bin/bash
 # generic-action-server.sh SERVER — the generic action server over real loopback sockets:
 # acknowledgements, malformed and overlong lines, a second client, a client
-# that drops, the port already taken, --once, and stopping on SIGTERM.
+# that drops, an idle client timed out, the port already taken, --once, and stopping on SIGTERM.
 SERVER=$1
 . "$(dirname "$0")/lib.sh"
 
@@ -28,10 +28,13 @@ check "... and the next line is served" [ "$REPLY" = ok ]
 check "the log shows the actions" grep -q 'client 1: (turnon! 8) -> ok' "$TMP/gas.log"
 check "--print lists them on stdout" diff <(printf '%s\n' '(up 3)' 'sonar-request!' '(turnon! 8)' '(down 2)') "$TMP/gas.out"
 
-# A second client while the first is served: closed at once, the first goes on.
+# A second client while the first is served: told why and closed at once, the first goes on.
 exec 4<>"/dev/tcp/127.0.0.1/$PORT"
+IFS= read -r -t 10 -u 4 line
+check "a second client is told it is refused, as a datum" \
+  grep -qE '^\(refused "already serving client 1 \(127\.0\.0\.1:[0-9]+\)"\)$' <<<"$line"
 IFS= read -r -t 10 -u 4 line; status=$?
-check "a second client is closed at once (end of file, not a time-out)" [ "$status" = 1 ]
+check "... then closed (end of file, not a time-out)" [ "$status" = 1 ]
 wait_log gas 'refusing a connection from 127.0.0.1:[0-9]+: already serving client 1'
 check "... and the log says why" [ $? = 0 ]
 exec 4<&-
@@ -59,6 +62,25 @@ exec 5<>"/dev/tcp/127.0.0.1/$PORT"
 printf '(move! 2)\n' >&5
 read_reply 5; check "... and the server goes on serving" [ "$REPLY" = ok ]
 exec 5<&-
+
+# --idle-timeout: a silent client is told so, then closed; a busy one is not.
+start_server idle "$SERVER" 0 --idle-timeout 0.5 || exit 1
+exec 5<>"/dev/tcp/127.0.0.1/$PORT"
+printf 'a!\n' >&5; read_reply 5; check "--idle-timeout: a line in time is served" [ "$REPLY" = ok ]
+sleep 0.3
+printf 'b!\n' >&5; read_reply 5; check "... and the time starts again with each line" [ "$REPLY" = ok ]
+IFS= read -r -t 5 -u 5 line
+check "a client silent for 0.5 s is told why" [ "$line" = '(timeout "no line from the client for 0.5 s")' ]
+IFS= read -r -t 5 -u 5 line; status=$?
+check "... then closed" [ "$status" = 1 ]
+wait_log idle 'client 1 .* is gone: timed out: no line from the client for 0.5 s'
+check "... and the log says so" [ $? = 0 ]
+exec 5<&-
+exec 5<>"/dev/tcp/127.0.0.1/$PORT"
+printf 'c!\n' >&5; read_reply 5; check "... and the next client is served" [ "$REPLY" = ok ]
+exec 5<&-
+"$SERVER" 0 --idle-timeout soon 2>"$TMP/err"; status=$?
+check "a bad --idle-timeout is a usage error" [ "$status" = 2 ]
 
 # The port is taken: a clear message, exit status 1, no hang.
 taken=$PORT

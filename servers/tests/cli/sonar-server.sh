@@ -56,10 +56,12 @@ check "an unknown action is logged" grep -q 'ignoring unknown action (fly!)' "$T
 check "a bad move is logged" grep -q 'ignoring (move! far): move! takes one finite number' "$TMP/sonar.log"
 check "a megabyte line is logged" grep -q 'a line of 1048576 bytes is longer than the limit' "$TMP/sonar.log"
 
-# A second client is refused while the first is served.
+# A second client is refused while the first is served: told why, then closed.
 exec 4<>"/dev/tcp/127.0.0.1/$PORT"
+IFS= read -r -t 10 -u 4 line
+check "a second client is told it is refused" grep -qE '^\(refused "already serving client 1 ' <<<"$line"
 IFS= read -r -t 10 -u 4 line; status=$?
-check "a second client is closed at once" [ "$status" = 1 ]
+check "... and closed at once" [ "$status" = 1 ]
 exec 4<&-
 
 # The robot stays where it is from one session to the next.

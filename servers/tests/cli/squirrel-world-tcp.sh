@@ -75,7 +75,9 @@ read_reply 3
 check "then the first answer comes (feel -> $REPLY)" [ "$REPLY" = 100 ]
 wait_log four 'the clock starts with 4 squirrels'
 exec 7<>"/dev/tcp/127.0.0.1/$PORT"
-check "a fifth client is closed at once" closed 7
+IFS= read -r -t 5 -u 7 line
+check "a fifth client is told it is refused" [ "$line" = '(refused "already serving 4 clients")' ]
+check "... and closed at once" closed 7
 exec 7<&-
 check "... and the log says why" grep -q 'refusing a connection from 127.0.0.1:[0-9]*: already serving 4 clients' "$TMP/four.log"
 check "all four answer at once" bash -c '
