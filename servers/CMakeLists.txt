@@ -1,4 +1,4 @@
-# servers/CMakeLists.txt — the robot managers (generic action server, elevator, sonar robot, Squirrel World).
+# servers/CMakeLists.txt — the robot managers (generic action server, elevator, sonar robot, Squirrel World) and the CarChase game.
 # They are separate programs: they speak to ERGO only through pipes and TCP and
 # do not link the interpreter. Built into build/servers/.
 find_package(fmt REQUIRED)
@@ -9,6 +9,8 @@ add_library(servers_common STATIC
   common/datum.cpp
   common/datum_reader.cpp
   common/line_splitter.cpp
+  common/listener.cpp
+  common/noise.cpp
   common/options.cpp
   common/seed.cpp
   common/server_options.cpp
@@ -26,12 +28,27 @@ target_link_libraries(elevator_logic PUBLIC servers_common)
 target_compile_options(elevator_logic PRIVATE -Wall -Wextra)
 
 add_library(sonar_logic STATIC
-  sonar-robot-server/noise.cpp
   sonar-robot-server/sonar_robot.cpp
   sonar-robot-server/sonar_manager.cpp)
 target_include_directories(sonar_logic PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/sonar-robot-server")
 target_link_libraries(sonar_logic PUBLIC servers_common)
 target_compile_options(sonar_logic PRIVATE -Wall -Wextra)
+
+add_library(carchase_logic STATIC
+  carchase/car.cpp
+  carchase/chaser.cpp
+  carchase/driver_link.cpp
+  carchase/game.cpp
+  carchase/geometry.cpp
+  carchase/keyboard.cpp
+  carchase/protocol.cpp
+  carchase/terrain.cpp
+  carchase/view.cpp
+  carchase/world.cpp)
+# Included as "carchase/game.hpp": the Squirrel World has a game.hpp and a world.hpp too.
+target_include_directories(carchase_logic PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(carchase_logic PUBLIC servers_common)
+target_compile_options(carchase_logic PRIVATE -Wall -Wextra)
 
 # The Squirrel World: its rules (a library the unit tests use too) and its views.
 set(SW_PAGE_CPP "${CMAKE_CURRENT_BINARY_DIR}/generated/web_page.cpp")
@@ -70,7 +87,10 @@ target_link_libraries(elevator-server PRIVATE elevator_logic)
 add_executable(sonar-robot-server sonar-robot-server/main.cpp)
 target_link_libraries(sonar-robot-server PRIVATE sonar_logic)
 
-foreach(server generic-action-server elevator-server sonar-robot-server squirrel-world)
+add_executable(carchase-server carchase/main.cpp)
+target_link_libraries(carchase-server PRIVATE carchase_logic)
+
+foreach(server generic-action-server elevator-server sonar-robot-server squirrel-world carchase-server)
   target_compile_options(${server} PRIVATE -Wall -Wextra)
   set_target_properties(${server} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/servers")
 endforeach()
@@ -80,7 +100,7 @@ target_link_libraries(servers-roundtrip PRIVATE servers_common)
 target_compile_options(servers-roundtrip PRIVATE -Wall -Wextra)
 set_target_properties(servers-roundtrip PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/servers")
 
-install(TARGETS generic-action-server elevator-server sonar-robot-server squirrel-world RUNTIME DESTINATION bin)
+install(TARGETS generic-action-server elevator-server sonar-robot-server squirrel-world carchase-server RUNTIME DESTINATION bin)
 
 if(ERGO_BUILD_TESTS)
   add_subdirectory(tests)

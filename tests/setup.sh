@@ -14,7 +14,11 @@ libfmt-dev
 catch2
 tmux
 graphviz
+chromium
 python3
+python3-pytest
+mono-mcs
+mono-runtime
 clang
 libclang-rt-14-dev
 "

@@ -81,6 +81,10 @@ class Engine {
   // error naming it, rather than running until memory is exhausted.
   void set_macro_expansion_limit(size_t depth);
 
+  // Ask the interpreter to flush its output and exit with status 128 + signo
+  // at its next safe point (SIGTERM, SIGHUP). Safe from any thread.
+  void request_termination(int signo);
+
   // The implementation (for the project's own tools and tests).
   Interp& interp() { return *interp_; }
 

@@ -31,11 +31,11 @@ struct ServerConfig {
   std::chrono::milliseconds idle_timeout{0};
 };
 
-// The lines a client is sent before the server closes it on its own
-// initiative: they read as Scheme data, so an ERGO program that reads them as
-// an exogenous action fails naming the reason.
-std::string refusal_line(std::string_view why);      // (refused "why")
-std::string idle_timeout_line(std::string_view why); // (timeout "why")
+// The line a session's client is sent before the server ends the session
+// for its silence: (timeout "why"). Like refusal_line (listener.hpp) it reads
+// as Scheme data, so an ERGO program that reads it as an exogenous action
+// fails naming the reason.
+std::string idle_timeout_line(std::string_view why);
 
 // What the server does in answer to one line: after `delay` (the time the
 // action takes), it sends each reply as one line, then calls `after` (if set),
@@ -79,7 +79,7 @@ class ActionHandler {
 // Listens on config.host:config.port and serves up to config.max_clients
 // clients at once, each in its own session; a client that connects beyond
 // that (or that the handler refuses) is sent refusal_line and closed, and the
-// log says so. With config.idle_timeout, a session whose client stays silent
+// log says so (see Listener). With config.idle_timeout, a session whose client stays silent
 // that long is sent idle_timeout_line and ended. Runs on the io_context
 // it is given, which the caller runs (and may share with other work).
 class ActionServer {

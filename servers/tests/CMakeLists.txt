@@ -2,7 +2,7 @@
 find_package(Catch2 REQUIRED)
 file(GLOB SERVERS_UNIT_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp")
 add_executable(servers_unit_tests ${SERVERS_UNIT_SOURCES})
-target_link_libraries(servers_unit_tests PRIVATE elevator_logic sonar_logic squirrel_logic Catch2::Catch2)
+target_link_libraries(servers_unit_tests PRIVATE elevator_logic sonar_logic squirrel_logic carchase_logic Catch2::Catch2)
 add_test(NAME servers-unit COMMAND servers_unit_tests)
 
 # End-to-end tests: the servers as programs, on pipes, terminals and loopback sockets.
@@ -19,8 +19,13 @@ add_test(NAME servers-sonar-tcp
          COMMAND bash ${SERVERS_CLI}/sonar-server.sh $<TARGET_FILE:sonar-robot-server>)
 add_test(NAME servers-sonar-scheme-client
          COMMAND bash ${SERVERS_CLI}/ergo-sonar-client.sh $<TARGET_FILE:ergo> $<TARGET_FILE:sonar-robot-server>)
+add_test(NAME servers-carchase-tcp
+         COMMAND bash ${SERVERS_CLI}/carchase-tcp.sh $<TARGET_FILE:carchase-server>)
+add_test(NAME servers-carchase-tty
+         COMMAND bash ${SERVERS_CLI}/carchase-tty.sh $<TARGET_FILE:carchase-server>)
 set_tests_properties(servers-elevator-pipe servers-elevator-errors servers-elevator-tty
                      servers-generic-tcp servers-sonar-tcp servers-sonar-scheme-client
+                     servers-carchase-tcp servers-carchase-tty
                      PROPERTIES TIMEOUT 120)
 set_tests_properties(servers-sonar-scheme-client PROPERTIES SKIP_RETURN_CODE 77)
 set_tests_properties(servers-elevator-tty PROPERTIES SKIP_RETURN_CODE 77)
@@ -40,3 +45,20 @@ set_tests_properties(servers-ergo-sonar servers-ergo-ack PROPERTIES
 add_test(NAME servers-squirrel-tcp
          COMMAND bash ${SERVERS_CLI}/squirrel-world-tcp.sh $<TARGET_FILE:squirrel-world>)
 set_tests_properties(servers-squirrel-tcp PROPERTIES TIMEOUT 120)
+# Its terminal view, in a real terminal (tmux, which tests/setup.sh installs).
+add_test(NAME servers-squirrel-tty
+         COMMAND bash ${SERVERS_CLI}/squirrel-world-tty.sh $<TARGET_FILE:squirrel-world>)
+set_tests_properties(servers-squirrel-tty PROPERTIES TIMEOUT 120)
+# The book's squirrels of projects/squirrels, run by ergo against it.
+add_test(NAME servers-squirrel-ergo
+         COMMAND bash ${SERVERS_CLI}/squirrel-world-ergo.sh $<TARGET_FILE:ergo> $<TARGET_FILE:squirrel-world> ${CMAKE_SOURCE_DIR})
+set_tests_properties(servers-squirrel-ergo PROPERTIES TIMEOUT 180)
+# The book's own systematic squirrel, unchanged, whose bridge uses port 8123.
+add_test(NAME servers-squirrel-book
+         COMMAND bash ${SERVERS_CLI}/squirrel-world-book.sh $<TARGET_FILE:ergo> $<TARGET_FILE:squirrel-world> ${CMAKE_SOURCE_DIR})
+set_tests_properties(servers-squirrel-book PROPERTIES
+                     TIMEOUT 180 SKIP_RETURN_CODE 77 RESOURCE_LOCK tcp-port-8123)
+# Its browser view, in headless Chromium (tests/setup.sh installs chromium and python3).
+add_test(NAME servers-squirrel-browser
+         COMMAND /usr/bin/python3 ${SERVERS_CLI}/squirrel-world-browser.py $<TARGET_FILE:squirrel-world>)
+set_tests_properties(servers-squirrel-browser PROPERTIES TIMEOUT 120)

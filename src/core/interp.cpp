@@ -9,7 +9,7 @@
 #include <sstream>
 
 #include "compile/analyzer.hpp"
-#include "compile/code.hpp"
+#include "core/code.hpp"
 #include "compile/compiler.hpp"
 #include "ergo/bat.hpp"
 #include "ergo/ergo.hpp"
@@ -18,12 +18,13 @@
 #include "online/tcp.hpp"
 #include "online/threads.hpp"
 #include "core/embedded.hpp"
-#include "read/printer.hpp"
+#include "core/interrupts.hpp"
+#include "print/printer.hpp"
 #include "read/reader.hpp"
-#include "runtime/hash.hpp"
-#include "runtime/port.hpp"
-#include "runtime/structs.hpp"
-#include "vm/opcodes.hpp"
+#include "data/hash.hpp"
+#include "data/port.hpp"
+#include "data/structs.hpp"
+#include "compile/opcodes.hpp"
 #include <cstdlib>
 #include "vm/vm.hpp"
 
@@ -231,7 +232,11 @@ void Interp::safe_point() {
     if (fuel_left_ == 0) throw OutOfFuel{};
     --fuel_left_;
   }
-  if (current_ == &main_thread_ && break_requested.exchange(0)) throw_exn(*this, ExnKind::Break, "user break");
+  if (current_ == &main_thread_) {
+    int b = break_requested.exchange(0);
+    if (b >= kBreakSignalBase) exit_on_signal(*this, b - kBreakSignalBase);
+    if (b) throw_exn(*this, ExnKind::Break, "user break");
+  }
   if (current_->kill_requested) throw ThreadKilled{};
   if (gil.waiting() > 0) gil.maybe_yield(*this, *current_);
 }
@@ -375,6 +380,14 @@ Value Interp::current_output() { return as_generic(param_current_output)->vals[0
 Value Interp::current_error() { return as_generic(param_current_error)->vals[0]; }
 Value Interp::current_input() { return as_generic(param_current_input)->vals[0]; }
 Port& Interp::output_port() { return *port_of(current_output()); }
+
+void exit_on_signal(Interp& I, int signo) {
+  port_of(I.stdout_port)->flush();
+  port_of(I.stderr_port)->flush();
+  std::fflush(stdout);
+  std::fflush(stderr);
+  std::_Exit(128 + signo);
+}
 Port& Interp::error_port() { return *port_of(current_error()); }
 
 // ---------------------------------------------------------------------------
