@@ -27,6 +27,12 @@ Vm::Vm(Interp& interp, size_t stack_bytes) : I(interp) {
   sp_ = stack_base_;
   level_base_ = stack_base_;
   raise_proc = kFalse;
+  native_.vm = this;
+  native_.interp = &I;
+  native_.stack_base = stack_base_;
+  native_.stack_limit = &stack_limit_;
+  native_.inline_originals = I.inline_originals();
+  native_.error = &native_error_;
   I.heap.add_root_scanner(this);
 }
 
@@ -104,7 +110,7 @@ std::vector<SrcLoc> Vm::backtrace(size_t max_frames) const {
     fp = stack_base_ + rfp.as_fixnum();
     Value cf = fp[-1];
     if (!is_closure(cf)) break;
-    pc = code_info(closure_code(cf))->insns + rpc.as_fixnum();
+    pc = code_info(closure_code(cf))->insns + return_bytecode_offset(rpc);
   }
   return out;
 }
