@@ -1,9 +1,12 @@
 // listener.cpp — Listener: bind, listen, accept or refuse each client.
 #include "listener.hpp"
 
+#include <array>
 #include <chrono>
 
 #include <fmt/format.h>
+
+#include "datum.hpp"
 
 namespace servers {
 
@@ -14,6 +17,53 @@ using boost::system::error_code;
 std::string endpoint_text(const tcp::endpoint& e) {
   return e.address().to_string() + ":" + std::to_string(e.port());
 }
+
+std::string refusal_line(std::string_view why) { return "(refused " + string_literal(why) + ")\n"; }
+
+namespace {
+
+// A refused connection: the reason is sent, the sending side shut, and what
+// the client had already sent is drained (up to a second), so that closing
+// does not reset the connection before the client reads the reason.
+class Refused : public std::enable_shared_from_this<Refused> {
+ public:
+  Refused(tcp::socket socket, std::string line)
+      : socket_(std::move(socket)), timer_(socket_.get_executor()), line_(std::move(line)) {}
+  void start() {
+    auto self = shared_from_this();
+    asio::async_write(socket_, asio::buffer(line_), [this, self](error_code ec, std::size_t) {
+      error_code ignored;
+      if (ec) return close();
+      socket_.shutdown(tcp::socket::shutdown_send, ignored);
+      timer_.expires_after(std::chrono::seconds(1));
+      timer_.async_wait([this, self](error_code e) {
+        if (!e) close();
+      });
+      drain();
+    });
+  }
+
+ private:
+  void drain() {
+    auto self = shared_from_this();
+    socket_.async_read_some(asio::buffer(buffer_), [this, self](error_code ec, std::size_t) {
+      if (ec) return close();
+      drain();
+    });
+  }
+  void close() {
+    error_code ignored;
+    timer_.cancel();
+    socket_.close(ignored);
+  }
+  tcp::socket socket_;
+  asio::steady_timer timer_;
+  std::string line_;
+  std::array<char, 4096> buffer_{};
+};
+
+
+}  // namespace
 
 struct Listener::State : std::enable_shared_from_this<Listener::State> {
   State(asio::io_context& io, Logger& log) : log(log), acceptor(io), retry(io) {}
@@ -36,8 +86,7 @@ struct Listener::State : std::enable_shared_from_this<Listener::State> {
       if (e) peer = "an unknown peer";
       if (std::optional<std::string> why = refusal(peer)) {
         log.warn("refusing a connection from {}: {}", peer, *why);
-        socket.shutdown(tcp::socket::shutdown_both, e);
-        socket.close(e);
+        std::make_shared<Refused>(std::move(socket), refusal_line(*why))->start();
       } else {
         take(std::move(socket), peer);
       }

@@ -6,6 +6,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <utility>   // before Asio, whose awaitable.hpp needs std::exchange
 
 #include <boost/asio.hpp>
@@ -18,10 +19,15 @@ namespace servers {
 // "127.0.0.1:8123"
 std::string endpoint_text(const boost::asio::ip::tcp::endpoint& e);
 
+// The line a refused client is sent before it is closed: (refused "why"),
+// Scheme data, so that an ERGO program reading it fails naming the reason.
+std::string refusal_line(std::string_view why);
+
 // Listens on config.host:config.port on the caller's io_context. For each
 // client that connects, `refusal` may give a reason ("already serving client
-// 1 (127.0.0.1:5555)"): then the client is told nothing and closed, and the
-// log says why; otherwise it goes to `take`. A failed accept (out of
+// 1 (127.0.0.1:5555)"): then the client is sent refusal_line and closed
+// (after draining what it sent, so the reason is not lost to a reset), and
+// the log says why; otherwise it goes to `take`. A failed accept (out of
 // descriptors, say) is retried a little later rather than in a spin.
 // Invariant: after close() (which the destructor does), neither callback is
 // called again; the pending handlers hold the state they touch.
