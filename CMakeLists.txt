@@ -11,6 +11,9 @@ endif()
 set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g")
 
 option(ERGO_BUILD_TESTS "Build the test suite" ON)
+include(cmake/sanitize.cmake)
+include(cmake/coverage.cmake)
+include(cmake/fuzz.cmake)
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBEDIT REQUIRED IMPORTED_TARGET libedit)
@@ -18,6 +21,7 @@ find_library(GMP_LIBRARY gmp REQUIRED)
 find_path(GMP_INCLUDE_DIR gmp.h REQUIRED)
 find_package(Threads REQUIRED)
 find_package(Boost 1.74 REQUIRED)
+find_package(asmjit REQUIRED CONFIG)   # the native tier's assembler (src/jit)
 
 # --- the Scheme libraries of lib/ergo, compiled into the binary -------------
 # Load order matters: each file may use what the earlier ones define.
@@ -33,6 +37,7 @@ set(ERGO_SCHEME_LIBS
   ergo/functions.scm
   ergo/libraries.scm
   ergo/match.scm
+  ergo/sets.scm
   ergo/states.scm
   ergo/online.scm
 )
@@ -57,6 +62,7 @@ set(ERGO_LAYERS
   "runtime:runtime"     # the Scheme builtins, by family
   "front:expand compile"  # macro expansion and the compiler
   "vm:vm"               # the bytecode machine, calls, continuations
+  "native:jit"          # the native tier: bytecode compiled to machine code
   "ergo:ergo"           # the ERGO engine
   "online:online"       # threads, channels, TCP, online interfaces
   "api:api"             # the embedding API (include/ergo/)
@@ -78,7 +84,7 @@ foreach(entry ${ERGO_LAYERS})
   target_include_directories(layer_${layer}
     PUBLIC "${CMAKE_SOURCE_DIR}/include"
     PRIVATE "${CMAKE_SOURCE_DIR}/src" ${GMP_INCLUDE_DIR})
-  target_link_libraries(layer_${layer} PRIVATE Threads::Threads PkgConfig::LIBEDIT Boost::boost)
+  target_link_libraries(layer_${layer} PRIVATE Threads::Threads PkgConfig::LIBEDIT Boost::boost asmjit::asmjit)
   target_compile_options(layer_${layer} PRIVATE -Wall -Wextra -Wno-unused-parameter -fno-strict-aliasing)
   list(APPEND ERGO_LAYER_TARGETS layer_${layer})
 endforeach()
@@ -92,7 +98,7 @@ add_library(ergo_core STATIC ${ERGO_LAYER_OBJECTS} "${ERGO_EMBEDDED_CPP}")
 target_include_directories(ergo_core
   PUBLIC "${CMAKE_SOURCE_DIR}/include"
   PRIVATE "${CMAKE_SOURCE_DIR}/src" ${GMP_INCLUDE_DIR})
-target_link_libraries(ergo_core PUBLIC Threads::Threads PRIVATE PkgConfig::LIBEDIT ${GMP_LIBRARY} Boost::boost)
+target_link_libraries(ergo_core PUBLIC Threads::Threads PRIVATE PkgConfig::LIBEDIT ${GMP_LIBRARY} Boost::boost asmjit::asmjit)
 target_compile_options(ergo_core PRIVATE -Wall -Wextra -Wno-unused-parameter -fno-strict-aliasing)
 
 add_executable(ergo "${CMAKE_SOURCE_DIR}/src/app/main.cpp")
@@ -107,3 +113,8 @@ endif()
 
 # --- the robot managers of servers/ (separate programs, in build/servers/) ------
 add_subdirectory(servers)
+
+# --- fuzz targets (ERGO_FUZZ=ON, clang) ------------------------------------------
+if(ERGO_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()

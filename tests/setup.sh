@@ -12,6 +12,7 @@ libboost-dev
 libboost-system-dev
 libfmt-dev
 catch2
+libasmjit-dev
 tmux
 graphviz
 chromium
@@ -19,6 +20,8 @@ python3
 python3-pytest
 mono-mcs
 mono-runtime
+clang
+libclang-rt-14-dev
 "
 missing=""
 for p in $PACKAGES; do

@@ -14,6 +14,7 @@
 #include "ergo/bat.hpp"
 #include "ergo/ergo.hpp"
 #include "expand/macros.hpp"
+#include "jit/native_tier.hpp"
 #include "online/online_run.hpp"
 #include "online/tcp.hpp"
 #include "online/threads.hpp"
@@ -56,18 +57,10 @@ std::string dirname_of(const std::string& path) {
 
 Interp::Interp() : symbols(heap), roots(heap), inflight(heap, kFalse) {
   heap.add_root_scanner(this);
+  // The conservative scan covers the whole stack of the thread that creates
+  // the Interp (the frame address is the fallback when it cannot be known).
   main_thread_.stack.base = __builtin_frame_address(0);
-  // The conservative scan covers this thread's stack up to the frame that
-  // created the Interp; the CLI creates it near the base of its thread.
-  {
-    pthread_attr_t attr;
-    if (pthread_getattr_np(pthread_self(), &attr) == 0) {
-      void* addr;
-      size_t size;
-      if (pthread_attr_getstack(&attr, &addr, &size) == 0) main_thread_.stack.base = static_cast<char*>(addr) + size;
-      pthread_attr_destroy(&attr);
-    }
-  }
+  init_thread_stack_bounds(main_thread_.stack);
   main_thread_.is_main = true;
   heap.add_thread_stack(&main_thread_.stack);
   gil.acquire(*this, main_thread_);
@@ -109,6 +102,7 @@ Interp::Interp() : symbols(heap), roots(heap), inflight(heap, kFalse) {
   register_thread_primitives(*this);
   register_tcp_primitives(*this);
   register_online_run(*this);
+  register_native_tier(*this);
   for (auto& ip : kInlinePrims) {
     Value p = builtin(ip.name);
     inline_originals_[ip.op] = p;
@@ -224,7 +218,22 @@ uint8_t Interp::inline_op_for(Value cell, int argc) const {
 
 Value Interp::apply(Value proc, const Value* args, int argc) { return current_->vm->apply(proc, args, argc); }
 
+void Interp::set_fuel(uint64_t steps) {
+  if (!fuel_limited_) attention.fetch_add(1);
+  fuel_limited_ = true;
+  fuel_left_ = steps;
+}
+
+void Interp::clear_fuel() {
+  if (fuel_limited_) attention.fetch_sub(1);
+  fuel_limited_ = false;
+}
+
 void Interp::safe_point() {
+  if (fuel_limited_) {
+    if (fuel_left_ == 0) throw OutOfFuel{};
+    --fuel_left_;
+  }
   if (current_ == &main_thread_) {
     int b = break_requested.exchange(0);
     if (b >= kBreakSignalBase) exit_on_signal(*this, b - kBreakSignalBase);
@@ -236,8 +245,9 @@ void Interp::safe_point() {
 
 Value Interp::eval(Value datum) {
   RootedValue keep(heap, datum);
-  for (;;) {
+  for (size_t steps = 0;; ++steps) {
     bool expanded = false;
+    if (steps >= limits.macro_expansion_depth) compiler_->expansion_too_deep(datum);
     Value form = compiler_->expand_once(datum, &expanded);
     if (expanded) {
       datum = form;

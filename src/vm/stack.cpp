@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "core/process_exit.hpp"
 #include "vm/vm.hpp"
 
 namespace ergo {
@@ -26,6 +27,12 @@ Vm::Vm(Interp& interp, size_t stack_bytes) : I(interp) {
   sp_ = stack_base_;
   level_base_ = stack_base_;
   raise_proc = kFalse;
+  native_.vm = this;
+  native_.interp = &I;
+  native_.stack_base = stack_base_;
+  native_.stack_limit = &stack_limit_;
+  native_.inline_originals = I.inline_originals();
+  native_.error = &native_error_;
   I.heap.add_root_scanner(this);
 }
 
@@ -53,7 +60,7 @@ void Vm::check_stack(Value* top) {
     if (stack_limit_ == stack_hard_limit_) {
       std::fprintf(stderr, "ergo: out of memory: the Scheme stack is exhausted while handling a stack overflow\n");
       std::fflush(stderr);
-      std::_Exit(70);
+      exit_process(70);
     }
     stack_limit_ = stack_hard_limit_;
     throw_exn(I, ExnKind::OutOfMemory,
@@ -103,7 +110,7 @@ std::vector<SrcLoc> Vm::backtrace(size_t max_frames) const {
     fp = stack_base_ + rfp.as_fixnum();
     Value cf = fp[-1];
     if (!is_closure(cf)) break;
-    pc = code_info(closure_code(cf))->insns + rpc.as_fixnum();
+    pc = code_info(closure_code(cf))->insns + return_bytecode_offset(rpc);
   }
   return out;
 }
