@@ -25,8 +25,9 @@ std::string dirname_of(const std::string& path) {
 Value eval(Interp& I, Value datum) {
   Compiler& C = I.compiler();
   RootedValue keep(I.heap, datum);
-  for (;;) {
+  for (size_t steps = 0;; ++steps) {
     bool expanded = false;
+    if (steps >= I.limits.macro_expansion_depth) C.expansion_too_deep(datum);
     Value form = C.expand_once(datum, &expanded);
     if (expanded) {
       datum = form;

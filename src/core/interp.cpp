@@ -16,18 +16,10 @@ namespace ergo {
 
 Interp::Interp() : symbols(heap), roots(heap), inflight(heap, kFalse) {
   heap.add_root_scanner(this);
+  // The conservative scan covers the whole stack of the thread that creates
+  // the Interp (the frame address is the fallback when it cannot be known).
   main_thread_.stack.base = __builtin_frame_address(0);
-  // The conservative scan covers this thread's stack up to the frame that
-  // created the Interp; the CLI creates it near the base of its thread.
-  {
-    pthread_attr_t attr;
-    if (pthread_getattr_np(pthread_self(), &attr) == 0) {
-      void* addr;
-      size_t size;
-      if (pthread_attr_getstack(&attr, &addr, &size) == 0) main_thread_.stack.base = static_cast<char*>(addr) + size;
-      pthread_attr_destroy(&attr);
-    }
-  }
+  init_thread_stack_bounds(main_thread_.stack);
   main_thread_.is_main = true;
   heap.add_thread_stack(&main_thread_.stack);
   gil.acquire(*this, main_thread_);
@@ -155,7 +147,22 @@ Value Interp::builtin(std::string_view name) const {
 // Threads
 // ---------------------------------------------------------------------------
 
+void Interp::set_fuel(uint64_t steps) {
+  if (!fuel_limited_) attention.fetch_add(1);
+  fuel_limited_ = true;
+  fuel_left_ = steps;
+}
+
+void Interp::clear_fuel() {
+  if (fuel_limited_) attention.fetch_sub(1);
+  fuel_limited_ = false;
+}
+
 void Interp::safe_point() {
+  if (fuel_limited_) {
+    if (fuel_left_ == 0) throw OutOfFuel{};
+    --fuel_left_;
+  }
   if (current_ == &main_thread_) {
     int b = break_requested.exchange(0);
     if (b >= kBreakSignalBase) exit_on_signal(*this, b - kBreakSignalBase);

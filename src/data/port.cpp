@@ -93,46 +93,41 @@ int Port::peek_byte_at(size_t skip) {
 }
 
 namespace {
-// Number of continuation bytes after a UTF-8 lead byte, or -1 if c cannot
-// start a sequence.
-int utf8_trailing(int c) {
-  if (c < 0x80) return 0;
-  if ((c >> 5) == 6) return 1;
-  if ((c >> 4) == 14) return 2;
-  if ((c >> 3) == 30) return 3;
-  return -1;
+// The length of the UTF-8 sequence a lead byte announces (1 for bytes that
+// cannot start one: utf8_decode_one then rejects them).
+size_t utf8_announced_length(int c) {
+  if (c >= 0xc2 && c <= 0xdf) return 2;
+  if (c >= 0xe0 && c <= 0xef) return 3;
+  if (c >= 0xf0 && c <= 0xf4) return 4;
+  return 1;
 }
 }  // namespace
 
+// Both decode with utf8_decode_one: a byte that does not start a
+// well-formed sequence is one U+FFFD, and decoding resumes at the next byte.
 int32_t Port::read_char() {
-  int c = read_byte();
-  if (c < 0x80) return c;
-  int n = utf8_trailing(c);
-  if (n < 0) return 0xfffd;
-  int32_t cp = c & (0x3f >> n);
-  for (int k = 0; k < n; ++k) {
-    int d = peek_byte();
-    if (d < 0 || (d >> 6) != 2) return 0xfffd;
-    read_byte();
-    cp = (cp << 6) | (d & 0x3f);
+  int c = peek_byte();
+  if (c < 0x80) {
+    if (c >= 0) read_byte();
+    return c;
   }
-  return cp;
+  size_t want = utf8_announced_length(c);
+  size_t avail = buffered() >= want ? want : ensure(want);
+  char32_t cp;
+  size_t n = utf8_decode_one(inbuf_.data() + inpos_, std::min(avail, want), &cp);
+  for (size_t k = 0; k < n; ++k) read_byte();
+  return int32_t(cp);
 }
 
 int32_t Port::peek_char() {
   int c = peek_byte();
   if (c < 0x80) return c;
-  int n = utf8_trailing(c);
-  if (n < 0) return 0xfffd;
+  size_t want = utf8_announced_length(c);
   // The rest of a character is in the buffer or arrives with it.
-  if (buffered() < size_t(n) + 1 && ensure(size_t(n) + 1) < size_t(n) + 1) return 0xfffd;
-  int32_t cp = c & (0x3f >> n);
-  for (int k = 1; k <= n; ++k) {
-    int d = static_cast<unsigned char>(inbuf_[inpos_ + k]);
-    if ((d >> 6) != 2) return 0xfffd;
-    cp = (cp << 6) | (d & 0x3f);
-  }
-  return cp;
+  size_t avail = buffered() >= want ? want : ensure(want);
+  char32_t cp;
+  utf8_decode_one(inbuf_.data() + inpos_, std::min(avail, want), &cp);
+  return int32_t(cp);
 }
 
 bool Port::read_until(char delim, std::string& out) {

@@ -94,6 +94,11 @@ class Port {
   // Blocking device I/O releases I's lock (see above); null: never released.
   void set_blocking(Interp* I) { blocking_ = I; }
 
+  // The deepest nesting `read` accepts from this port; 0 means the Interp's
+  // limits.read_depth. Ports on TCP peers set Interp::limits.peer_read_depth.
+  size_t read_depth_limit() const { return read_depth_limit_; }
+  void set_read_depth_limit(size_t depth) { read_depth_limit_ = depth; }
+
  protected:
   // The output mutex, taken without holding the interpreter lock while
   // another thread has it (that thread may be waiting for the device).
@@ -110,6 +115,7 @@ class Port {
   unsigned direction_;
   bool closed_ = false;
   size_t column_ = 0;
+  size_t read_depth_limit_ = 0;
   std::mutex out_mutex_;
 
  private:

@@ -13,7 +13,7 @@ constexpr const char* kSchemeLibrary[] = {
     "ergo/lists.scm",   "ergo/vectors.scm", "ergo/hashes.scm",
     "ergo/arrays.scm",  "ergo/structs.scm", "ergo/ports.scm",
     "ergo/r7rs.scm",     // R7RS names and forms
-    "ergo/functions.scm", "ergo/libraries.scm", "ergo/match.scm",
+    "ergo/functions.scm", "ergo/libraries.scm", "ergo/match.scm", "ergo/sets.scm",
 };
 
 const Installer kVmFamilies[] = {

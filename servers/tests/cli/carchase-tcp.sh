@@ -47,8 +47,10 @@ printf 'stop!\n' >&3
 check "... and the driver goes on driving" wait_log game 'JoyRide stop!'
 
 exec 4<>"/dev/tcp/127.0.0.1/$PORT"
+IFS= read -r -t 10 -u 4 line
+check "a second driver is told why it is refused" grep -qE '^\(refused "driver 1 \(127\.0\.0\.1:[0-9]+\) is driving"\)$' <<<"$line"
 IFS= read -r -t 10 -u 4 line; status=$?
-check "a second driver is closed at once" [ "$status" = 1 ]
+check "... and closed at once" [ "$status" = 1 ]
 check "... and the log says why" wait_log game 'refusing a connection from 127.0.0.1:[0-9]+: driver 1 \(127.0.0.1:[0-9]+\) is driving'
 exec 4<&-
 
