@@ -14,7 +14,7 @@ option(ERGO_BUILD_TESTS "Build the test suite" ON)
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBEDIT REQUIRED IMPORTED_TARGET libedit)
-find_library(GMP_LIBRARY gmp REQUIRED)
+pkg_check_modules(GMP REQUIRED IMPORTED_TARGET gmp)
 find_path(GMP_INCLUDE_DIR gmp.h REQUIRED)
 find_package(Threads REQUIRED)
 find_package(Boost 1.74 REQUIRED)
@@ -86,9 +86,12 @@ foreach(t ${ERGO_LAYER_TARGETS})
 endforeach()
 add_library(ergo_core STATIC ${ERGO_LAYER_OBJECTS} "${ERGO_EMBEDDED_CPP}")
 target_include_directories(ergo_core
-  PUBLIC "${CMAKE_SOURCE_DIR}/include"
+  PUBLIC "$<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include>"
   PRIVATE "${CMAKE_SOURCE_DIR}/src" ${GMP_INCLUDE_DIR})
-target_link_libraries(ergo_core PUBLIC Threads::Threads PRIVATE PkgConfig::LIBEDIT ${GMP_LIBRARY} Boost::boost)
+# Boost is header-only here: a program linking the installed library needs
+# libedit and GMP but not Boost (cmake/install.cmake exports this target).
+target_link_libraries(ergo_core PUBLIC Threads::Threads
+                      PRIVATE PkgConfig::LIBEDIT PkgConfig::GMP "$<BUILD_INTERFACE:Boost::boost>")
 target_compile_options(ergo_core PRIVATE -Wall -Wextra -Wno-unused-parameter -fno-strict-aliasing)
 
 add_executable(ergo "${CMAKE_SOURCE_DIR}/src/app/main.cpp")
@@ -102,4 +105,8 @@ if(ERGO_BUILD_TESTS)
 endif()
 
 # --- the robot managers of servers/ (separate programs, in build/servers/) ------
+set(CMAKE_INSTALL_DEFAULT_COMPONENT_NAME runtime)
 add_subdirectory(servers)
+
+# --- install rules, the CMake package, the Debian package -------------------------
+include(cmake/install.cmake)

@@ -32,10 +32,9 @@ add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/run-cli-tests.sh $<TAR
 # Every program of examples/ against its expected output.
 add_test(NAME examples COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/examples/run-example-tests.sh $<TARGET_FILE:ergo>)
 
-# ergo-genplan's tmp.dot, rendered to SVG where Graphviz is installed (skipped otherwise).
+# #:draw?: tmp.dot, and the picture Graphviz renders (tmp.svg, or the format asked for).
 add_test(NAME plan-dot-render
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/examples/dot-render.sh $<TARGET_FILE:ergo>)
-set_tests_properties(plan-dot-render PROPERTIES SKIP_RETURN_CODE 77)
 
 # Online execution end to end (tests/online/*.sh): the reactive elevator over
 # TCP (Figures 6.5, 6.6) and misbehaving peers; each run is bounded by timeout.
@@ -51,3 +50,8 @@ set_tests_properties(repl-tty PROPERTIES SKIP_RETURN_CODE 77)
 
 # The EV3 robot managers (servers/ev3, Python): pytest units and ergo end to end.
 add_subdirectory(ev3)
+
+# cmake --install into a temporary prefix, examples/embedding built against the
+# installed package (find_package(ergo)) and run, and cpack -G DEB.
+add_test(NAME install-embed
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/test-install.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR} ${CMAKE_CXX_COMPILER})

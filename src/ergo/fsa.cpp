@@ -1,4 +1,4 @@
-// fsa.cpp — FSA plans: the tmp.dot drawing for Graphviz, and the planners' clock.
+// fsa.cpp — FSA plans: the tmp.dot drawing for Graphviz (and its picture), and the planners' clock.
 #include "ergo/fsa.hpp"
 
 #include <cerrno>
@@ -42,7 +42,7 @@ std::string dot_path(Interp& I) {
 
 }  // namespace
 
-void draw_plan(Interp& I, Value plan) {
+void draw_plan(Interp& I, Value plan, Value draw) {
   std::string out;
   out += "digraph{\n";
   out += "  node [style=filled]\n";
@@ -74,6 +74,8 @@ void draw_plan(Interp& I, Value plan) {
     throw_exn(I, ExnKind::Filesystem,
               "plan-draw: cannot write the plan\n  path: " + path + "\n  system error: " + std::strerror(err));
   }
+  f.close();
+  render_plan_picture(I, path, plan_picture_format(I, draw), draw != kTrue);
 }
 
 }  // namespace ergo

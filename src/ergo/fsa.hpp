@@ -74,8 +74,17 @@ Value plan_to_list(Interp& I, const PlanTrail& p, ActionFn action, ResultFn resu
 }
 
 // Write the plan (a list of transitions) for the dot utility into the file
-// tmp.dot of the current directory, saying so on standard error.
-void draw_plan(Interp& I, Value plan);
+// tmp.dot of the current directory, saying so on standard error; then, when
+// Graphviz is installed, render it to a picture beside it. `draw` is the
+// value of the planner's #:draw?: #t for tmp.svg, or a format such as 'png.
+void draw_plan(Interp& I, Value plan, Value draw);
+
+// graphviz.cpp: the picture format #:draw? asks for ("" for #f, "svg" for #t).
+std::string plan_picture_format(Interp& I, Value draw);
+// Run `dot -Tformat dot_file -o picture` if dot is on PATH, saying so on
+// standard error; a failure of dot is reported there too, not raised. When
+// dot is missing, say so only if the format was asked for by name.
+void render_plan_picture(Interp& I, const std::string& dot_file, const std::string& format, bool asked);
 
 // Milliseconds of a steady clock, for "Plan found after N ms."
 int64_t plan_clock_ms();

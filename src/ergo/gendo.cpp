@@ -286,7 +286,7 @@ Value p_ergo_gendo(Interp& I, Value* a, int argc) {
     if (!sv.is_fixnum() || sv.as_fixnum() < 0) throw_wrong_type(I, "ergo-gendo", "exact-nonnegative-integer?", sv);
     max_states = sv.as_fixnum();
   }
-  bool draw = kw.flag("draw?", true);
+  Value draw = kw.has("draw?") ? kw.get("draw?") : kTrue;
   ErgoState& E = ergo_state(I);
   if (!E.multi()) throw_exn(I, ExnKind::Fail, "States have not been initialized");
 
@@ -320,7 +320,7 @@ Value p_ergo_gendo(Interp& I, Value* a, int argc) {
   if (plan.is_false()) return kFalse;
   RootedValue keep(I.heap, plan);
   err.write("Plan found after " + std::to_string(plan_clock_ms() - t0) + " ms.\n");
-  if (draw && !plan.is_null()) draw_plan(I, plan);
+  if (draw.is_true() && !plan.is_null()) draw_plan(I, plan, draw);
   return keep.get();
 }
 

@@ -41,7 +41,7 @@ class GenPlanner {
     int64_t steps = 30;
     Value prune = kFalse;  // a thunk or #f
     bool loop = false;
-    bool draw = true;
+    Value draw = kTrue;  // #:draw?: #f, #t or a picture format
     bool loose = true;
   };
 
@@ -303,7 +303,7 @@ Value p_ergo_genplan(Interp& I, Value* a, int argc) {
   o.steps = count("steps", 30, 0);
   o.deep = kw.flag("deep?", true);
   o.loop = kw.flag("loop?", false);
-  o.draw = kw.flag("draw?", true);
+  if (kw.has("draw?")) o.draw = kw.get("draw?");
   o.loose = kw.flag("loose?", true);
   Value prune = kw.get("prune");
   if (!prune.is_unsupplied()) o.prune = prune;
@@ -334,7 +334,7 @@ Value p_ergo_genplan(Interp& I, Value* a, int argc) {
   RootedValue keep(I.heap, plan);
   err.write("Plan found after " + std::to_string(plan_clock_ms() - t0) + " ms.\n");
   scope.restore();
-  if (o.draw) draw_plan(I, plan);
+  if (o.draw.is_true()) draw_plan(I, plan, o.draw);
   return keep.get();
 }
 

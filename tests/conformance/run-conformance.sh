@@ -11,6 +11,9 @@ if [ ! -x "$corpus/run.sh" ]; then
   exit 0
 fi
 out=$(SKIP_SLOW=${SKIP_SLOW:-1} CASE_TIMEOUT=${CASE_TIMEOUT:-30} "$corpus/run.sh" "$ergo" 2>&1)
+# The corpus's runner removes the tmp.dot a plan-drawing case writes in cases/,
+# but not the picture that Graphviz renders beside it.
+rm -f "$corpus/cases/tmp.svg"
 echo "$out" | tail -1
 status=0
 while read -r name; do
