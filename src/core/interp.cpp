@@ -93,6 +93,11 @@ Interp::Interp() : symbols(heap), roots(heap), inflight(heap, kFalse) {
   stderr_port = make_port_object(*this, new FdPort("stderr", 2, Port::kOutput, false, true));
   stdin_port = make_port_object(*this, new FdPort("stdin", 0, Port::kInput, false));
   for (Value p : {stdout_port, stderr_port, stdin_port}) port_of(p)->set_blocking(this);
+  // As in Racket: standard output is line-buffered on a terminal, and
+  // writing to standard error first flushes standard output.
+  auto* out = static_cast<FdPort*>(port_of(stdout_port));
+  out->set_line_buffered(out->is_terminal());
+  static_cast<FdPort*>(port_of(stderr_port))->set_flush_first(out);
   auto make_param = [&](Value v) {
     Generic* g = heap.make_generic(Type::Parameter, 2, 0);
     g->vals[0] = v;

@@ -221,8 +221,11 @@ FdPort::~FdPort() {
 }
 
 void FdPort::put(std::string_view bytes) {
+  if (flush_first_) flush_first_->flush();
   outbuf_.append(bytes);
-  if (unbuffered_ || outbuf_.size() >= 8192) flush_output();
+  if (unbuffered_ || outbuf_.size() >= 8192 ||
+      (line_buffered_ && std::memchr(bytes.data(), '\n', bytes.size()) != nullptr))
+    flush_output();
 }
 
 void FdPort::flush_output() {

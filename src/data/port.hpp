@@ -137,8 +137,15 @@ class FdPort : public Port {
   bool is_file_stream() const override { return true; }
   bool is_terminal() const override;
   int fd() const { return fd_; }
-  void set_unbuffered(bool u) { unbuffered_ = u; }
+  void set_unbuffered(bool u) { unbuffered_ = u; line_buffered_ = false; }
   bool unbuffered() const { return unbuffered_; }
+  // Line buffering (Racket's 'line): output is written at each newline, as
+  // Racket does for standard output on a terminal.
+  void set_line_buffered(bool l) { line_buffered_ = l; unbuffered_ = unbuffered_ && !l; }
+  bool line_buffered() const { return line_buffered_; }
+  // Before anything is written here, flush `first` (standard error flushes
+  // standard output, as in Racket, so that what both print keeps its order).
+  void set_flush_first(Port* first) { flush_first_ = first; }
 
  protected:
   void put(std::string_view bytes) override;
@@ -148,6 +155,8 @@ class FdPort : public Port {
   int fd_;
   bool owns_fd_;
   bool unbuffered_;
+  bool line_buffered_ = false;
+  Port* flush_first_ = nullptr;  // outlives this port (the Interp's standard ports)
   std::string outbuf_;
 };
 

@@ -495,9 +495,8 @@ Value p_port_counts_lines_p(Interp& I, Value* a, int) {
   return kTrue;
 }
 
-// (file-stream-buffer-mode port [mode]): 'block or 'none for output file
-// streams ('line is treated as 'block, which is flushed before input is
-// read from the standard input); #f for other ports.
+// (file-stream-buffer-mode port [mode]): 'block, 'line or 'none for output
+// file streams (standard output on a terminal starts as 'line); #f for other ports.
 Value p_file_stream_buffer_mode(Interp& I, Value* a, int n) {
   if (!is_port(a[0])) throw_wrong_type(I, "file-stream-buffer-mode", "port?", a[0]);
   Port* p = port_of(a[0]);
@@ -506,12 +505,13 @@ Value p_file_stream_buffer_mode(Interp& I, Value* a, int n) {
     return kFalse;
   }
   auto* fd = static_cast<FdPort*>(p);
-  if (n == 1) return I.intern(fd->unbuffered() ? "none" : "block");
+  if (n == 1) return I.intern(fd->unbuffered() ? "none" : fd->line_buffered() ? "line" : "block");
   Value m = a[1];
   if (m != I.intern("none") && m != I.intern("line") && m != I.intern("block"))
     throw_wrong_type(I, "file-stream-buffer-mode", "(or/c 'none 'line 'block)", m);
   fd->flush();
   fd->set_unbuffered(m == I.intern("none"));
+  fd->set_line_buffered(m == I.intern("line"));
   return kVoid;
 }
 
