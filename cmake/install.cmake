@@ -17,6 +17,13 @@ install(TARGETS ergo RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}" COMPONENT run
 install(TARGETS ergo_core EXPORT ergoTargets
         ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}" COMPONENT development
         INCLUDES DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}")
+# `cmake --install --strip` and cpack strip the debugging information from the
+# archive too, as Debian does for static libraries (it is most of its size).
+install(CODE "
+  if(CMAKE_INSTALL_DO_STRIP)
+    execute_process(COMMAND \"${CMAKE_STRIP}\" --strip-debug
+                    \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}/$<TARGET_FILE_NAME:ergo_core>\")
+  endif()" COMPONENT development)
 install(DIRECTORY "${CMAKE_SOURCE_DIR}/include/ergo" DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}"
         COMPONENT development FILES_MATCHING PATTERN "*.hpp")
 install(EXPORT ergoTargets NAMESPACE ergo:: DESTINATION "${ERGO_CMAKE_DIR}" COMPONENT development)

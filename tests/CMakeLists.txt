@@ -44,9 +44,8 @@ foreach(t ${ERGO_ONLINE_TESTS})
   add_test(NAME online-${name} COMMAND bash ${t} $<TARGET_FILE:ergo>)
 endforeach()
 
-# The REPL in a real terminal (needs tmux; skipped otherwise).
+# The REPL and its keys in a real terminal (tmux).
 add_test(NAME repl-tty COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/repl-tty.sh $<TARGET_FILE:ergo>)
-set_tests_properties(repl-tty PROPERTIES SKIP_RETURN_CODE 77)
 
 # The EV3 robot managers (servers/ev3, Python): pytest units and ergo end to end.
 add_subdirectory(ev3)
@@ -55,3 +54,11 @@ add_subdirectory(ev3)
 # installed package (find_package(ergo)) and run, and cpack -G DEB.
 add_test(NAME install-embed
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/test-install.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR} ${CMAKE_CXX_COMPILER})
+
+# docs/guide.md and examples/README.md: every command they show is run and its
+# output compared (tests/guide/check-guide.py).
+add_test(NAME guide
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/guide/check-guide.py
+                 --ergo $<TARGET_FILE:ergo> --path ${CMAKE_BINARY_DIR}/servers --root ${CMAKE_SOURCE_DIR}
+                 ${CMAKE_SOURCE_DIR}/docs/guide.md ${CMAKE_SOURCE_DIR}/examples/README.md)
+set_tests_properties(guide PROPERTIES RESOURCE_LOCK tcp-port-8123)

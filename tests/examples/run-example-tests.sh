@@ -35,5 +35,20 @@ for expected in "$here"/*.out; do
     failures=$((failures + 1))
   fi
 done
+# examples/README.md indexes every example with the command of its ";;; Run:" line.
+index=$root/examples/README.md
+for file in "$root"/examples/*.scm; do
+  name=$(basename "$file")
+  run=$(sed -n 's/^;;; Run: build\/\(ergo .*\)$/\1/p' "$file" | head -1 | sed 's/  .*//')
+  [ -n "$run" ] || run="ergo -f examples/$name"
+  if ! grep -qF -- "| \`$name\` |" "$index"; then
+    echo "FAIL index: $name is not in examples/README.md"; failures=$((failures + 1))
+  elif ! grep -F -- "| \`$name\` |" "$index" | grep -qF -- "\`$run"; then
+    echo "FAIL index: the command of $name in examples/README.md is not \`$run\`"; failures=$((failures + 1))
+  fi
+done
+for listed in $(sed -n 's/^| `\([^`]*\.scm\)` |.*/\1/p' "$index"); do
+  [ -e "$root/examples/$listed" ] || { echo "FAIL index: examples/README.md lists $listed, which is not there"; failures=$((failures + 1)); }
+done
 echo "$((count - failures)) passed, $failures failed"
 [ "$failures" -eq 0 ]

@@ -47,10 +47,28 @@ echo "ok: a C++ program embeds the installed ERGO"
   || { cat "$tmp/cpack.log"; fail "cpack -G DEB"; }
 deb=$(ls "$tmp"/pkg/ergo_*.deb 2>/dev/null) || fail "no ergo_*.deb"
 dev=$(ls "$tmp"/pkg/ergo-dev_*.deb 2>/dev/null) || fail "no ergo-dev_*.deb"
-dpkg-deb -c "$deb" | grep -q '\./usr/bin/ergo$' || fail "the ergo package has no /usr/bin/ergo"
-dpkg-deb -c "$deb" | grep -q '\./usr/bin/squirrel-world$' || fail "the ergo package has no robot managers"
+dpkg-deb -c "$deb" >"$tmp/deb.list" && dpkg-deb -c "$dev" >"$tmp/dev.list" || fail "dpkg-deb -c"
+grep -q '\./usr/bin/ergo$' "$tmp/deb.list" || fail "the ergo package has no /usr/bin/ergo"
+grep -q '\./usr/bin/squirrel-world$' "$tmp/deb.list" || fail "the ergo package has no robot managers"
 dpkg-deb -f "$deb" Depends | grep -q 'libedit2' || fail "the ergo package does not depend on libedit2"
-dpkg-deb -c "$dev" | grep -q '\./usr/include/ergo/engine.hpp$' || fail "ergo-dev has no engine.hpp"
-dpkg-deb -c "$dev" | grep -q '\./usr/lib/cmake/ergo/ergoConfig.cmake$' || fail "ergo-dev has no CMake package"
+grep -q '\./usr/include/ergo/engine.hpp$' "$tmp/dev.list" || fail "ergo-dev has no engine.hpp"
+grep -q '\./usr/lib/cmake/ergo/ergoConfig.cmake$' "$tmp/dev.list" || fail "ergo-dev has no CMake package"
 dpkg-deb -f "$dev" Depends | grep -q '^ergo (= ' || fail "ergo-dev does not depend on ergo"
+# What the packages unpack to works: ergo runs, and the CMake package is found there.
+mkdir "$tmp/root"
+dpkg-deb -x "$deb" "$tmp/root" && dpkg-deb -x "$dev" "$tmp/root" || fail "dpkg-deb -x"
+out=$("$tmp/root/usr/bin/ergo" -e '(ergo-simplan (lambda () #t) (list))' 2>&1)
+[ "$out" = "Plan found after 0 ms.
+'()" ] || fail "the packaged ergo printed: $out"
+mkdir "$tmp/probe"
+cat >"$tmp/probe/CMakeLists.txt" <<'CMAKE'
+cmake_minimum_required(VERSION 3.20)
+project(probe LANGUAGES CXX)
+find_package(ergo 1.0 REQUIRED)
+get_target_property(include ergo::ergo INTERFACE_INCLUDE_DIRECTORIES)
+message(STATUS "ergo::ergo includes ${include}")
+CMAKE
+cmake -S "$tmp/probe" -B "$tmp/probe/build" -DCMAKE_PREFIX_PATH="$tmp/root/usr" -DCMAKE_CXX_COMPILER="$cxx" \
+  >"$tmp/probe.log" 2>&1 || { cat "$tmp/probe.log"; fail "find_package(ergo) in the packaged files"; }
+grep -q "ergo::ergo includes $tmp/root/usr/include" "$tmp/probe.log" || { cat "$tmp/probe.log"; fail "ergo::ergo's include directory"; }
 echo "ok: cpack -G DEB made $(basename "$deb") and $(basename "$dev")"
