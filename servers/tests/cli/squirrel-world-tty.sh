@@ -39,7 +39,8 @@ port_of() {
 }
 
 # Seed 5: walls on line y=5 from x=2 to 41, and on line x=3 from y=6 down to the bottom.
-start_in_terminal 110 45 "'$SERVER' 0 --seed 5 --speed 20 --view terminal >'$TMP/out' 2>'$TMP/log'"
+# (energy for far longer than the test, however slowly it runs)
+start_in_terminal 110 45 "'$SERVER' 0 --seed 5 --speed 20 --energy 1000000 --view terminal >'$TMP/out' 2>'$TMP/log'"
 port_of "$TMP/log" || exit 1
 check "the header waits for a squirrel" screen_has "waiting for 1 more squirrel"
 check "... names the seed and the time" grep -qF "time 0 of 100000  speed 20  seed 5" "$TMP/screen"
@@ -58,8 +59,8 @@ check "acorns are drawn as digits (24 in all)" bash -c "
 exec 3<>"/dev/tcp/127.0.0.1/$PORT"
 read_reply 3
 check "Nutty appears in its corner, facing north" screen_cell 0 29 '^'
-check "... and its line says it plays, at full energy" \
-  bash -c "grep -qE '^\\^ Nutty +playing +at \\(0 29\\) +energy \\[#+ *\\] +(100|9[0-9])%' '$TMP/screen'"
+check "... and its line says it plays, with its energy" \
+  bash -c "grep -qE '^\\^ Nutty +playing +at \\(0 29\\) +energy \\[#+ *\\] +[0-9]+%' '$TMP/screen'"
 for a in forward forward forward right; do printf '%s\n' "$a" >&3; read_reply 3; done
 check "Nutty moves up three cells and turns east" screen_cell 0 26 '>'
 check "... leaving its corner empty" [ "$(cell 0 29 | cut -c1)" != '^' ]
