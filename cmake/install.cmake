@@ -64,6 +64,6 @@ set(CPACK_DEBIAN_RUNTIME_PACKAGE_SUGGESTS "python3")
 set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_NAME ergo-dev)
 set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_SECTION libdevel)
 set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_DEPENDS
-    "ergo (= ${PROJECT_VERSION}), libedit-dev, libgmp-dev, pkg-config")
+    "ergo (= ${PROJECT_VERSION}), libedit-dev, libgmp-dev, libasmjit-dev, pkg-config")
 set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_SUGGESTS "cmake")
 include(CPack)

@@ -7,6 +7,7 @@
 #include "core/code.hpp"
 #include "core/interp.hpp"
 #include "compile/opcodes.hpp"
+#include "vm/native_abi.hpp"
 
 namespace ergo {
 
@@ -79,6 +80,7 @@ class Vm : public RootScanner {
 
  private:
   friend class Interp;
+  friend struct NativeHelpers;  // src/jit: the helpers native code calls read and set the synchronised state
 
   // --- the call protocol (vm/calls.cpp) ---------------------------------------
   // The call being made: the callee at slot[0], its arguments at
@@ -150,6 +152,10 @@ class Vm : public RootScanner {
   const uint32_t* pc_ = nullptr;
   int level_ = 0;
   Value* level_base_ = nullptr;  // sp at the start of the innermost run
+
+  // Shared with native code (vm/native_abi.hpp).
+  NativeContext native_;
+  std::exception_ptr native_error_;  // the exception of a NativeExit::Throw
 };
 
 }  // namespace ergo
