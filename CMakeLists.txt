@@ -11,6 +11,9 @@ endif()
 set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g")
 
 option(ERGO_BUILD_TESTS "Build the test suite" ON)
+include(cmake/sanitize.cmake)
+include(cmake/coverage.cmake)
+include(cmake/fuzz.cmake)
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBEDIT REQUIRED IMPORTED_TARGET libedit)
@@ -34,6 +37,7 @@ set(ERGO_SCHEME_LIBS
   ergo/functions.scm
   ergo/libraries.scm
   ergo/match.scm
+  ergo/sets.scm
   ergo/states.scm
   ergo/online.scm
 )
@@ -116,3 +120,8 @@ add_subdirectory(servers)
 
 # --- install rules, the CMake package, the Debian package -------------------------
 include(cmake/install.cmake)
+
+# --- fuzz targets (ERGO_FUZZ=ON, clang) ------------------------------------------
+if(ERGO_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()

@@ -20,6 +20,8 @@ python3
 python3-pytest
 mono-mcs
 mono-runtime
+clang
+libclang-rt-14-dev
 "
 missing=""
 for p in $PACKAGES; do
