@@ -17,7 +17,7 @@ include(cmake/fuzz.cmake)
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBEDIT REQUIRED IMPORTED_TARGET libedit)
-find_library(GMP_LIBRARY gmp REQUIRED)
+pkg_check_modules(GMP REQUIRED IMPORTED_TARGET gmp)
 find_path(GMP_INCLUDE_DIR gmp.h REQUIRED)
 find_package(Threads REQUIRED)
 find_package(Boost 1.74 REQUIRED)
@@ -99,9 +99,12 @@ endfunction()
 function(ergo_program_library name table)
   add_library(${name} STATIC ${ARGN} "${CMAKE_SOURCE_DIR}/src/api/programs/${table}.cpp")
   target_include_directories(${name}
-    PUBLIC "${CMAKE_SOURCE_DIR}/include"
+    PUBLIC "$<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include>"
     PRIVATE "${CMAKE_SOURCE_DIR}/src" ${GMP_INCLUDE_DIR})
-  target_link_libraries(${name} PUBLIC Threads::Threads PkgConfig::LIBEDIT ${GMP_LIBRARY} asmjit::asmjit PRIVATE Boost::boost)
+  # Boost is header-only here: a program linking the installed library needs
+  # libedit, GMP and asmjit but not Boost (cmake/install.cmake exports ergo_core).
+  target_link_libraries(${name} PUBLIC Threads::Threads
+                        PRIVATE PkgConfig::LIBEDIT PkgConfig::GMP "$<BUILD_INTERFACE:Boost::boost>" asmjit::asmjit)
   target_compile_options(${name} PRIVATE -Wall -Wextra -Wno-unused-parameter -fno-strict-aliasing)
 endfunction()
 
@@ -129,7 +132,11 @@ if(ERGO_BUILD_TESTS)
 endif()
 
 # --- the robot managers of servers/ (separate programs, in build/servers/) ------
+set(CMAKE_INSTALL_DEFAULT_COMPONENT_NAME runtime)
 add_subdirectory(servers)
+
+# --- install rules, the CMake package, the Debian package -------------------------
+include(cmake/install.cmake)
 
 # --- fuzz targets (ERGO_FUZZ=ON, clang) ------------------------------------------
 if(ERGO_FUZZ)

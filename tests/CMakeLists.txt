@@ -48,10 +48,9 @@ set_tests_properties(hostile-inputs PROPERTIES TIMEOUT 600)
 # Every program of examples/ against its expected output.
 add_test(NAME examples COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/examples/run-example-tests.sh $<TARGET_FILE:ergo>)
 
-# ergo-genplan's tmp.dot, rendered to SVG where Graphviz is installed (skipped otherwise).
+# #:draw?: tmp.dot, and the picture Graphviz renders (tmp.svg, or the format asked for).
 add_test(NAME plan-dot-render
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/examples/dot-render.sh $<TARGET_FILE:ergo>)
-set_tests_properties(plan-dot-render PROPERTIES SKIP_RETURN_CODE 77)
 
 # Online execution end to end (tests/online/*.sh): the reactive elevator over
 # TCP (Figures 6.5, 6.6) and misbehaving peers; each run is bounded by timeout.
@@ -61,12 +60,24 @@ foreach(t ${ERGO_ONLINE_TESTS})
   add_test(NAME online-${name} COMMAND bash ${t} $<TARGET_FILE:ergo>)
 endforeach()
 
-# The REPL in a real terminal (needs tmux; skipped otherwise).
+# The REPL and its keys in a real terminal (tmux).
 add_test(NAME repl-tty COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/repl-tty.sh $<TARGET_FILE:ergo>)
-set_tests_properties(repl-tty PROPERTIES SKIP_RETURN_CODE 77)
 
 # The EV3 robot managers (servers/ev3, Python): pytest units and ergo end to end.
 add_subdirectory(ev3)
+
+# cmake --install into a temporary prefix, examples/embedding built against the
+# installed package (find_package(ergo)) and run, and cpack -G DEB.
+add_test(NAME install-embed
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/test-install.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR} ${CMAKE_CXX_COMPILER})
+
+# docs/guide.md and examples/README.md: every command they show is run and its
+# output compared (tests/guide/check-guide.py).
+add_test(NAME guide
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/guide/check-guide.py
+                 --ergo $<TARGET_FILE:ergo> --path ${CMAKE_BINARY_DIR}/servers --root ${CMAKE_SOURCE_DIR}
+                 ${CMAKE_SOURCE_DIR}/docs/guide.md ${CMAKE_SOURCE_DIR}/examples/README.md)
+set_tests_properties(guide PROPERTIES RESOURCE_LOCK tcp-port-8123)
 
 # The native tier: every Scheme test file with it off and with every
 # procedure compiled must print the same (tests/jit/differential.sh); and the

@@ -36,7 +36,6 @@ Interp::Interp() : symbols(heap), roots(heap), inflight(heap, kFalse) {
   sym.ellipsis = intern("...");
   sym.underscore = intern("_");
   sym.syntax_quote = intern("syntax");
-
 }
 
 Interp::~Interp() {

@@ -165,8 +165,11 @@ FdPort::~FdPort() {
 }
 
 void FdPort::put(std::string_view bytes) {
+  if (flush_first_) flush_first_->flush();
   outbuf_.append(bytes);
-  if (unbuffered_ || outbuf_.size() >= 8192) flush_output();
+  if (unbuffered_ || outbuf_.size() >= 8192 ||
+      (line_buffered_ && std::memchr(bytes.data(), '\n', bytes.size()) != nullptr))
+    flush_output();
 }
 
 void FdPort::flush_output() {
@@ -298,6 +301,11 @@ void install_standard_ports(Interp& I) {
   I.stderr_port = make_port_object(I, new FdPort("stderr", 2, Port::kOutput, false, true));
   I.stdin_port = make_port_object(I, new FdPort("stdin", 0, Port::kInput, false));
   for (Value p : {I.stdout_port, I.stderr_port, I.stdin_port}) port_of(p)->set_blocking(&I);
+  // As in Racket: standard output is line-buffered on a terminal, and
+  // writing to standard error first flushes standard output.
+  auto* out = static_cast<FdPort*>(port_of(I.stdout_port));
+  out->set_line_buffered(out->is_terminal());
+  static_cast<FdPort*>(port_of(I.stderr_port))->set_flush_first(out);
   auto make_param = [&](Value v) {
     Generic* g = I.heap.make_generic(Type::Parameter, 2, 0);
     g->vals[0] = v;
