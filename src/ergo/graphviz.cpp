@@ -60,7 +60,7 @@ std::string plan_picture_format(Interp& I, Value draw) {
 }
 
 void render_plan_picture(Interp& I, const std::string& dot_file, const std::string& format, bool asked) {
-  Port& err = I.error_port();
+  Port& err = error_port(I);
   std::string dot = find_on_path("dot");
   if (dot.empty()) {
     if (asked) err.write("Graphviz is not installed (no dot program on PATH): only tmp.dot was written\n");
