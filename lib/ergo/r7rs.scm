@@ -36,7 +36,7 @@
   (unless (and (exact-integer? k) (>= k 0)) (raise-argument-error 'exact-integer-sqrt "exact-nonnegative-integer?" k))
   (let ((s (integer-sqrt k))) (values s (- k (* s s)))))
 (define (finite? x)
-  (unless (real? x) (raise-argument-error 'finite? "real?" x))
+  (unless (number? x) (raise-argument-error 'finite? "number?" x))
   (not (or (nan? x) (infinite? x))))
 (define (exact-rational? x) (and (rational? x) (exact? x)))
 

@@ -38,6 +38,7 @@ enum class Type : uint8_t {
   Bytes,        // raw: bytes
   Bignum,       // raw: int32 sign/size (GMP convention), then limbs
   Ratnum,       // vals: [numerator, denominator] (an exact non-integer)
+  Complex,      // vals: [real part, imaginary part] (a non-real number: see data/numbers.hpp)
   Vector,       // vals: the elements
   Box,          // vals: [contents]
   Cell,         // global variable: vals: [value, symbol]

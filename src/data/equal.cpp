@@ -12,8 +12,9 @@ namespace ergo {
 namespace {
 
 inline bool is_num_obj(Value v) {
-  return v.is_object() && (v.as_object()->type() == Type::Flonum || v.as_object()->type() == Type::Bignum ||
-                           v.as_object()->type() == Type::Ratnum);
+  if (!v.is_object()) return false;
+  Type t = v.as_object()->type();
+  return t == Type::Flonum || t == Type::Bignum || t == Type::Ratnum || t == Type::Complex;
 }
 
 // A full-avalanche 64-bit mixer, for the hashes this implementation chooses
@@ -65,6 +66,10 @@ uint64_t number_code(Value v) {
     case Type::Ratnum: {
       auto g = as_generic(v);
       return (number_code(g->vals[0]) * 5 + number_code(g->vals[1])) & kHashMask;
+    }
+    case Type::Complex: {
+      auto g = as_generic(v);
+      return (number_code(g->vals[0]) * 7 + number_code(g->vals[1])) & kHashMask;
     }
     default: return mix64(v.bits()) & kHashMask;
   }
@@ -240,7 +245,8 @@ uint64_t equal_hash(Value v) {
         }
         case Type::Flonum:
         case Type::Bignum:
-        case Type::Ratnum: code = number_code(x); break;
+        case Type::Ratnum:
+        case Type::Complex: code = number_code(x); break;
         default: code = atom_code(x);
       }
     }

@@ -48,9 +48,12 @@ int compare_exact(Value a, Value b) {
 int compare(Interp& I, Value a, Value b, const char* who) {
   if (a.is_fixnum() && b.is_fixnum()) return (a.as_fixnum() > b.as_fixnum()) - (a.as_fixnum() < b.as_fixnum());
   Kind ka = kind_of(a), kb = kind_of(b);
-  if (ka == Kind::NotNumber || kb == Kind::NotNumber) {
-    const char* contract = (who[0] == '=' && who[1] == 0) ? "number?" : "real?";
-    throw_wrong_type(I, who, contract, ka == Kind::NotNumber ? a : b);
+  bool is_equality = who[0] == '=' && who[1] == 0;
+  if (ka == Kind::NotNumber || kb == Kind::NotNumber)
+    throw_wrong_type(I, who, is_equality ? "number?" : "real?", ka == Kind::NotNumber ? a : b);
+  if (ka == Kind::Complex || kb == Kind::Complex) {
+    if (!is_equality) throw_wrong_type(I, who, "real?", ka == Kind::Complex ? a : b);
+    return complex_equal(I, a, b) ? 0 : kUnordered;
   }
   if (ka == Kind::Flonum || kb == Kind::Flonum) {
     if (ka == Kind::Flonum && kb == Kind::Flonum) {
@@ -76,6 +79,9 @@ bool is_zero(Interp& I, Value a, const char* who) {
     case Kind::Flonum: return flonum_value(a) == 0.0;
     case Kind::Bignum:
     case Kind::Ratnum: return false;
+    case Kind::Complex:  // exact complex numbers are never zero
+      return is_flonum(complex_real(a)) && flonum_value(complex_real(a)) == 0.0 &&
+             flonum_value(complex_imag(a)) == 0.0;
     default: throw_wrong_type(I, who, "number?", a);
   }
 }
@@ -87,7 +93,8 @@ int sign(Interp& I, Value a, const char* who) {
       if (std::isnan(d)) return kUnordered;
       return (d > 0) - (d < 0);
     }
-    case Kind::NotNumber: throw_wrong_type(I, who, "real?", a);
+    case Kind::NotNumber:
+    case Kind::Complex: throw_wrong_type(I, who, "real?", a);
     default: return exact_sign(a);
   }
 }
@@ -127,6 +134,8 @@ bool eqv(Value a, Value b) {
     case Kind::Bignum: return bignum_eqv(a, b);
     case Kind::Ratnum:
       return eqv(ratnum_numerator(a), ratnum_numerator(b)) && eqv(ratnum_denominator(a), ratnum_denominator(b));
+    case Kind::Complex:
+      return eqv(complex_real(a), complex_real(b)) && eqv(complex_imag(a), complex_imag(b));
     default: return false;  // distinct fixnums
   }
 }
@@ -149,6 +158,7 @@ uint64_t hash(Value a) {
       return h;
     }
     case Kind::Ratnum: return mix64(hash(ratnum_numerator(a)) * 31 + hash(ratnum_denominator(a)));
+    case Kind::Complex: return mix64(hash(complex_real(a)) * 37 + hash(complex_imag(a)));
     default: return a.bits();  // a fixnum (or a non-number): its word is its identity
   }
 }

@@ -151,6 +151,15 @@ std::string to_string(Interp& I, Value a, int radix) {
       append_integer(out, ratnum_denominator(a), radix);
       break;
     case Kind::Flonum: return flonum_to_string(flonum_value(a));
+    case Kind::Complex: {
+      // 1+2i, 1.0-0.0i, 0+1i, +nan.0+inf.0i: the imaginary part always signed
+      out = to_string(I, complex_real(a), radix);
+      std::string im = to_string(I, complex_imag(a), radix);
+      if (im[0] != '-' && im[0] != '+') out += '+';
+      out += im;
+      out += 'i';
+      break;
+    }
     default: return "#<not-a-number>";
   }
   return out;
@@ -409,6 +418,57 @@ bool is_real_syntax(std::string_view s, int radix, bool sign_required) {
   return !s.empty() && parse_ureal(s, radix, r);
 }
 
+// Where the imaginary part of a rectangular body (the text before the final
+// `i`) starts: the last sign that is not an exponent's. npos if none.
+size_t imaginary_start(std::string_view body, int radix) {
+  for (size_t k = body.size(); k-- > 0;) {
+    if (body[k] != '+' && body[k] != '-') continue;
+    if (k >= 2 && is_exponent_marker(body[k - 1], radix) && is_digit(body[k - 2], radix)) continue;
+    return k;
+  }
+  return std::string_view::npos;
+}
+
+// Rectangular a+bi, +bi, a+i, -i and polar m@a. #e and #i apply to both
+// parts; a polar number under #e is computed inexactly, then made exact.
+std::optional<Value> parse_complex(Interp& I, std::string_view s, int radix, char exactness) {
+  size_t at = s.find('@');
+  if (at != std::string_view::npos) {
+    char part_exactness = exactness == 'e' ? 0 : exactness;
+    auto m = parse_real(I, s.substr(0, at), radix, part_exactness);
+    if (!m) return std::nullopt;
+    auto a = parse_real(I, s.substr(at + 1), radix, part_exactness);
+    if (!a) return std::nullopt;
+    Value z = make_polar(I, *m, *a);
+    if (exactness != 'e') return z;
+    CDouble parts = to_cdouble(z);
+    if (!std::isfinite(parts.re) || !std::isfinite(parts.im)) return std::nullopt;
+    return inexact_to_exact(I, z);
+  }
+  if (s.size() < 2 || (s.back() != 'i' && s.back() != 'I')) return std::nullopt;
+  std::string_view body = s.substr(0, s.size() - 1);
+  size_t k = imaginary_start(body, radix);
+  if (k == std::string_view::npos) return std::nullopt;
+  std::string_view re_text = body.substr(0, k), im_text = body.substr(k);
+  std::optional<Value> im;
+  if (im_text.size() == 1) {
+    im = Value::fixnum(im_text[0] == '-' ? -1 : 1);
+    if (exactness == 'i') im = make_flonum(I, double(im->as_fixnum()));
+  } else {
+    im = parse_real(I, im_text, radix, exactness);
+  }
+  if (!im) return std::nullopt;
+  Value re = Value::fixnum(0);
+  if (!re_text.empty()) {
+    auto r = parse_real(I, re_text, radix, exactness);
+    if (!r) return std::nullopt;
+    re = *r;
+  } else if (exactness == 'i') {
+    re = make_flonum(I, 0.0);
+  }
+  return make_rectangular(I, re, *im);
+}
+
 }  // namespace
 
 bool is_number_syntax(std::string_view text, int radix) {
@@ -438,14 +498,11 @@ bool is_number_syntax(std::string_view text, int radix) {
   char last = char(std::tolower(static_cast<unsigned char>(s.back())));
   if (last != 'i') return false;
   std::string_view body = s.substr(0, s.size() - 1);  // rectangular: [real](+|-)[ureal]i
-  for (size_t k = body.size(); k-- > 0;) {
-    if (body[k] != '+' && body[k] != '-') continue;
-    if (k > 0 && is_exponent_marker(body[k - 1], radix) && k >= 2 && is_digit(body[k - 2], radix)) continue;
-    std::string_view re = body.substr(0, k), im = body.substr(k);
-    bool im_ok = im.size() == 1 || is_real_syntax(im, radix, true);
-    return im_ok && (re.empty() || is_real_syntax(re, radix, false));
-  }
-  return false;
+  size_t k = imaginary_start(body, radix);
+  if (k == std::string_view::npos) return false;
+  std::string_view re = body.substr(0, k), im = body.substr(k);
+  bool im_ok = im.size() == 1 || is_real_syntax(im, radix, true);
+  return im_ok && (re.empty() || is_real_syntax(re, radix, false));
 }
 
 std::optional<Value> parse(Interp& I, std::string_view text, int radix) {
@@ -473,7 +530,9 @@ std::optional<Value> parse(Interp& I, std::string_view text, int radix) {
     }
     i += 2;
   }
-  return parse_real(I, text.substr(i), radix, exactness);
+  std::string_view body = text.substr(i);
+  if (auto v = parse_real(I, body, radix, exactness)) return v;
+  return parse_complex(I, body, radix, exactness);
 }
 
 }  // namespace ergo::num

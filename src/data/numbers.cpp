@@ -25,15 +25,6 @@ void throw_undefined_for2(Interp& I, const char* who, Value a, Value b) {
   throw_exn(I, ExnKind::DivideByZero,
             std::string(who) + ": undefined for values " + to_string(I, a) + " and " + to_string(I, b));
 }
-void throw_complex(Interp& I, const char* who, Value v) {
-  throw_exn(I, ExnKind::Contract,
-            std::string(who) + ": complex results are not supported\n  given: " + to_string(I, v));
-}
-void throw_complex2(Interp& I, const char* who, const char* name_a, Value a, const char* name_b, Value b) {
-  throw_exn(I, ExnKind::Contract,
-            std::string(who) + ": complex results are not supported\n  " + name_a + ": " + to_string(I, a) + "\n  " +
-                name_b + ": " + to_string(I, b));
-}
 void throw_too_large(Interp& I, const char* who) {
   throw_exn(I, ExnKind::OutOfMemory, std::string(who) + ": out of memory");
 }
@@ -42,7 +33,10 @@ void throw_too_large(Interp& I, const char* who) {
 // Predicates and conversions
 // ---------------------------------------------------------------------------
 
-bool is_exact(Value v) { return kind_of(v) != Kind::Flonum; }
+bool is_exact(Value v) {
+  if (is_complex(v)) v = complex_real(v);  // both parts have the same exactness
+  return kind_of(v) != Kind::Flonum;
+}
 bool is_exact_integer(Value v) { return v.is_fixnum() || is_bignum(v); }
 bool is_integer(Value v) {
   if (is_exact_integer(v)) return true;
@@ -51,7 +45,7 @@ bool is_integer(Value v) {
 bool is_rational(Value v) {
   Kind k = kind_of(v);
   if (k == Kind::Flonum) return std::isfinite(flonum_value(v));
-  return k != Kind::NotNumber;
+  return k != Kind::NotNumber && k != Kind::Complex;
 }
 bool is_exact_zero(Value v) { return v == Value::fixnum(0); }
 bool is_nan(Value v) { return is_flonum(v) && std::isnan(flonum_value(v)); }
@@ -131,12 +125,21 @@ Value exact_to_inexact(Interp& I, Value a, const char* who) {
   Kind k = kind_of(a);
   if (k == Kind::Flonum) return a;
   if (k == Kind::NotNumber) throw_wrong_type(I, who, "number?", a);
+  if (k == Kind::Complex) {
+    if (!is_exact(a)) return a;
+    return make_cflonum(I, to_cdouble(a));
+  }
   return make_flonum(I, to_double(a));
 }
 
 Value inexact_to_exact(Interp& I, Value a, const char* who) {
   Kind k = kind_of(a);
   if (k == Kind::NotNumber) throw_wrong_type(I, who, "number?", a);
+  if (k == Kind::Complex) {
+    if (is_exact(a)) return a;
+    Value re = inexact_to_exact(I, complex_real(a), who);
+    return make_rectangular(I, re, inexact_to_exact(I, complex_imag(a), who));
+  }
   if (k != Kind::Flonum) return a;
   double d = flonum_value(a);
   if (!std::isfinite(d)) throw_contract(I, "exact", "no exact representation for " + flonum_to_string(d));
@@ -204,6 +207,7 @@ Value arith_slow(Interp& I, Op op, Value a, Value b) {
   if (ka == Kind::NotNumber) throw_wrong_type(I, op_name(op), "number?", a);
   if (kb == Kind::NotNumber) throw_wrong_type(I, op_name(op), "number?", b);
   if (op == Op::Div && is_exact_zero(b)) throw_divide_by_zero(I, "/");
+  if (ka == Kind::Complex || kb == Kind::Complex) return complex_arith(I, op_name(op)[0], a, b);
   if (ka == Kind::Flonum || kb == Kind::Flonum) {
     // The rules of exact zero, then plain floating point.
     switch (op) {
@@ -306,6 +310,10 @@ Value negate(Interp& I, Value a, const char* who) {
     case Kind::Ratnum: {
       Value num = negate(I, ratnum_numerator(a), who);
       return make_ratnum_raw(I, num, ratnum_denominator(a));
+    }
+    case Kind::Complex: {
+      Value re = negate(I, complex_real(a), who);
+      return make_complex_raw(I, re, negate(I, complex_imag(a), who));
     }
     default: throw_wrong_type(I, who, "number?", a);
   }

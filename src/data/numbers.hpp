@@ -1,4 +1,4 @@
-// numbers.hpp — the numeric tower: fixnum, bignum (GMP), ratnum, flonum.
+// numbers.hpp — the numeric tower: fixnum, bignum (GMP), ratnum, flonum, complex.
 #pragma once
 
 #include <cstdint>
@@ -16,13 +16,13 @@ namespace ergo::num {
 //    Bignum otherwise (layout in runtime/bignum.hpp);
 //  * an exact non-integer is a Ratnum: vals [numerator, denominator], exact
 //    integers in lowest terms, the denominator > 1;
-//  * an inexact real is a Flonum (an IEEE double).
-//
-// There are no complex numbers. Where Racket would produce one (sqrt, log or
-// expt of a negative number, asin/acos outside [-1, 1], integer-sqrt of a
-// negative integer), these functions raise an exn:fail:contract saying that
-// complex results are not supported. The reader does not know complex
-// literals either: "1+2i" reads as a symbol.
+//  * an inexact real is a Flonum (an IEEE double);
+//  * a non-real number is a Complex: vals [real part, imaginary part], as
+//    Racket CS has them: either both parts exact (the imaginary part is then
+//    nonzero: make_rectangular turns x+0i into x) or both Flonums (1.0+0.0i
+//    is not real). Complex numbers are only ever made by make_rectangular.
+//    They live on the slow paths: the fixnum and flonum cases of every
+//    operation are tested first and do not look at them.
 //
 // Exactness follows Racket: an operation on exact arguments is exact; mixing
 // in a flonum makes the result inexact, except for the rules of exact zero
@@ -33,7 +33,7 @@ namespace ergo::num {
 // with huge arguments) raise exn:fail:out-of-memory "who: out of memory"
 // instead of exhausting the machine.
 
-enum class Kind : uint8_t { Fixnum, Bignum, Ratnum, Flonum, NotNumber };
+enum class Kind : uint8_t { Fixnum, Bignum, Ratnum, Flonum, Complex, NotNumber };
 inline Kind kind_of(Value v) {
   if (v.is_fixnum()) return Kind::Fixnum;
   if (!v.is_object()) return Kind::NotNumber;
@@ -41,12 +41,16 @@ inline Kind kind_of(Value v) {
     case Type::Flonum: return Kind::Flonum;
     case Type::Bignum: return Kind::Bignum;
     case Type::Ratnum: return Kind::Ratnum;
+    case Type::Complex: return Kind::Complex;
     default: return Kind::NotNumber;
   }
 }
 
 inline bool is_number(Value v) { return kind_of(v) != Kind::NotNumber; }
-inline bool is_real(Value v) { return is_number(v); }
+inline bool is_complex(Value v) { return is_type(v, Type::Complex); }  // a non-real number
+inline bool is_real(Value v) { return is_number(v) && !is_complex(v); }
+inline Value complex_real(Value z) { return as_generic(z)->vals[0]; }
+inline Value complex_imag(Value z) { return as_generic(z)->vals[1]; }
 bool is_exact(Value v);            // v must be a number
 bool is_exact_integer(Value v);
 bool is_integer(Value v);          // also integral flonums
@@ -87,6 +91,17 @@ Value denominator(Interp& I, Value a);
 Value exact_to_inexact(Interp& I, Value a, const char* who = "exact->inexact");
 Value inexact_to_exact(Interp& I, Value a, const char* who = "inexact->exact");
 
+// --- complex numbers (number_complex.cpp) ---
+// x + yi for reals x and y, normalised: x itself when y is exact 0, both
+// parts Flonums when either is one. Errors name `who` (contract real?).
+Value make_rectangular(Interp& I, Value x, Value y, const char* who = "make-rectangular");
+Value make_polar(Interp& I, Value magnitude, Value angle);
+Value real_part(Interp& I, Value z, const char* who = "real-part");   // any number
+Value imag_part(Interp& I, Value z, const char* who = "imag-part");   // exact 0 for reals
+Value magnitude(Interp& I, Value z);
+Value angle(Interp& I, Value z);
+Value conjugate(Interp& I, Value z);
+
 // --- transcendental functions and powers (number_math.cpp) ---
 Value expt(Interp& I, Value base, Value exponent);
 Value sqrt(Interp& I, Value a);
@@ -111,7 +126,8 @@ Value arithmetic_shift(Interp& I, Value a, Value shift);
 int64_t integer_length(Value exact_integer);
 
 // --- comparison of reals: negative, zero, positive; kUnordered with a NaN ---
-// The contract in errors is "real?", except for who == "=" ("number?").
+// The contract in errors is "real?", except for who == "=" ("number?"),
+// which also compares complex numbers (0 when equal, else kUnordered).
 constexpr int kUnordered = 2;
 int compare(Interp& I, Value a, Value b, const char* who);
 bool num_equal(Interp& I, Value a, Value b, const char* who);
@@ -133,11 +149,13 @@ bool to_uint64(Value a, uint64_t* out);  // nonnegative exact integer that fits
 // a symbol). It accepts the prefixes #e #i #x #o #b #d (one exactness and
 // one radix, in either order), integers of any size, ratios, decimals with
 // exponents (markers e d f s l; `#` digit placeholders), +inf.0 -inf.0
-// +nan.0 -nan.0 (also .f, any case). Decimals are correctly rounded.
+// +nan.0 -nan.0 (also .f, any case), and complex numbers in rectangular
+// (1+2i, -i, 1.5-2.5e3i, +inf.0i) and polar (1@2) notation, with Racket's
+// exactness rules (#e and #i apply to both parts). Decimals are correctly rounded.
 // `radix` (2..16) is the default radix when no prefix gives one.
 std::optional<Value> parse(Interp& I, std::string_view text, int radix = 10);
-// Would Racket's reader take this text for a number (also a complex one, or
-// a ratio with a zero denominator, which it rejects)? For the printer: such
+// Would Racket's reader take this text for a number (also a ratio with a
+// zero denominator, which it rejects)? For the printer: such
 // symbols need bars. Allocates nothing.
 bool is_number_syntax(std::string_view text, int radix = 10);
 // Racket's spelling; exact numbers in radix 2..16, flonums always decimal.

@@ -719,7 +719,7 @@ void X64Compiler::emit_inline(uint32_t pc, Op op, bool fuse, uint32_t jump_targe
         a_.jnz(no);
         a_.movzx(kTmp3.r32(), x86::byte_ptr(kTmp));
         // numbers on the heap compare by value
-        for (Type t : {Type::Flonum, Type::Bignum, Type::Ratnum}) {
+        for (Type t : {Type::Flonum, Type::Bignum, Type::Ratnum, Type::Complex}) {
           a_.cmp(kTmp3.r32(), imm(type_byte(t)));
           a_.je(slow_path);
         }

@@ -627,6 +627,7 @@ void LinePrinter::write_atom(PrintOut& out, Value v, Quoting q) {
     case Type::Flonum:
     case Type::Bignum:
     case Type::Ratnum:
+    case Type::Complex:
       out.put(num::to_string(I, v));
       return;
     case Type::Symbol:

@@ -36,9 +36,9 @@ Value p_div(Interp& I, Value* a, int n) {
 // Racket checks every argument of a comparison, even after the answer is known.
 template <typename Test>
 Value compare_chain(Interp& I, Value* a, int n, const char* who, Test test) {
-  const char* contract = (who[0] == '=' && who[1] == 0) ? "number?" : "real?";
+  bool is_equality = who[0] == '=' && who[1] == 0;
   for (int i = 0; i < n; ++i)
-    if (!is_number(a[i])) throw_wrong_type(I, who, contract, a[i]);
+    if (is_equality ? !is_number(a[i]) : !is_real(a[i])) throw_wrong_type(I, who, is_equality ? "number?" : "real?", a[i]);
   bool result = true;
   for (int i = 0; i + 1 < n && result; ++i) {
     int c = compare(I, a[i], a[i + 1], who);
@@ -77,10 +77,13 @@ Value p_min(Interp& I, Value* a, int n) { return extremum(I, a, n, "min", false)
 Value p_add1(Interp& I, Value* a, int) { return add1(I, a[0]); }
 Value p_sub1(Interp& I, Value* a, int) { return sub1(I, a[0]); }
 Value p_abs(Interp& I, Value* a, int) { return abs(I, a[0]); }
-Value p_magnitude(Interp& I, Value* a, int) {
-  check_number(I, "magnitude", a[0]);
-  return abs(I, a[0], "magnitude");
-}
+Value p_magnitude(Interp& I, Value* a, int) { return magnitude(I, a[0]); }
+Value p_angle(Interp& I, Value* a, int) { return angle(I, a[0]); }
+Value p_make_rectangular(Interp& I, Value* a, int) { return make_rectangular(I, a[0], a[1]); }
+Value p_make_polar(Interp& I, Value* a, int) { return make_polar(I, a[0], a[1]); }
+Value p_real_part(Interp& I, Value* a, int) { return real_part(I, a[0]); }
+Value p_imag_part(Interp& I, Value* a, int) { return imag_part(I, a[0]); }
+Value p_conjugate(Interp& I, Value* a, int) { return conjugate(I, a[0]); }
 Value p_square(Interp& I, Value* a, int) {
   check_number(I, "square", a[0]);
   return mul(I, a[0], a[0]);
@@ -203,13 +206,17 @@ Value p_inexact_p(Interp& I, Value* a, int) {
   return Value::boolean(!is_exact(a[0]));
 }
 Value p_inexact_real_p(Interp&, Value* a, int) { return Value::boolean(is_flonum(a[0])); }
+// On complex numbers (Racket refuses them) as R7RS: true when either part is.
 Value p_nan_p(Interp& I, Value* a, int) {
+  if (is_complex(a[0])) return Value::boolean(is_nan(complex_real(a[0])) || is_nan(complex_imag(a[0])));
   check_real(I, "nan?", a[0]);
   return Value::boolean(is_nan(a[0]));
 }
+bool is_infinity(Value x) { return is_flonum(x) && std::isinf(flonum_value(x)); }
 Value p_infinite_p(Interp& I, Value* a, int) {
+  if (is_complex(a[0])) return Value::boolean(is_infinity(complex_real(a[0])) || is_infinity(complex_imag(a[0])));
   check_real(I, "infinite?", a[0]);
-  return Value::boolean(is_flonum(a[0]) && std::isinf(flonum_value(a[0])));
+  return Value::boolean(is_infinity(a[0]));
 }
 Value p_zero_p(Interp& I, Value* a, int) { return Value::boolean(is_zero(I, a[0])); }
 Value p_positive_p(Interp& I, Value* a, int) { return Value::boolean(sign(I, a[0], "positive?") == 1); }
@@ -279,7 +286,7 @@ Value p_number_to_string(Interp& I, Value* a, int n) {
       throw_wrong_type(I, "number->string", "(or/c 2 8 10 16)", r);
     radix = int(r.as_fixnum());
   }
-  if (is_flonum(a[0]) && radix != 10)
+  if (!is_exact(a[0]) && radix != 10)
     throw_contract(I, "number->string", "inexact numbers can only be printed in base 10\n  number: " +
                                             to_string(I, a[0]) + "\n  requested base: " + std::to_string(radix));
   return I.make_string(to_string(I, a[0], radix));
@@ -327,6 +334,12 @@ const PrimDef kNumberPrims[] = {
     {"sub1", p_sub1, 1, 1},
     {"abs", p_abs, 1, 1},
     {"magnitude", p_magnitude, 1, 1},
+    {"angle", p_angle, 1, 1},
+    {"make-rectangular", p_make_rectangular, 2, 2},
+    {"make-polar", p_make_polar, 2, 2},
+    {"real-part", p_real_part, 1, 1},
+    {"imag-part", p_imag_part, 1, 1},
+    {"conjugate", p_conjugate, 1, 1},
     {"square", p_square, 1, 1},
     {"sqr", p_sqr, 1, 1},
     {"quotient", p_quotient, 2, 2},

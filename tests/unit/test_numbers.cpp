@@ -134,8 +134,14 @@ TEST_CASE("parse accepts Racket's number syntax", "[numbers][text]") {
   CHECK(roundtrip(I, "123456789012345678901234567890") == "123456789012345678901234567890");
   CHECK(roundtrip(I, "2.4703282292062328e-324") == "5e-324");
   CHECK(roundtrip(I, "2.4703282292062327e-324") == "0.0");
+  CHECK(roundtrip(I, "1+2i") == "1+2i");
+  CHECK(roundtrip(I, "-i") == "0-1i");
+  CHECK(roundtrip(I, "1.5-2e3i") == "1.5-2000.0i");
+  CHECK(roundtrip(I, "3+0i") == "3");
+  CHECK(roundtrip(I, "#i1+2i") == "1.0+2.0i");
+  CHECK(roundtrip(I, "+inf.0i") == "0.0+inf.0i");
   for (const char* not_a_number : {"", "+", "-", "...", "1+", "+a", "1/0", "1e", "e1", "#e+inf.0", "1/2/3", "#x#x1",
-                                   "#e#i1", "1..2", "12#.5", ".#", "1+2i", "abc", "1_000"})
+                                   "#e#i1", "1..2", "12#.5", ".#", "1+2", "i", "1i", "+-i", "1@", "abc", "1_000"})
     CHECK_FALSE(num::parse(I, not_a_number).has_value());
 }
 
