@@ -127,6 +127,15 @@ Node* f_lambda(Analyzer& A, Value form, Scope* s) {
   return A.analyze_lambda(arg(A, form, 0), cdr(cdr(form)), s, Value(), form);
 }
 
+// (%named-lambda name formals body ...+): a lambda whose procedure is named
+// by the symbol name (native macros name the procedures they make); #f
+// names it as lambda does.
+Node* f_named_lambda(Analyzer& A, Value form, Scope* s) {
+  if (!is_pair(cdr(form)) || !is_pair(cdr(cdr(form))) || !is_pair(cdr(cdr(cdr(form))))) A.bad_syntax(form);
+  Value name = arg(A, form, 0);
+  return A.analyze_lambda(arg(A, form, 1), cdr(cdr(cdr(form))), s, is_symbol(name) ? name : Value(), form);
+}
+
 // (case-lambda [formals body ...+] ...): plain formals only, as in Racket
 Node* f_case_lambda(Analyzer& A, Value form, Scope* s) {
   std::vector<Node*> clauses;
@@ -724,6 +733,7 @@ void register_core_forms(Compiler& C) {
   C.define_special_form("unquote", f_unquote);
   C.define_special_form("unquote-splicing", f_unquote);
   C.define_special_form("lambda", f_lambda);
+  C.define_special_form("%named-lambda", f_named_lambda);
   C.define_special_form("λ", f_lambda);
   C.define_special_form("case-lambda", f_case_lambda);
   C.define_special_form("define", f_define);

@@ -32,14 +32,14 @@ namespace ergo {
 namespace {
 
 enum FrameKind : int {
-  // success frames: vals [kind, unused, ...]
+  // success frames (operands in brackets; see frame_kind below)
   kSuccTop,     // end of the program: the final action of the mode
   kSuccAtomic,  // [p2, next]: run p2 (after the remaining program, if any)
-  kSuccPlus,    // [compose, p, next]: hand next the remaining program composed with p
-  // failure frames: vals [kind, has-choice-point (bool), ...]
+  kSuccPlus,    // [p, next], small = a Compose: hand next the remaining program composed with p
+  // failure frames
   kFailBottom,  // no alternative left
   kFailPost,    // [thunk, next]: (:<< ...) code, then keep failing
-  kFailChoose,  // [thunks, index, succ, next, mark, hist]: the next alternative of :choose
+  kFailChoose,  // [thunks, succ, next, mark, hist], small = the index: the next alternative of :choose
   kFailConc,    // [b1, b2, succ, next, mark, hist]: let b2 take the first step instead
   kFailForSome, // [elements, body, succ, next, mark, hist]: the next element
   kFailStar,    // [body, count, succ, next, mark, hist]: one more repetition
@@ -57,9 +57,15 @@ enum Compose : int {
   kComposeMonitor,  // (monitor2 p c): run the monitor p before c's next step
 };
 
-inline int frame_kind(Value f) { return int(as_generic(f)->vals[0].as_fixnum()); }
-inline Value fop(Value f, int i) { return as_generic(f)->vals[2 + i]; }
-inline bool has_choice(Value fail) { return as_generic(fail)->vals[1].is_true(); }
+// A frame is an ErgoFrame object whose vals are its operands; the header's
+// payload holds its kind (bits 0-7), whether a failure frame is or leads to
+// a choice point (bit 8), and a small number of some kinds (bits 16-47:
+// the next alternative of kFailChoose, the composition of kSuccPlus). A
+// pending choice point of a :choose costs a 56-byte kFailChoose frame.
+inline int frame_kind(Value f) { return int(as_generic(f)->payload() & 0xff); }
+inline Value fop(Value f, int i) { return as_generic(f)->vals[i]; }
+inline bool has_choice(Value fail) { return (as_generic(fail)->payload() >> 8) & 1; }
+inline uint32_t frame_small(Value f) { return uint32_t(as_generic(f)->payload() >> 16); }
 
 class Machine {
  public:
@@ -70,11 +76,10 @@ class Machine {
   Value run(Value program);
 
  private:
-  Value frame(FrameKind k, Value flag, std::initializer_list<Value> ops) {
-    Generic* g = I.heap.make_generic(Type::ErgoFrame, uint32_t(2 + ops.size()), 0);
-    g->vals[0] = Value::fixnum(k);
-    g->vals[1] = flag;
-    uint32_t i = 2;
+  Value frame(FrameKind k, bool choice, std::initializer_list<Value> ops, uint32_t small = 0) {
+    Generic* g = I.heap.make_generic(Type::ErgoFrame, uint32_t(ops.size()), 0);
+    g->set_payload(uint64_t(k) | uint64_t(choice) << 8 | uint64_t(small) << 16);
+    uint32_t i = 0;
     for (Value v : ops) g->vals[i++] = v;
     return Value::object(g);
   }
@@ -103,11 +108,11 @@ class Machine {
     if (Vm::trivial_thunk_value(thunk, &v)) return v;
     return I.call0(thunk);
   }
-  Value program_from(Value thunk, const char* who) {
-    Value p = call0(thunk);
+  Value program_of(Value p, const char* who) {
     check_program(I, who, p);
     return p;
   }
+  Value program_from(Value thunk, const char* who) { return program_of(call0(thunk), who); }
   Value as_element_list(Value v, const char* who);
   Value compose(int how, Value c, Value p);
 
@@ -151,8 +156,8 @@ Value Machine::as_element_list(Value v, const char* who) {
 Value Machine::compose(int how, Value c, Value p) {
   switch (how) {
     case kComposeSeq: return make_seq(I, c, p, false);
-    case kComposeConc: return make_program(I, ProgKind::Conc2, as_generic(c)->vals[1], {c, p});
-    default: return make_program(I, ProgKind::Monitor2, as_generic(p)->vals[1], {p, c});
+    case kComposeConc: return make_program(I, ProgKind::Conc2, prog_name(c), {c, p});
+    default: return make_program(I, ProgKind::Monitor2, prog_name(p), {p, c});
   }
 }
 
@@ -160,7 +165,7 @@ Machine::Next Machine::step(Value a) {
   if (online_) online_->apply_exogenous();
   if (a.is_false()) {
     if (online_) {
-      set_fail(frame(kFailBottom, kFalse, {}));
+      set_fail(frame(kFailBottom, false, {}));
       E.commit_to(trail_base_);
     }
     c_ = kFalse;
@@ -176,7 +181,7 @@ Machine::Next Machine::step(Value a) {
     online_->send_endogenous(a);
     E.change_state(a);
     // A step commits: nothing before it can be undone.
-    set_fail(frame(kFailBottom, kFalse, {}));
+    set_fail(frame(kFailBottom, false, {}));
     E.commit_to(trail_base_);
   } else {
     E.change_state(a);
@@ -189,7 +194,7 @@ Machine::Next Machine::step(Value a) {
 void Machine::enter_group(size_t pos, Value a, Value groups, int64_t index, Value succ, Value fail) {
   hist_.truncate(pos);
   splits_.truncate(pos);
-  Value entry = frame(kSplit, kFalse, {groups, Value::fixnum(index), succ, fail, mark()});
+  Value entry = frame(kSplit, false, {groups, Value::fixnum(index), succ, fail, mark()});
   hist_.push_back(a);
   splits_.push_back(entry);
   E.set_states(cdr(vector_data(groups)[index]));
@@ -265,8 +270,8 @@ Machine::Next Machine::final() {
 
 Value Machine::run(Value program) {
   prog_ = program;
-  succ_ = frame(kSuccTop, kFalse, {});
-  set_fail(frame(kFailBottom, kFalse, {}));
+  succ_ = frame(kSuccTop, false, {});
+  set_fail(frame(kFailBottom, false, {}));
   c_ = kFalse;
   Next next = Next::Run;
   for (;;) {
@@ -303,21 +308,21 @@ Value Machine::run(Value program) {
             next = Next::Succ;
             break;
           case ProgKind::Post:
-            set_fail(frame(kFailPost, Value::boolean(has_choice(fail_)), {prog_op(p, 0), fail_}));
+            set_fail(frame(kFailPost, has_choice(fail_), {prog_op(p, 0), fail_}));
             c_ = kFalse;
             next = Next::Succ;
             break;
           case ProgKind::If: {
-            Value v = call0(prog_op(p, 0));
-            prog_ = program_from(v.is_true() ? prog_op(p, 1) : prog_op(p, 2), ":if");
+            Value v = I.call1(prog_op(p, 0), Value::fixnum(0));
+            prog_ = program_of(I.call1(prog_op(p, 0), Value::fixnum(v.is_true() ? 1 : 2)), ":if");
             break;
           }
           case ProgKind::When:
           case ProgKind::Unless: {
-            Value v = call0(prog_op(p, 0));
+            Value v = I.call1(prog_op(p, 0), kTrue);
             bool take = prog_kind(p) == ProgKind::When ? v.is_true() : v.is_false();
             if (take) {
-              prog_ = program_from(prog_op(p, 1), prog_kind(p) == ProgKind::When ? ":when" : ":unless");
+              prog_ = program_of(I.call1(prog_op(p, 0), kFalse), prog_kind(p) == ProgKind::When ? ":when" : ":unless");
             } else {
               c_ = kFalse;
               next = Next::Succ;
@@ -329,9 +334,9 @@ Value Machine::run(Value program) {
             break;
           case ProgKind::Seq:
             if (prog_op(p, 2).is_true()) {
-              succ_ = frame(kSuccAtomic, kFalse, {prog_op(p, 1), succ_});
+              succ_ = frame(kSuccAtomic, false, {prog_op(p, 1), succ_});
             } else {
-              succ_ = frame(kSuccPlus, kFalse, {Value::fixnum(kComposeSeq), prog_op(p, 1), succ_});
+              succ_ = frame(kSuccPlus, false, {prog_op(p, 1), succ_}, kComposeSeq);
             }
             prog_ = prog_op(p, 0);
             break;
@@ -343,8 +348,7 @@ Value Machine::run(Value program) {
               break;
             }
             if (n > 1) {
-              set_fail(frame(kFailChoose, kTrue,
-                             {thunks, Value::fixnum(1), succ_, fail_, mark(), hist_len()}));
+              set_fail(frame(kFailChoose, true, {thunks, succ_, fail_, mark(), hist_len()}, 1));
             }
             prog_ = program_from(vector_data(thunks)[0], ":choose");
             break;
@@ -364,32 +368,32 @@ Value Machine::run(Value program) {
             }
             Value acc = ps[n - 1];
             for (size_t i = n - 1; i-- > 0;)
-              acc = make_program(I, conc ? ProgKind::Conc2 : ProgKind::Monitor2, as_generic(p)->vals[1], {ps[i], acc});
+              acc = make_program(I, conc ? ProgKind::Conc2 : ProgKind::Monitor2, prog_name(p), {ps[i], acc});
             prog_ = acc;
             break;
           }
           case ProgKind::Conc2: {
             // (:choose c1 c2): b1 takes the first step, or else b2 does
             Value b1 = prog_op(p, 0), b2 = prog_op(p, 1);
-            set_fail(frame(kFailConc, kTrue, {b1, b2, succ_, fail_, mark(), hist_len()}));
-            succ_ = frame(kSuccPlus, kFalse, {Value::fixnum(kComposeConc), b2, succ_});
+            set_fail(frame(kFailConc, true, {b1, b2, succ_, fail_, mark(), hist_len()}));
+            succ_ = frame(kSuccPlus, false, {b2, succ_}, kComposeConc);
             prog_ = b1;
             break;
           }
           case ProgKind::Monitor2: {
             // (:begin p1 p2+), where p2+ runs p2 and then the monitor again
             Value p1 = prog_op(p, 0), p2 = prog_op(p, 1);
-            Value after = make_program(I, ProgKind::AfterEach, as_generic(p)->vals[1], {p2, p1});
+            Value after = make_program(I, ProgKind::AfterEach, prog_name(p), {p2, p1});
             prog_ = make_seq(I, p1, after, E.begin_atomic);
             break;
           }
           case ProgKind::AfterEach:
-            succ_ = frame(kSuccPlus, kFalse, {Value::fixnum(kComposeMonitor), prog_op(p, 1), succ_});
+            succ_ = frame(kSuccPlus, false, {prog_op(p, 1), succ_}, kComposeMonitor);
             prog_ = prog_op(p, 0);
             break;
           case ProgKind::ForAll: {
             Value l = as_element_list(call0(prog_op(p, 0)), ":for-all");
-            prog_ = make_program(I, ProgKind::ForAllRest, as_generic(p)->vals[1], {l, prog_op(p, 1)});
+            prog_ = make_program(I, ProgKind::ForAllRest, prog_name(p), {l, prog_op(p, 1)});
             break;
           }
           case ProgKind::ForAllRest: {
@@ -401,7 +405,7 @@ Value Machine::run(Value program) {
             }
             Value body = I.call1(prog_op(p, 1), car(l));
             check_program(I, ":for-all", body);
-            Value rest = make_program(I, ProgKind::ForAllRest, as_generic(p)->vals[1], {cdr(l), prog_op(p, 1)});
+            Value rest = make_program(I, ProgKind::ForAllRest, prog_name(p), {cdr(l), prog_op(p, 1)});
             prog_ = make_seq(I, body, rest, E.begin_atomic);
             break;
           }
@@ -412,7 +416,7 @@ Value Machine::run(Value program) {
               break;
             }
             if (is_pair(cdr(l))) {
-              set_fail(frame(kFailForSome, kTrue, {cdr(l), prog_op(p, 1), succ_, fail_, mark(), hist_len()}));
+              set_fail(frame(kFailForSome, true, {cdr(l), prog_op(p, 1), succ_, fail_, mark(), hist_len()}));
             }
             Value body = I.call1(prog_op(p, 1), car(l));
             check_program(I, ":for-some", body);
@@ -420,26 +424,26 @@ Value Machine::run(Value program) {
             break;
           }
           case ProgKind::While: {
-            Value v = call0(prog_op(p, 0));
-            bool stop = prog_op(p, 2).is_true() ? v.is_true() : v.is_false();
+            Value v = I.call1(prog_op(p, 0), kTrue);
+            bool stop = prog_op(p, 1).is_true() ? v.is_true() : v.is_false();
             if (stop) {
               c_ = kFalse;
               next = Next::Succ;
               break;
             }
-            Value body = program_from(prog_op(p, 1), prog_op(p, 2).is_true() ? ":until" : ":while");
+            Value body = program_of(I.call1(prog_op(p, 0), kFalse), prog_op(p, 1).is_true() ? ":until" : ":while");
             prog_ = make_seq(I, body, p, E.begin_atomic);
             break;
           }
           case ProgKind::Star:
-            prog_ = make_program(I, ProgKind::StarDepth, as_generic(p)->vals[1], {prog_op(p, 0), Value::fixnum(0)});
+            prog_ = make_program(I, ProgKind::StarDepth, prog_name(p), {prog_op(p, 0), Value::fixnum(0)});
             break;
           case ProgKind::StarDepth: {
             // (:choose (repeat i body) (star (+ i 1)))
             Value body = prog_op(p, 0);
             Value i = prog_op(p, 1);
-            set_fail(frame(kFailStar, kTrue, {body, Value::fixnum(i.as_fixnum() + 1), succ_, fail_, mark(), hist_len()}));
-            prog_ = make_program(I, ProgKind::Repeat, as_generic(p)->vals[1], {body, i});
+            set_fail(frame(kFailStar, true, {body, Value::fixnum(i.as_fixnum() + 1), succ_, fail_, mark(), hist_len()}));
+            prog_ = make_program(I, ProgKind::Repeat, prog_name(p), {body, i});
             break;
           }
           case ProgKind::Repeat: {
@@ -450,7 +454,7 @@ Value Machine::run(Value program) {
               break;
             }
             Value body = program_from(prog_op(p, 0), ":star");
-            Value rest = make_program(I, ProgKind::Repeat, as_generic(p)->vals[1], {prog_op(p, 0), Value::fixnum(i - 1)});
+            Value rest = make_program(I, ProgKind::Repeat, prog_name(p), {prog_op(p, 0), Value::fixnum(i - 1)});
             prog_ = make_seq(I, body, rest, E.begin_atomic);
             break;
           }
@@ -465,7 +469,7 @@ Value Machine::run(Value program) {
             Value body = program_from(prog_op(p, 0), ":search");
             Value acts = run_program(I, body, DoMode::First, nullptr);
             RootedValue keep(I.heap, acts);
-            Value name = as_generic(p)->vals[1];
+            Value name = prog_name(p);
             Value test = make_program(I, ProgKind::Test, name, {I.make_primitive_with_data(
                                                                    "search-result", [](Interp&, Value* a, int) {
                                                                      return primitive_data(a, 0);
@@ -508,8 +512,8 @@ Value Machine::run(Value program) {
             next = Next::Run;
             break;
           case kSuccPlus:
-            c_ = c_.is_false() ? fop(f, 1) : compose(int(fop(f, 0).as_fixnum()), c_, fop(f, 1));
-            succ_ = fop(f, 2);
+            c_ = c_.is_false() ? fop(f, 0) : compose(int(frame_small(f)), c_, fop(f, 0));
+            succ_ = fop(f, 1);
             break;
           default:
             throw_exn(I, ExnKind::Fail, "ergo-do: bad success continuation");
@@ -532,14 +536,14 @@ Value Machine::run(Value program) {
             call0(fop(f, 0));
             break;
           case kFailChoose: {
-            restore_to(fop(f, 4), fop(f, 5));
+            restore_to(fop(f, 3), fop(f, 4));
             Value thunks = fop(f, 0);
-            int64_t i = fop(f, 1).as_fixnum();
-            succ_ = fop(f, 2);
+            uint32_t i = frame_small(f);
+            succ_ = fop(f, 1);
             if (size_t(i + 1) < vector_length(thunks)) {
-              set_fail(frame(kFailChoose, kTrue, {thunks, Value::fixnum(i + 1), succ_, fop(f, 3), fop(f, 4), fop(f, 5)}));
+              set_fail(frame(kFailChoose, true, {thunks, succ_, fop(f, 2), fop(f, 3), fop(f, 4)}, i + 1));
             } else {
-              set_fail(fop(f, 3));
+              set_fail(fop(f, 2));
             }
             prog_ = program_from(vector_data(thunks)[i], ":choose");
             next = Next::Run;
@@ -548,7 +552,7 @@ Value Machine::run(Value program) {
           case kFailConc: {
             restore_to(fop(f, 4), fop(f, 5));
             set_fail(fop(f, 3));
-            succ_ = frame(kSuccPlus, kFalse, {Value::fixnum(kComposeConc), fop(f, 0), fop(f, 2)});
+            succ_ = frame(kSuccPlus, false, {fop(f, 0), fop(f, 2)}, kComposeConc);
             prog_ = fop(f, 1);
             next = Next::Run;
             break;
@@ -558,7 +562,7 @@ Value Machine::run(Value program) {
             Value l = fop(f, 0);
             succ_ = fop(f, 2);
             if (is_pair(cdr(l))) {
-              set_fail(frame(kFailForSome, kTrue, {cdr(l), fop(f, 1), succ_, fop(f, 3), fop(f, 4), fop(f, 5)}));
+              set_fail(frame(kFailForSome, true, {cdr(l), fop(f, 1), succ_, fop(f, 3), fop(f, 4), fop(f, 5)}));
             } else {
               set_fail(fop(f, 3));
             }

@@ -1,6 +1,8 @@
 // program.cpp — building ERGO program nodes: the constructors behind :act, :begin, :choose...
 #include "ergo/program.hpp"
 
+#include "core/code.hpp"
+
 #include "ergo/bat.hpp"
 #include "print/printer.hpp"
 #include "data/port.hpp"
@@ -8,16 +10,36 @@
 namespace ergo {
 
 Value make_program(Interp& I, ProgKind kind, Value name, std::initializer_list<Value> ops) {
-  Generic* g = I.heap.make_generic(Type::ProgramNode, uint32_t(2 + ops.size()), 0);
-  g->vals[0] = Value::fixnum(int(kind));
-  g->vals[1] = name;
-  uint32_t i = 2;
+  Generic* g = I.heap.make_generic(Type::ProgramNode, uint32_t(1 + ops.size()), 0);
+  g->set_payload(uint64_t(kind));
+  g->vals[0] = name;
+  uint32_t i = 1;
   for (Value v : ops) g->vals[i++] = v;
   return Value::object(g);
 }
 
+Value make_program1(Interp& I, ProgKind kind, Value name, Value proc) {
+  // The closure the form made is named by the node's own name (the same
+  // uninterned symbol, see program_forms.cpp); marked once, it stays this
+  // kind of node.
+  if (is_symbol(name) && is_closure(proc) && code_name(closure_code(proc)) == name) {
+    Object* o = proc.as_object();
+    if (!o->has(kClosureIsProgram)) {
+      o->set_payload(uint64_t(kind));
+      o->set(kClosureIsProgram);
+    }
+    if (prog_kind(proc) == kind) return proc;
+  }
+  return make_program(I, kind, name, {proc});
+}
+
+Value prog_name(Value p) {
+  if (as_generic(p)->type() == Type::Closure) return code_name(closure_code(p));
+  return as_generic(p)->vals[0];
+}
+
 Value make_seq(Interp& I, Value p1, Value p2, bool atomic) {
-  return make_program(I, ProgKind::Seq, as_generic(p1)->vals[1], {p1, p2, Value::boolean(atomic)});
+  return make_program(I, ProgKind::Seq, prog_name(p1), {p1, p2, Value::boolean(atomic)});
 }
 
 void check_program(Interp& I, const char* who, Value v) {
@@ -37,10 +59,10 @@ void check_procedure(Interp& I, const char* who, Value v) {
     throw_wrong_type(I, who, "procedure?", v);
 }
 
-#define ONE_THUNK(fname, kind, who)                       \
-  Value fname(Interp& I, Value* a, int n) {               \
-    check_procedure(I, who, a[0]);                        \
-    return make_program(I, kind, name_arg(a, n), {a[0]}); \
+#define ONE_THUNK(fname, kind, who)                     \
+  Value fname(Interp& I, Value* a, int n) {             \
+    check_procedure(I, who, a[0]);                      \
+    return make_program1(I, kind, name_arg(a, n), a[0]); \
   }
 ONE_THUNK(p_test, ProgKind::Test, ":test")
 ONE_THUNK(p_act, ProgKind::Act, ":act")
@@ -51,20 +73,16 @@ ONE_THUNK(p_star, ProgKind::Star, ":star")
 ONE_THUNK(p_search, ProgKind::Search, ":search")
 #undef ONE_THUNK
 
-Value p_if(Interp& I, Value* a, int n) { return make_program(I, ProgKind::If, name_arg(a, n), {a[0], a[1], a[2]}); }
-Value p_when(Interp& I, Value* a, int n) { return make_program(I, ProgKind::When, name_arg(a, n), {a[0], a[1]}); }
-Value p_unless(Interp& I, Value* a, int n) {
-  return make_program(I, ProgKind::Unless, name_arg(a, n), {a[0], a[1]});
-}
+Value p_if(Interp& I, Value* a, int n) { return make_program1(I, ProgKind::If, name_arg(a, n), a[0]); }
+Value p_when(Interp& I, Value* a, int n) { return make_program1(I, ProgKind::When, name_arg(a, n), a[0]); }
+Value p_unless(Interp& I, Value* a, int n) { return make_program1(I, ProgKind::Unless, name_arg(a, n), a[0]); }
 Value p_for_all(Interp& I, Value* a, int n) {
   return make_program(I, ProgKind::ForAll, name_arg(a, n), {a[0], a[1]});
 }
 Value p_for_some(Interp& I, Value* a, int n) {
   return make_program(I, ProgKind::ForSome, name_arg(a, n), {a[0], a[1]});
 }
-Value p_while(Interp& I, Value* a, int n) {
-  return make_program(I, ProgKind::While, name_arg(a, n), {a[0], a[1], a[2]});
-}
+Value p_while(Interp& I, Value* a, int n) { return make_program(I, ProgKind::While, name_arg(a, n), {a[0], a[1]}); }
 Value p_wait(Interp& I, Value* a, int n) { return make_program(I, ProgKind::Wait, name_arg(a, n), {a[0]}); }
 
 // (%p-begin name p ...): right-nested sequence, atomic or divisible by the
@@ -117,9 +135,9 @@ constexpr uint16_t F = kPrimFoldable;
 const PrimDef kProgramPrims[] = {
     {"%p-test", p_test, 2, 2, F},         {"%p-act", p_act, 2, 2, F},           {"%p-pre", p_pre, 2, 2, F},
     {"%p-post", p_post, 2, 2, F},         {"%p-delay", p_delay, 2, 2, F},       {"%p-star", p_star, 2, 2, F},
-    {"%p-search", p_search, 2, 2, F},     {"%p-if", p_if, 4, 4, F},             {"%p-when", p_when, 3, 3, F},
-    {"%p-unless", p_unless, 3, 3, F},     {"%p-for-all", p_for_all, 3, 3, F},   {"%p-for-some", p_for_some, 3, 3, F},
-    {"%p-while", p_while, 4, 4, F},       {"%p-wait", p_wait, 2, 2, F},         {"%p-begin", p_begin, 1, -1},
+    {"%p-search", p_search, 2, 2, F},     {"%p-if", p_if, 2, 2, F},             {"%p-when", p_when, 2, 2, F},
+    {"%p-unless", p_unless, 2, 2, F},     {"%p-for-all", p_for_all, 3, 3, F},   {"%p-for-some", p_for_some, 3, 3, F},
+    {"%p-while", p_while, 3, 3, F},       {"%p-wait", p_wait, 2, 2, F},         {"%p-begin", p_begin, 1, -1},
     {"%p-atomic", p_atomic, 1, -1},       {"%p-choose", p_choose, 1, -1, F},    {"%p-conc", p_conc, 1, -1, F},
     {"%p-monitor", p_monitor, 1, -1, F},  {"ergo-program?", p_program_p, 1, 1},
     {"%p-check-program", p_check_program, 1, 1, F},
@@ -127,11 +145,15 @@ const PrimDef kProgramPrims[] = {
 };
 
 void print_program(Interp&, std::string& out, Value v, PrintStyle) {
-  Value name = as_generic(v)->vals[1];
+  Value name = prog_name(v);
   if (is_string(name)) {
     out += "#<procedure:";
     const char32_t* d = string_data(name);
     for (size_t i = 0, n = string_length(name); i < n; ++i) utf8_append(out, d[i]);
+    out += '>';
+  } else if (is_symbol(name)) {
+    out += "#<procedure:";
+    out += symbol_name(name);
     out += '>';
   } else {
     out += "#<procedure>";

@@ -5,8 +5,9 @@
 
 namespace ergo {
 
-// A program is a ProgramNode object (generic layout):
-//   vals [kind (fixnum), name (string for printing, or #f), operands...]
+// A program is a ProgramNode object (generic layout): its kind in the
+// header's payload, and
+//   vals [name (string for printing, or #f), operands...]
 // Programs are immutable once built. Operands that the book evaluates at
 // execution time are thunks (procedures of no arguments) or, for loops over
 // elements, procedures of one argument; operands evaluated when the program
@@ -18,9 +19,9 @@ enum class ProgKind : int {
   Act,        // (:act e): [thunk] — a step performing the action e
   Pre,        // (:>> e ...): [thunk] — evaluate for effect, then continue
   Post,       // (:<< e ...): [thunk] — evaluate if execution backtracks through here
-  If,         // (:if c p q): [c-thunk, p-thunk, q-thunk]
-  When,       // (:when c p ...): [c-thunk, body-thunk]
-  Unless,     // (:unless c p ...): [c-thunk, body-thunk]
+  If,         // (:if c p q): [selector: (s 0) is c, (s 1) p, (s 2) q]
+  When,       // (:when c p ...): [selector: (s #t) is c, (s #f) the body]
+  Unless,     // (:unless c p ...): [selector, as :when]
   Delay,      // (:let ...): [thunk returning the program to run]
   Seq,        // two programs in sequence: [p1, p2, atomic?]
   Choose,     // (:choose p ...): [vector of thunks]
@@ -32,7 +33,7 @@ enum class ProgKind : int {
   ForAll,     // (:for-all v l p ...): [list-thunk, body-procedure]
   ForAllRest, // [remaining list, body-procedure]
   ForSome,    // (:for-some v l p ...): [list-thunk, body-procedure]
-  While,      // (:while c p ...) / (:until ...): [c-thunk, body-thunk, until?]
+  While,      // (:while c p ...) / (:until ...): [selector, as :when; until?]
   Star,       // (:star p ...): [body-thunk]
   StarDepth,  // the star at a repetition count: [body-thunk, count]
   Repeat,     // the body a fixed number of times: [body-thunk, count]
@@ -41,12 +42,30 @@ enum class ProgKind : int {
   kCount
 };
 
-inline bool is_program(Value v) { return is_type(v, Type::ProgramNode); }
-inline ProgKind prog_kind(Value p) { return ProgKind(as_generic(p)->vals[0].as_fixnum()); }
-inline Value prog_op(Value p, int i) { return as_generic(p)->vals[2 + i]; }
+// A node whose one operand is the procedure its form made (:act :test :>>
+// :<< :if :when :unless :let :star :search) is that procedure itself: the
+// closure, marked as a program of its kind (no object besides the closure;
+// its name, the form's location, is the name of its code, which prints the
+// same). Every other node is a ProgramNode.
+constexpr uint64_t kClosureIsProgram = kFlagA;  // on a Closure: the closure is a program node
+
+inline bool is_program(Value v) {
+  if (!v.is_object()) return false;
+  Object* o = v.as_object();
+  return o->type() == Type::ProgramNode || (o->type() == Type::Closure && o->has(kClosureIsProgram));
+}
+inline ProgKind prog_kind(Value p) { return ProgKind(as_generic(p)->payload()); }
+// The name a program prints with (a string or symbol), or #f.
+Value prog_name(Value p);
+inline Value prog_op(Value p, int i) {
+  return as_generic(p)->type() == Type::Closure ? p : as_generic(p)->vals[1 + i];
+}
 
 // Build a node (operands are copied in).
 Value make_program(Interp& I, ProgKind kind, Value name, std::initializer_list<Value> ops);
+// A node of one of the kinds whose operand is one procedure: the closure
+// itself when the form made it, else a ProgramNode.
+Value make_program1(Interp& I, ProgKind kind, Value name, Value proc);
 // A sequence of two programs; atomic sequences are never interleaved.
 Value make_seq(Interp& I, Value p1, Value p2, bool atomic);
 // Raise "who: expected an ERGO program" unless v is one.

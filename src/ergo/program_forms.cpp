@@ -9,6 +9,9 @@ namespace {
 
 // The name a program prints with: the location of the form that built it,
 // as Racket names a procedure made at a source location.
+// An uninterned symbol, so that the procedure a form makes can be named by
+// the very symbol of its node (see make_program1); #f where the form has no
+// location.
 Value location_name(FormBuilder& B, Value form) {
   SrcLoc loc = Compiler::location_of(form);
   if (!loc.known()) return kFalse;
@@ -16,8 +19,15 @@ Value location_name(FormBuilder& B, Value form) {
   if (file.empty()) return kFalse;
   size_t slash = file.rfind('/');
   std::string base = slash == std::string::npos ? file : file.substr(slash + 1);
-  return B.str(".../" + base + ":" + std::to_string(loc.line) + ":" + std::to_string(loc.col));
+  return B.keep(B.I.symbols.uninterned(".../" + base + ":" + std::to_string(loc.line) + ":" + std::to_string(loc.col)));
 }
+
+// (%named-lambda name formals body ...): the procedure of a one-procedure
+// node, named by the node's name; and the name as the constructor's argument.
+Value node_lambda(FormBuilder& B, Value name, Value formals, Value body_list) {
+  return B.located(B.cons(B.kw("%named-lambda"), B.cons(name, B.cons(formals, body_list))));
+}
+Value name_arg(FormBuilder& B, Value name) { return name.is_false() ? kFalse : B.quote(name); }
 
 Value args_of(Value form) { return cdr(form); }
 
@@ -35,31 +45,46 @@ Value one_thunk(Interp& I, Value form, const char* ctor, bool single) {
   FormBuilder B(I, form);
   auto ps = parts(I, form);
   if (single) need(I, form, ps.size() == 1);
-  Value th = B.located(B.thunk_body(args_of(form)));
-  return B.located(B.list({B.kw(ctor), th, location_name(B, form)}));
+  Value name = location_name(B, form);
+  Value th = node_lambda(B, name, kNull, args_of(form));
+  return B.located(B.list({B.kw(ctor), th, name_arg(B, name)}));
 }
 Value m_test(Interp& I, Value* a, int) { return one_thunk(I, a[0], "%p-test", true); }
 Value m_act(Interp& I, Value* a, int) { return one_thunk(I, a[0], "%p-act", true); }
 Value m_pre(Interp& I, Value* a, int) { return one_thunk(I, a[0], "%p-pre", false); }
 Value m_post(Interp& I, Value* a, int) { return one_thunk(I, a[0], "%p-post", false); }
 
-// (:if c p q)
+// The parts of a node that are evaluated at different times share one
+// procedure, which the machine calls with a selector: one closure per node
+// rather than one per part. (lambda (k) (if k first second)), k #t or #f.
+Value selector2(FormBuilder& B, Value name, Value first, Value second) {
+  Value k = B.fresh("part");
+  return node_lambda(B, name, B.list({k}), B.list({B.list({B.kw("if"), k, first, second})}));
+}
+
+// (:if c p q): the selector is 0 (c), 1 (p) or 2 (q)
 Value m_if(Interp& I, Value* a, int) {
   Value form = a[0];
   FormBuilder B(I, form);
   auto ps = parts(I, form);
   need(I, form, ps.size() == 3);
-  return B.located(B.list({B.kw("%p-if"), B.located(B.thunk(ps[0])), B.located(B.thunk(ps[1])),
-                           B.located(B.thunk(ps[2])), location_name(B, form)}));
+  Value k = B.fresh("part");
+  Value zero = B.list({B.kw("eq?"), k, Value::fixnum(0)});
+  Value one = B.list({B.kw("eq?"), k, Value::fixnum(1)});
+  Value name = location_name(B, form);
+  Value sel = node_lambda(B, name, B.list({k}),
+                          B.list({B.list({B.kw("if"), zero, ps[0], B.list({B.kw("if"), one, ps[1], ps[2]})})}));
+  return B.located(B.list({B.kw("%p-if"), sel, name_arg(B, name)}));
 }
 
-// (:when c p ...) (:unless c p ...)
+// (:when c p ...) (:unless c p ...): the selector is #t (c) or #f (the body)
 Value when_unless(Interp& I, Value form, const char* ctor) {
   FormBuilder B(I, form);
   auto ps = parts(I, form);
   need(I, form, ps.size() >= 1);
   Value body = begin_of(B, cdr(cdr(form)));
-  return B.located(B.list({B.kw(ctor), B.located(B.thunk(ps[0])), B.located(B.thunk(body)), location_name(B, form)}));
+  Value name = location_name(B, form);
+  return B.located(B.list({B.kw(ctor), selector2(B, name, ps[0], body), name_arg(B, name)}));
 }
 Value m_when(Interp& I, Value* a, int) { return when_unless(I, a[0], "%p-when"); }
 Value m_unless(Interp& I, Value* a, int) { return when_unless(I, a[0], "%p-unless"); }
@@ -79,7 +104,8 @@ Value m_let(Interp& I, Value* a, int) {
     Value body = begin_of(B, cdr(cdr(form)));
     let_form = B.located(B.list({B.kw("let"), ps[0], body}));
   }
-  return B.located(B.list({B.kw("%p-delay"), B.located(B.thunk(let_form)), location_name(B, form)}));
+  Value name = location_name(B, form);
+  return B.located(B.list({B.kw("%p-delay"), node_lambda(B, name, kNull, B.list({let_form})), name_arg(B, name)}));
 }
 
 // (:begin p ...) (:atomic p ...): the parts are evaluated now. (:begin p)
@@ -92,7 +118,7 @@ Value sequence(Interp& I, Value form, const char* ctor) {
     if (ps.empty()) return B.kw(":nil");
     if (ps.size() == 1) return B.located(B.list({B.kw("%p-check-program"), ps[0]}));
   }
-  return B.located(B.cons(B.kw(ctor), B.cons(location_name(B, form), cdr(form))));
+  return B.located(B.cons(B.kw(ctor), B.cons(name_arg(B, location_name(B, form)), cdr(form))));
 }
 Value m_begin(Interp& I, Value* a, int) { return sequence(I, a[0], "%p-begin"); }
 Value m_atomic(Interp& I, Value* a, int) { return sequence(I, a[0], "%p-atomic"); }
@@ -101,7 +127,7 @@ Value m_atomic(Interp& I, Value* a, int) { return sequence(I, a[0], "%p-atomic")
 Value thunks(Interp& I, Value form, const char* ctor) {
   FormBuilder B(I, form);
   auto ps = parts(I, form);
-  std::vector<Value> out{B.kw(ctor), location_name(B, form)};
+  std::vector<Value> out{B.kw(ctor), name_arg(B, location_name(B, form))};
   for (Value p : ps) out.push_back(B.located(B.thunk(p)));
   return B.located(B.list_from(out));
 }
@@ -116,19 +142,19 @@ Value for_form(Interp& I, Value form, const char* ctor) {
   need(I, form, ps.size() >= 2 && is_identifier(ps[0]));
   Value body = begin_of(B, cdr(cdr(cdr(form))));
   Value proc = B.located(B.lambda(B.list({ps[0]}), B.list({body})));
-  return B.located(B.list({B.kw(ctor), B.located(B.thunk(ps[1])), proc, location_name(B, form)}));
+  return B.located(B.list({B.kw(ctor), B.located(B.thunk(ps[1])), proc, name_arg(B, location_name(B, form))}));
 }
 Value m_for_all(Interp& I, Value* a, int) { return for_form(I, a[0], "%p-for-all"); }
 Value m_for_some(Interp& I, Value* a, int) { return for_form(I, a[0], "%p-for-some"); }
 
-// (:while c p ...) (:until c p ...)
+// (:while c p ...) (:until c p ...): the selector is #t (c) or #f (the body)
 Value loop_form(Interp& I, Value form, bool until) {
   FormBuilder B(I, form);
   auto ps = parts(I, form);
   need(I, form, ps.size() >= 1);
   Value body = begin_of(B, cdr(cdr(form)));
-  return B.located(B.list({B.kw("%p-while"), B.located(B.thunk(ps[0])), B.located(B.thunk(body)),
-                           Value::boolean(until), location_name(B, form)}));
+  Value name = location_name(B, form);
+  return B.located(B.list({B.kw("%p-while"), selector2(B, kFalse, ps[0], body), Value::boolean(until), name_arg(B, name)}));
 }
 Value m_while(Interp& I, Value* a, int) { return loop_form(I, a[0], false); }
 Value m_until(Interp& I, Value* a, int) { return loop_form(I, a[0], true); }
@@ -138,7 +164,8 @@ Value body_thunk_form(Interp& I, Value form, const char* ctor) {
   FormBuilder B(I, form);
   parts(I, form);
   Value body = begin_of(B, cdr(form));
-  return B.located(B.list({B.kw(ctor), B.located(B.thunk(body)), location_name(B, form)}));
+  Value name = location_name(B, form);
+  return B.located(B.list({B.kw(ctor), node_lambda(B, name, kNull, B.list({body})), name_arg(B, name)}));
 }
 Value m_star(Interp& I, Value* a, int) { return body_thunk_form(I, a[0], "%p-star"); }
 Value m_search(Interp& I, Value* a, int) { return body_thunk_form(I, a[0], "%p-search"); }
@@ -150,7 +177,7 @@ Value m_wait(Interp& I, Value* a, int) {
   auto ps = parts(I, form);
   need(I, form, ps.size() <= 1);
   Value secs = ps.empty() ? kFalse : B.located(B.thunk(ps[0]));
-  return B.located(B.list({B.kw("%p-wait"), secs, location_name(B, form)}));
+  return B.located(B.list({B.kw("%p-wait"), secs, name_arg(B, location_name(B, form))}));
 }
 
 // (::act e): :act with messages on standard error on success and failure
