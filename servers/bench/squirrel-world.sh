@@ -16,18 +16,26 @@ serve() {
   for _ in $(seq 200); do grep -q 'listening on' "$TMP/log" && break; sleep 0.01; done
   PORT=$(sed -n 's/.*listening on [0-9.]*:\([0-9]*\)$/\1/p' "$TMP/log")
 }
-# row LABEL CLIENTS N ACTION: one run of servers-roundtrip, as a table row.
+# cpu_ticks PID: the process's user + system cpu time so far, in clock ticks.
+cpu_ticks() { awk '{ print $14 + $15 }' "/proc/$1/stat"; }
+# row LABEL CLIENTS N ACTION: one run of servers-roundtrip, as a table row; the server's
+# cpu time per action comes from /proc (so it holds on a busy machine, where elapsed
+# times do not).
 row() {
-  local out
+  local out c0 c1 hz
+  hz=$(getconf CLK_TCK)
+  c0=$(cpu_ticks "$SERVER_PID")
   out=$("$ROUNDTRIP" --greeting --clients "$2" "$PORT" "$3" "$4")
+  c1=$(cpu_ticks "$SERVER_PID")
   # "... median M us, 99th percentile P us, max X us; R actions/s"
   read -r median p99 rate < <(sed -E 's/.*median ([0-9]+) us, 99th percentile ([0-9]+) us, max [0-9]+ us; ([0-9]+) actions\/s/\1 \2 \3/' <<<"$out")
-  echo "| $1 | $2 | \`$4\` | $(( $2 * $3 )) | $rate | $median | $p99 |"
+  cpu=$(awk -v t=$((c1 - c0)) -v hz="$hz" -v n=$(($2 * $3)) 'BEGIN { printf "%.1f", t / hz * 1e6 / n }')
+  echo "| $1 | $2 | \`$4\` | $(( $2 * $3 )) | $rate | $cpu | $median | $p99 |"
 }
 FREE=(--clock actions --pace 0 --energy 1000000000 --time-limit 1000000000)
 
-echo "| clock | squirrels | action | actions | actions/s | median round trip µs | 99th percentile µs |"
-echo "|---|---:|---|---:|---:|---:|---:|"
+echo "| clock | squirrels | action | actions | actions/s | server cpu µs/action | median round trip µs | 99th percentile µs |"
+echo "|---|---:|---|---:|---:|---:|---:|---:|"
 for action in feel look listen forward; do
   serve "${FREE[@]}"; row "actions, pace 0" 4 "$N" "$action"; kill "$SERVER_PID"; wait "$SERVER_PID" 2>/dev/null
 done
