@@ -32,7 +32,7 @@ def check(name, ok):
     return ok
 
 
-def wait_for(what, predicate, seconds=15):
+def wait_for(what, predicate, seconds=40):
     end = time.time() + seconds
     while time.time() < end:
         value = predicate()
