@@ -107,7 +107,7 @@ Listener::Listener(asio::io_context& io, Logger& log) : state_(std::make_shared<
 
 Listener::~Listener() { close(); }
 
-bool Listener::open(const ServerConfig& config, const std::string& what) {
+bool Listener::open(const ServerConfig& config, const std::string& what, bool announce) {
   State& s = *state_;
   error_code ec;
   asio::ip::address address = asio::ip::make_address(config.host, ec);
@@ -128,7 +128,7 @@ bool Listener::open(const ServerConfig& config, const std::string& what) {
     return false;
   }
   s.where = endpoint_text(s.acceptor.local_endpoint(ec));
-  s.log.notice("listening on {}", s.where);
+  if (announce) s.log.notice("listening on {}", s.where);
   return true;
 }
 

@@ -11,6 +11,8 @@
 #include <boost/beast/http.hpp>
 #include <boost/beast/websocket.hpp>
 
+#include "listener.hpp"
+
 namespace servers::squirrels {
 
 namespace asio = boost::asio;
@@ -24,12 +26,6 @@ namespace {
 
 constexpr auto kTick = std::chrono::milliseconds(50);     // at most 20 pushes a second
 constexpr auto kIdle = std::chrono::seconds(30);          // an idle HTTP connection is closed
-
-std::string peer_text(const tcp::socket& s) {
-  error_code ec;
-  tcp::endpoint e = s.remote_endpoint(ec);
-  return ec ? std::string("an unknown peer") : e.address().to_string() + ":" + std::to_string(e.port());
-}
 
 // One browser watching over a WebSocket. Invariants: at most one write is in
 // flight; `pending_` holds only the newest state not yet written.
@@ -101,7 +97,8 @@ class Viewer : public std::enable_shared_from_this<Viewer> {
 struct WebView::Impl : std::enable_shared_from_this<WebView::Impl> {
   Impl(asio::io_context& io, std::string host, std::uint16_t port, std::function<std::string()> state,
        Logger& log)
-      : io(io), host(std::move(host)), port(port), state(std::move(state)), log(log), acceptor(io), ticker(io) {}
+      : io(io), host(std::move(host)), port(port), state(std::move(state)), log(log), listener(io, log),
+        ticker(io) {}
 
   void accept();
   void tick();
@@ -112,7 +109,7 @@ struct WebView::Impl : std::enable_shared_from_this<WebView::Impl> {
   std::uint16_t port;
   std::function<std::string()> state;
   Logger& log;
-  tcp::acceptor acceptor;
+  Listener listener;
   asio::steady_timer ticker;
   std::vector<std::weak_ptr<Viewer>> viewers;
   std::vector<std::weak_ptr<beast::tcp_stream>> connections;   // HTTP ones, to close at the end
@@ -212,17 +209,12 @@ int WebView::Impl::live_viewers() {
 
 void WebView::Impl::accept() {
   auto self = shared_from_this();
-  acceptor.async_accept([this, self](error_code ec, tcp::socket socket) {
-    if (closed) return;
-    if (ec) {
-      if (ec == asio::error::operation_aborted) return;
-      log.warn("the browser view could not accept a connection: {}", ec.message());
-    } else {
-      log.info("a browser connected from {}", peer_text(socket));
-      std::make_shared<HttpSession>(std::move(socket), self)->start();
-    }
-    accept();
-  });
+  listener.start([](const std::string&) { return std::optional<std::string>(); },
+                 [this, self](tcp::socket socket, std::string peer) {
+                   if (closed) return;
+                   log.info("a browser connected from {}", peer);
+                   std::make_shared<HttpSession>(std::move(socket), self)->start();
+                 });
 }
 
 void WebView::Impl::tick() {
@@ -251,33 +243,17 @@ WebView::~WebView() { close(); }
 
 bool WebView::listen() {
   Impl& m = *impl_;
-  error_code ec;
-  asio::ip::address address = asio::ip::make_address(m.host, ec);
-  if (ec) {
-    m.log.error("cannot serve the browser view on {}: not an IP address", m.host);
-    return false;
-  }
-  tcp::endpoint where(address, m.port);
-  m.acceptor.open(where.protocol(), ec);
-  if (!ec) m.acceptor.set_option(tcp::acceptor::reuse_address(true), ec);
-  if (!ec) m.acceptor.bind(where, ec);
-  if (!ec) m.acceptor.listen(asio::socket_base::max_listen_connections, ec);
-  if (ec) {
-    std::string why = ec == asio::error::address_in_use ? "the port is already taken" : ec.message();
-    m.log.error("cannot serve the browser view on {}:{}: {}", m.host, m.port, why);
-    return false;
-  }
-  m.log.notice("the browser view is at http://{}:{}/", m.host, port());
+  ServerConfig where;
+  where.host = m.host;
+  where.port = m.port;
+  if (!m.listener.open(where, "server", /*announce=*/false)) return false;
+  m.log.notice("the browser view is at http://{}/", m.listener.where());
   m.accept();
   m.tick();
   return true;
 }
 
-std::uint16_t WebView::port() const {
-  error_code ec;
-  tcp::endpoint e = impl_->acceptor.local_endpoint(ec);
-  return ec ? 0 : e.port();
-}
+std::uint16_t WebView::port() const { return impl_->listener.port(); }
 
 void WebView::publish() {
   Impl& m = *impl_;
@@ -293,7 +269,7 @@ void WebView::close() {
   if (m.closed) return;
   m.closed = true;
   error_code ignored;
-  m.acceptor.close(ignored);
+  m.listener.close();
   m.ticker.cancel();
   for (auto& w : m.viewers)
     if (auto v = w.lock()) v->close();
