@@ -4,12 +4,12 @@
 
 #include "ergo/bat.hpp"
 #include "ergo/fsa.hpp"
+#include "ergo/fsa_search.hpp"
 #include "ergo/machine.hpp"
 #include "ergo/planners.hpp"
 #include "ergo/program.hpp"
 #include "ergo/states.hpp"
 #include "data/equal.hpp"
-#include "runtime/keyword_args.hpp"
 #include "data/port.hpp"
 
 namespace ergo {
@@ -68,24 +68,53 @@ class GendoBranches : public BranchHooks {
 // them must be empty; at q > 0 none may be, they must begin with q's action
 // (the plan's, if it has one already), and for each of their distinct
 // sensing results r (in order of first appearance) the suffixes after r must
-// be accounted for by the state the plan goes to on r: its transition if it
-// has one, else each state 0..n (n+1 too while the plan is smaller than the
-// limit) with a new transition. As in genplan.cpp, this runs as a machine
-// with success frames, choice points and arenas. The limit grows until a
+// be accounted for by the state the plan goes to on r. The search is
+// FsaSearch (fsa_search.hpp), as for ergo-genplan; a node is a slice of
+// suffixes in an arena that choice points truncate. The limit grows until a
 // plan is found.
+
+// A node: the chain suffixes refs_[from, to).
+struct ChainNode {
+  int32_t from, to;
+};
+// q's action at a node: its distinct results rs_[rs_from, rs_to), and the
+// node's suffixes they split.
+struct ChainOutcomes {
+  int32_t rs_from, rs_to, chs_from, chs_to;
+};
 
 class ChainPlanner {
  public:
+  using Node = ChainNode;
+  using Outcomes = ChainOutcomes;
+  struct Mark {
+    int32_t refs, rs;
+  };
+
   ChainPlanner(Interp& I) : I(I), actions_(I.heap), results_(I.heap) {}
 
   // Read the chains (a list of lists a1 r1 a2 r2 ...).
   void add_chains(Value chains);
   bool all_empty() const;
-  bool search(int32_t max_states);
+  // The node of plan state 1: every chain from its start.
+  Node start();
 
-  PlanTrail plan_;
   Value action(int32_t a) const { return actions_[size_t(a)]; }
   Value result(int32_t r) const { return results_[size_t(r)]; }
+
+  // The planner's part of FsaSearch (fsa_search.hpp).
+  Mark mark() const { return Mark{int32_t(refs_.size()), int32_t(rs_.size())}; }
+  void reset(const Mark& m) {
+    refs_.resize(size_t(m.refs));
+    rs_.resize(size_t(m.rs));
+  }
+  Visit visit(int32_t q, const Node& x) const;
+  void actions(int32_t q, const Node& x, int32_t fixed, std::vector<int32_t>& out) const {
+    int32_t act = link(refs_[size_t(x.from)])->act;
+    if (fixed < 0 || fixed == act) out.push_back(act);
+  }
+  int32_t apply(int32_t q, const Node& x, int32_t act, Outcomes* out);
+  int32_t outcome(const Outcomes& o, int32_t idx, Node* next);
 
  private:
   struct Link {
@@ -93,13 +122,6 @@ class ChainPlanner {
   };
   struct Ref {  // the suffix of chain c from step pos
     int32_t c, pos;
-  };
-  struct Frame {  // the results of a state still to account for
-    int32_t parent, q, act, rs_from, rs_to, idx, chs_from, chs_to;
-  };
-  struct ChoicePoint {
-    int32_t plan_len, frames, refs, rs;
-    int32_t n, q, act, r, next, last, k, chs_from, chs_to;
   };
 
   int32_t intern_action(Value a);
@@ -115,8 +137,6 @@ class ChainPlanner {
 
   std::vector<Ref> refs_;
   std::vector<int32_t> rs_;
-  std::vector<Frame> frames_;
-  std::vector<ChoicePoint> cps_;
 };
 
 int32_t ChainPlanner::intern_action(Value a) {
@@ -154,141 +174,61 @@ bool ChainPlanner::all_empty() const {
   return true;
 }
 
-bool ChainPlanner::search(int32_t max_states) {
-  plan_.truncate(0);
+ChainPlanner::Node ChainPlanner::start() {
   refs_.clear();
   rs_.clear();
-  frames_.clear();
-  cps_.clear();
   for (int32_t c = 0; c + 1 < int32_t(starts_.size()); ++c) refs_.push_back(Ref{c, 0});
+  return Node{0, int32_t(refs_.size())};
+}
 
-  enum class Op { State, Results, Succ, Fail };
-  int32_t q = 1, n = 1, k = -1, chs_from = 0, chs_to = int32_t(refs_.size());
-  int32_t act = 0, rs_from = 0, rs_to = 0, idx = 0;
-  Op op = Op::State;
-  for (;;) {
-    switch (op) {
-      case Op::State: {
-        // registers q n k chs
-        bool any_empty = false, any_left = false;
-        for (int32_t i = chs_from; i < chs_to; ++i) {
-          if (refs_[size_t(i)].pos == chain_len(refs_[size_t(i)].c)) any_empty = true;
-          else any_left = true;
-        }
-        if (q == 0) {
-          op = any_left ? Op::Fail : Op::Succ;
-          break;
-        }
-        if (any_empty || chs_from == chs_to) {
-          op = Op::Fail;
-          break;
-        }
-        act = link(refs_[size_t(chs_from)])->act;
-        int32_t fixed = plan_.act_of(q);
-        if (fixed >= 0 && fixed != act) {
-          op = Op::Fail;
-          break;
-        }
-        // the distinct results (equal?), first appearances first
-        rs_from = int32_t(rs_.size());
-        for (int32_t i = chs_from; i < chs_to; ++i) {
-          int32_t r = link(refs_[size_t(i)])->r;
-          bool seen = false;
-          for (int32_t j = rs_from; j < int32_t(rs_.size()) && !seen; ++j)
-            seen = result_class_[size_t(rs_[size_t(j)])] == result_class_[size_t(r)];
-          if (!seen) rs_.push_back(r);
-        }
-        rs_to = int32_t(rs_.size());
-        idx = 0;
-        op = Op::Results;
-        break;
-      }
-      case Op::Results: {
-        // registers q act rs idx chs n k
-        if (idx == rs_to - rs_from) {
-          op = Op::Succ;
-          break;
-        }
-        int32_t r = rs_[size_t(rs_from + idx)];
-        frames_.push_back(Frame{k, q, act, rs_from, rs_to, idx + 1, chs_from, chs_to});
-        int32_t kstar = int32_t(frames_.size()) - 1;
-        // the suffixes after r (the same result, eq?)
-        int32_t sub_from = int32_t(refs_.size());
-        for (int32_t i = chs_from; i < chs_to; ++i) {
-          Ref x = refs_[size_t(i)];
-          if (link(x)->r == r) refs_.push_back(Ref{x.c, x.pos + 1});
-        }
-        int32_t sub_to = int32_t(refs_.size());
-        int32_t target = plan_.next_of(q, r);
-        if (target < 0) {
-          int32_t last = n < max_states ? n + 1 : n;
-          if (last > 0)
-            cps_.push_back(ChoicePoint{int32_t(plan_.size()), int32_t(frames_.size()), int32_t(refs_.size()),
-                                       int32_t(rs_.size()), n, q, act, r, 1, last, kstar, sub_from, sub_to});
-          plan_.add(q, 0, act, r);
-          target = 0;
-        }
-        q = target;
-        k = kstar;
-        chs_from = sub_from;
-        chs_to = sub_to;
-        op = Op::State;
-        break;
-      }
-      case Op::Succ: {
-        if (k < 0) return true;
-        const Frame& f = frames_[size_t(k)];
-        q = f.q;
-        act = f.act;
-        rs_from = f.rs_from;
-        rs_to = f.rs_to;
-        idx = f.idx;
-        chs_from = f.chs_from;
-        chs_to = f.chs_to;
-        k = f.parent;
-        op = Op::Results;
-        break;
-      }
-      case Op::Fail: {
-        if (cps_.empty()) return false;
-        ChoicePoint& cp = cps_.back();
-        plan_.truncate(size_t(cp.plan_len));
-        frames_.resize(size_t(cp.frames));
-        refs_.resize(size_t(cp.refs));
-        rs_.resize(size_t(cp.rs));
-        int32_t pos = cp.next++;
-        int32_t from_q = cp.q, a = cp.act, r = cp.r;
-        n = std::max(cp.n, pos);
-        k = cp.k;
-        chs_from = cp.chs_from;
-        chs_to = cp.chs_to;
-        if (pos == cp.last) cps_.pop_back();
-        plan_.add(from_q, pos, a, r);
-        q = pos;
-        op = Op::State;
-        break;
-      }
-    }
+Visit ChainPlanner::visit(int32_t q, const Node& x) const {
+  bool any_empty = false, any_left = false;
+  for (int32_t i = x.from; i < x.to; ++i) {
+    if (refs_[size_t(i)].pos == chain_len(refs_[size_t(i)].c)) any_empty = true;
+    else any_left = true;
   }
+  if (q == 0) return any_left ? Visit::Fail : Visit::Succeed;
+  if (any_empty || x.from == x.to) return Visit::Fail;
+  return Visit::Expand;
+}
+
+int32_t ChainPlanner::apply(int32_t q, const Node& x, int32_t act, Outcomes* out) {
+  // the distinct results (equal?), first appearances first
+  int32_t rs_from = int32_t(rs_.size());
+  for (int32_t i = x.from; i < x.to; ++i) {
+    int32_t r = link(refs_[size_t(i)])->r;
+    bool seen = false;
+    for (int32_t j = rs_from; j < int32_t(rs_.size()) && !seen; ++j)
+      seen = result_class_[size_t(rs_[size_t(j)])] == result_class_[size_t(r)];
+    if (!seen) rs_.push_back(r);
+  }
+  *out = Outcomes{rs_from, int32_t(rs_.size()), x.from, x.to};
+  return out->rs_to - out->rs_from;
+}
+
+int32_t ChainPlanner::outcome(const Outcomes& o, int32_t idx, Node* next) {
+  int32_t r = rs_[size_t(o.rs_from + idx)];
+  // the suffixes after r (the same result, eq?)
+  int32_t from = int32_t(refs_.size());
+  for (int32_t i = o.chs_from; i < o.chs_to; ++i) {
+    Ref x = refs_[size_t(i)];
+    if (link(x)->r == r) refs_.push_back(Ref{x.c, x.pos + 1});
+  }
+  *next = Node{from, int32_t(refs_.size())};
+  return r;
 }
 
 }  // namespace
 
 // (ergo-gendo program #:states #:draw?)
 Value p_ergo_gendo(Interp& I, Value* a, int argc) {
-  KeywordArgs kw(I, "ergo-gendo", a, argc, {"states", "draw?"});
+  PlannerArgs kw(I, "ergo-gendo", a, argc, {"states", "draw?"});
   if (kw.positional() != 1) throw_arity(I, a[-1], a, argc);
   Value program = a[0];
   if (!is_program(program)) throw_exn(I, ExnKind::Fail, "Argument to ergo-gendo is not an ERGO program");
-  int64_t max_states = 40;
-  Value sv = kw.get("states");
-  if (!sv.is_unsupplied()) {
-    if (!sv.is_fixnum() || sv.as_fixnum() < 0) throw_wrong_type(I, "ergo-gendo", "exact-nonnegative-integer?", sv);
-    max_states = sv.as_fixnum();
-  }
-  Value draw = kw.has("draw?") ? kw.get("draw?") : kTrue;
-  ErgoState& E = ergo_state(I);
-  if (!E.multi()) throw_exn(I, ExnKind::Fail, "States have not been initialized");
+  int64_t max_states = kw.count("states", 40, 0);
+  Value draw = kw.draw();
+  planner_check_states(I);
 
   int64_t t0 = plan_clock_ms();
   GendoBranches branches(I);
@@ -303,25 +243,16 @@ Value p_ergo_gendo(Interp& I, Value* a, int argc) {
   for (Value l = chains; is_pair(l); l = cdr(l)) ++nchains;
   err.write("Program produced " + std::to_string(nchains) + " chains\n");
 
-  ChainPlanner cp(I);
-  cp.add_chains(chains);
-  Value plan = kFalse;
-  if (cp.all_empty()) {
-    plan = kNull;
-  } else {
-    for (int64_t maxq = 0; maxq < max_states; ++maxq) {
-      if (cp.search(int32_t(std::min<int64_t>(maxq, INT32_MAX)))) {
-        plan = plan_to_list(I, cp.plan_, [&](int32_t x) { return cp.action(x); },
-                            [&](int32_t r) { return cp.result(r); });
-        break;
-      }
-    }
-  }
-  if (plan.is_false()) return kFalse;
-  RootedValue keep(I.heap, plan);
-  err.write("Plan found after " + std::to_string(plan_clock_ms() - t0) + " ms.\n");
-  if (draw.is_true() && !plan.is_null()) draw_plan(I, plan, draw);
-  return keep.get();
+  ChainPlanner planner(I);
+  planner.add_chains(chains);
+  FsaSearch<ChainPlanner> search(planner);
+  auto action = [&](int32_t x) { return planner.action(x); };
+  auto result = [&](int32_t r) { return planner.result(r); };
+  if (planner.all_empty()) return report_plan(I, PlanTrail(), action, result, t0, kFalse);
+  for (int64_t maxq = 0; maxq < max_states; ++maxq)
+    if (search.search(int32_t(std::min<int64_t>(maxq, INT32_MAX)), planner.start()))
+      return report_plan(I, search.plan(), action, result, t0, draw);
+  return kFalse;
 }
 
 }  // namespace ergo

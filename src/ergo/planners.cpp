@@ -1,4 +1,4 @@
-// planners.cpp — what the FSA planners share: argument checks, the states they start from, and their registration.
+// planners.cpp — what the FSA planners share: their options, the states they start from, and their registration.
 #include "ergo/planners.hpp"
 
 #include "ergo/bat.hpp"
@@ -20,6 +20,18 @@ void planner_check_thunk(Interp& I, const char* who, const char* what, Value f) 
     ok = is_type(f, Type::CaseLambda) || is_type(f, Type::Parameter);
   }
   if (!ok) throw_exn(I, ExnKind::Fail, std::string(who) + ": " + what + " must be a function of no arguments");
+}
+
+void planner_check_states(Interp& I) {
+  if (!ergo_state(I).multi()) throw_exn(I, ExnKind::Fail, "States have not been initialized");
+}
+
+int64_t PlannerArgs::count(const char* key, int64_t dflt, int64_t least) const {
+  Value v = get(key);
+  if (v.is_unsupplied()) return dflt;
+  if (!v.is_fixnum() || v.as_fixnum() < least)
+    throw_wrong_type(I, who_, least > 0 ? "exact-positive-integer?" : "exact-nonnegative-integer?", v);
+  return v.as_fixnum();
 }
 
 PlannerScope::PlannerScope(Interp& interp)

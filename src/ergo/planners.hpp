@@ -1,11 +1,16 @@
-// planners.hpp — what the FSA planners share: argument checks, the states they start from, restoring the engine.
+// planners.hpp — what the FSA planners share: their options, the states they start from, restoring the engine, the report.
 #pragma once
 
 #include <unordered_map>
 #include <vector>
 
+#include <string>
+
 #include "core/interp.hpp"
+#include "data/port.hpp"
+#include "ergo/fsa.hpp"
 #include "ergo/worlds.hpp"
+#include "runtime/keyword_args.hpp"
 
 namespace ergo {
 
@@ -14,6 +19,38 @@ class ErgoState;
 // Raise "<who>: <what> must be a function of no arguments" unless v is a
 // procedure accepting no arguments.
 void planner_check_thunk(Interp& I, const char* who, const char* what, Value v);
+
+// Raise "States have not been initialized" unless the engine holds a set
+// of possible states (the planners start from it).
+void planner_check_states(Interp& I);
+
+// A planner's arguments: KeywordArgs with the options the planners share.
+class PlannerArgs : public KeywordArgs {
+ public:
+  PlannerArgs(Interp& I, const char* who, Value* args, int argc, std::initializer_list<std::string_view> allowed)
+      : KeywordArgs(I, who, args, argc, allowed), I(I), who_(who) {}
+  // A count (#:states, #:steps): a fixnum of at least `least` (0 or 1),
+  // dflt when not passed.
+  int64_t count(const char* key, int64_t dflt, int64_t least) const;
+  // #:draw?: #f, #t (the default) or a picture format such as 'png.
+  Value draw() const { return has("draw?") ? get("draw?") : kTrue; }
+
+ private:
+  Interp& I;
+  const char* who_;
+};
+
+// The end of a planner call that found the plan p: the plan as the list the
+// planners return, "Plan found after N ms." (since t0) on standard error,
+// and the drawing `draw` (#:draw?) asks for.
+template <class ActionFn, class ResultFn>
+Value report_plan(Interp& I, const PlanTrail& p, ActionFn action, ResultFn result, int64_t t0, Value draw) {
+  Value plan = plan_to_list(I, p, action, result);
+  RootedValue keep(I.heap, plan);
+  error_port(I).write("Plan found after " + std::to_string(plan_clock_ms() - t0) + " ms.\n");
+  if (draw.is_true()) draw_plan(I, plan, draw);
+  return keep.get();
+}
 
 // For the duration of a planner call: the fluents, the list of possible
 // states and the trail setting are saved, the trail is turned off (the
