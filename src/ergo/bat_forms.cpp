@@ -6,15 +6,6 @@
 
 namespace ergo {
 
-std::vector<Value> list_elements(Interp& I, Value lst, Value form) {
-  // The elements stay reachable through lst, which the caller holds.
-  std::vector<Value> out;
-  Value l = lst;
-  for (; is_pair(l); l = cdr(l)) out.push_back(car(l));
-  if (!l.is_null()) I.compiler().syntax_error(form, "bad syntax (not a proper list)");
-  return out;
-}
-
 namespace {
 
 [[noreturn]] void bat_error(Interp& I, const std::string& msg) { throw_exn(I, ExnKind::Fail, "BAT-ERROR: " + msg); }

@@ -6,6 +6,15 @@
 
 namespace ergo {
 
+std::vector<Value> list_elements(Interp& I, Value lst, Value form) {
+  // The elements stay reachable through lst, which the caller holds.
+  std::vector<Value> out;
+  Value l = lst;
+  for (; is_pair(l); l = cdr(l)) out.push_back(car(l));
+  if (!l.is_null()) I.compiler().syntax_error(form, "bad syntax (not a proper list)");
+  return out;
+}
+
 Value FormBuilder::keyword(const char* name) {
   Generic* g = I.heap.make_generic(Type::Alias, 2, 0);
   g->vals[0] = I.intern(name);
