@@ -5,10 +5,9 @@
 # the screen; a terminal too small for the view.
 SERVER=$1
 . "$(dirname "$0")/lib.sh"
-SOCK="$TMP/tmux.sock"
-tm() { tmux -S "$SOCK" "$@"; }
-trap 'tm kill-server 2>/dev/null; cleanup' EXIT
+. "$(dirname "$0")/tmux.sh"
 
+# (these take an extended regex, where tmux.sh's take a fixed string)
 shows() { tm capture-pane -p -t 0 >"$TMP/screen" 2>/dev/null && grep -qE -- "$1" "$TMP/screen"; }
 screen_has() {  # screen_has REGEX: waits (at most 15 s) until the terminal shows it
   wait_until 15 shows "$1" && return 0
@@ -21,7 +20,6 @@ start_in_terminal() {
   rm -f "$TMP/status" "$TMP/err"
   tm new-session -d -x "$1" -y "$2" "$3 2>'$TMP/err'; echo EXIT=\$? >'$TMP/status'; sleep 60"
 }
-wait_status() { wait_until "$1" test -s "$TMP/status"; }
 game_port() {  # the port the game in the terminal listens on, from its log
   wait_until 10 grep -q 'listening on' "$TMP/err" &&
     sed -n 's/.*listening on [0-9.]*:\([0-9]*\)$/\1/p' "$TMP/err" | head -1
@@ -53,7 +51,7 @@ check "... the terminal is given back, with the result line on it" \
 check "... and the view gone" bash -c "! grep -q 'driver: ' '$TMP/screen'"
 check "... the driver's connection is closed" eof_on 3
 exec 3<&-
-tm kill-server 2>/dev/null
+new_terminal
 
 # The end of a game stays on the screen until q.
 start_in_terminal 100 40 "'$SERVER' 0 --seed 1 --speed 25 --patrol chaser"
@@ -66,7 +64,7 @@ tm send-keys -t 0 q
 wait_status 10
 check "... then exits with status 0" grep -qx "EXIT=0" "$TMP/status"
 exec 3<&-
-tm kill-server 2>/dev/null
+new_terminal
 
 start_in_terminal 50 10 "'$SERVER' 0"
 wait_status 10

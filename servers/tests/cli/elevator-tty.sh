@@ -38,7 +38,7 @@ check "q quits with status 0" grep -qx "EXIT=0" "$TMP/status"
 check "the terminal is given back, with a last word on stderr" \
   grep -q "quit after 2 actions; the car is at floor 3; buttons on: 5" "$TMP/err"
 exec 3>&-
-tm kill-server 2>/dev/null
+new_terminal
 
 # The command of the README: ergo's plan piped into the animation.
 start_in_terminal 30 \

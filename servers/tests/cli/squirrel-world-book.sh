@@ -12,7 +12,7 @@ port_free 8123 || skip "port 8123, which the book's bridge uses, is taken by ano
 
 # play NAME PROGRAM: one game of seed 87 on port 8123, each action traced in $TMP/NAME.log.
 play() {
-  start_server "$1" "$SERVER" 8123 --seed 87 --clock actions --pace 32 --time-limit 3300 --view none --trace ||
+  start_server "$1" "$SERVER" 8123 --seed 87 --clock actions --idle 60 --pace 32 --time-limit 3300 --view none --trace ||
     return 1
   (cd "$TMP" && timeout 60 "$ERGO" -f "$2" -m >"$TMP/$1.ergo.out" 2>"$TMP/$1.ergo.err")
   if wait_until 20 gone "$PID"; then wait "$PID"; STATUS=$?; else STATUS=timeout; fi

@@ -15,7 +15,7 @@ wait_game() {
 # game the same however busy the machine is: with a pace of 32 ticks after each answer (what
 # ergo's 0.1 s rest after each action costs at speed 4), Nutty is below 25% when it feels at
 # the end of its first column, and eats one of the acorns it carries, at time 2731.
-start_server one "$SERVER" 0 --seed 87 --clock actions --pace 32 --time-limit 3300 --view none || exit 1
+start_server one "$SERVER" 0 --seed 87 --clock actions --idle 60 --pace 32 --time-limit 3300 --view none || exit 1
 (cd "$TMP" && timeout 60 "$ERGO" -f "$SQ/systematic-main.scm" -m "$PORT" >"$TMP/sys.out" 2>"$TMP/sys.err")
 status=$?
 check "the systematic squirrel ends when the game does: status 0" [ "$status" = 0 ]
@@ -60,7 +60,7 @@ check "the names arrived (Skwirl took its port from the environment)" \
 
 # The forager alone (projects/squirrels/forager-main.scm), on the actions clock: it maps the
 # world, gathers four acorns on one cell and wins, the same way every time.
-start_server solo "$SERVER" 0 --seed 87 --clock actions --pace 8 --view none || exit 1
+start_server solo "$SERVER" 0 --seed 87 --clock actions --idle 60 --pace 8 --view none || exit 1
 (cd "$TMP" && timeout 90 "$ERGO" -f "$SQ/forager-main.scm" -m "$PORT" >"$TMP/forager.out" 2>"$TMP/forager.err")
 status=$?
 check "the forager ends when it has won: status 0" [ "$status" = 0 ]

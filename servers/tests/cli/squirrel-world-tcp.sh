@@ -58,6 +58,28 @@ start_server other "$SERVER" 0 --seed 6 --view none || exit 1
 kill "$PID"
 check "the same seed gives the same walls" diff <(walls one) <(walls again)
 check "another seed gives other walls" bash -c "! diff -q <(grep -o 'a wall from .*' '$TMP/one.log') <(grep -o 'a wall from .*' '$TMP/other.log') >/dev/null"
+# state PORT: the world as the browser view serves it (/state: walls, acorns, squirrels).
+state() {
+  local body
+  exec 8<>"/dev/tcp/127.0.0.1/$1" || return 1
+  printf 'GET /state HTTP/1.0\r\nHost: 127.0.0.1\r\n\r\n' >&8
+  body=$(timeout 10 cat <&8 | sed '1,/^\r*$/d')
+  exec 8<&-
+  printf '%s\n' "$body"
+}
+# web_port NAME: the browser view's port, from the server's log.
+web_port() { sed -n 's|.*the browser view is at http://127.0.0.1:\([0-9]*\)/$|\1|p' "$TMP/$1.log"; }
+start_server random "$SERVER" 0 --view web --web-port 0 || exit 1
+seed=$(sed -n 's/^squirrel-world: seed \([0-9]*\)$/\1/p' "$TMP/random.log")
+state "$(web_port random)" >"$TMP/random.json"
+kill "$PID"
+start_server replay "$SERVER" 0 --seed "$seed" --view web --web-port 0 || exit 1
+state "$(web_port replay)" >"$TMP/replay.json"
+kill "$PID"
+check "without --seed, the seed drawn is logged ($seed)" [ -n "$seed" ]
+check "... and given back with --seed, it makes the same world: walls, acorns, squirrels (/state)" \
+  bash -c "grep -q '\"acorns\":\[\[' '$TMP/random.json' && diff '$TMP/random.json' '$TMP/replay.json'"
+check "... the same walls in the log" diff <(walls random) <(walls replay)
 
 # --- Four squirrels at once, a fifth refused, garbage, a vanishing client ---------------
 start_server four "$SERVER" 0 --seed 9 --speed 10 --energy 1000000 --players 4 --view none || exit 1
@@ -87,6 +109,9 @@ printf '(unbalanced\n' >&4
 check "Skwirl's client sends garbage: its connection is closed" closed 4
 exec 4<&-
 wait_log four 'sent garbage and loses Skwirl'
+check "... and the three others play on" bash -c '
+  for fd in 3 5 6; do printf "feel\n" >&$fd; done
+  for fd in 3 5 6; do IFS= read -r -t 5 -u $fd a || exit 1; [[ $a =~ ^[0-9]+$ ]] || exit 1; done'
 printf 'listen\n' >&5
 exec 5<&-   # Edgy's client vanishes in the middle of an action
 wait_log four 'Edgy is out of the game: its client went away'

@@ -28,11 +28,13 @@ port_of() {
 }
 
 # Seed 5: walls on line y=5 from x=2 to 41, and on line x=3 from y=6 down to the bottom.
-# (energy for far longer than the test, however slowly it runs)
-start_in_terminal 110 45 "'$SERVER' 0 --seed 5 --speed 20 --energy 1000000 --view terminal >'$TMP/out' 2>'$TMP/log'"
+# Every game here has energy and time for far longer than the test, however slowly it runs
+# (at speed 20, 10^6 ticks are 10 minutes): what it shows never depends on the machine's pace.
+LONG="--energy 1000000 --time-limit 1000000"
+start_in_terminal 110 45 "'$SERVER' 0 --seed 5 --speed 20 $LONG --view terminal >'$TMP/out' 2>'$TMP/log'"
 port_of "$TMP/log" || exit 1
 check "the header waits for a squirrel" screen_has "waiting for 1 more squirrel"
-check "... names the seed and the time" grep -qF "time 0 of 100000  speed 20  seed 5" "$TMP/screen"
+check "... names the seed and the time" grep -qF "time 0 of 1000000  speed 20  seed 5" "$TMP/screen"
 check "... and says q quits" grep -qF "q quits" "$TMP/screen"
 check "the top edge of the world is drawn" grep -qE '^ _{99} ?$' "$TMP/screen"
 # (an acorn on the wall's row shows as its digit, so not every character is _)
@@ -65,10 +67,10 @@ check "q ends the game and the server: status 0" grep -qx "EXIT=0" "$TMP/status"
 check "the result line is on standard output (end stopped)" grep -q '^(squirrel-world (seed 5) .*(end stopped)' "$TMP/out"
 check "Nutty's client is closed" bash -c "! IFS= read -r -t 5 -u 3 line"
 exec 3<&- 4<&-
-tm kill-server 2>/dev/null
+new_terminal
 
 # With standard error on the terminal too, the log appears under the board.
-start_in_terminal 110 45 "'$SERVER' 0 --seed 5 --speed 20 --view terminal --hold 2>&1 >'$TMP/out2' | tee '$TMP/log2' >/dev/null"
+start_in_terminal 110 45 "'$SERVER' 0 --seed 5 --speed 20 $LONG --view terminal --hold 2>&1 >'$TMP/out2' | tee '$TMP/log2' >/dev/null"
 # (stderr is a pipe here, for the port; the next session checks the terminal case)
 port_of "$TMP/log2" || exit 1
 exec 3<>"/dev/tcp/127.0.0.1/$PORT"
@@ -80,9 +82,9 @@ tm send-keys -t 0 q
 wait_status 10
 check "... until q: status 0" grep -qx "EXIT=0" "$TMP/status"
 exec 3<&-
-tm kill-server 2>/dev/null
+new_terminal
 
-start_in_terminal 110 45 "'$SERVER' 0 --seed 5 --speed 20 --view terminal --players 2 --no-color >'$TMP/out3'"
+start_in_terminal 110 45 "'$SERVER' 0 --seed 5 --speed 20 $LONG --view terminal --players 2 --no-color >'$TMP/out3'"
 check "with stderr on the terminal, the board says where to connect" screen_has "squirrels connect to 127.0.0.1:"
 PORT=$(grep -o 'squirrels connect to 127.0.0.1:[0-9]*' "$TMP/screen" | sed 's/.*://')
 exec 3<>"/dev/tcp/127.0.0.1/$PORT"
@@ -95,10 +97,10 @@ tm send-keys -t 0 q
 wait_status 10
 check "q: status 0" grep -qx "EXIT=0" "$TMP/status"
 exec 3<&-
-tm kill-server 2>/dev/null
+new_terminal
 
 # Colours: each squirrel has its own.
-start_in_terminal 110 45 "'$SERVER' 0 --seed 5 --view terminal >'$TMP/out4' 2>'$TMP/log4'"
+start_in_terminal 110 45 "'$SERVER' 0 --seed 5 $LONG --view terminal >'$TMP/out4' 2>'$TMP/log4'"
 port_of "$TMP/log4" || exit 1
 exec 3<>"/dev/tcp/127.0.0.1/$PORT"
 read_reply 3
@@ -107,10 +109,10 @@ check "in colour, Nutty is drawn in red" \
 tm send-keys -t 0 q
 wait_status 10
 exec 3<&-
-tm kill-server 2>/dev/null
+new_terminal
 
 # A terminal too small for the board says so, and the game goes on.
-start_in_terminal 80 24 "'$SERVER' 0 --seed 5 --view terminal >'$TMP/out5' 2>'$TMP/log5'"
+start_in_terminal 80 24 "'$SERVER' 0 --seed 5 $LONG --view terminal >'$TMP/out5' 2>'$TMP/log5'"
 check "a small terminal: the view says what it needs" \
   screen_has "The terminal is 80 columns by 24 rows; the Squirrel World needs 101 by 38."
 port_of "$TMP/log5" || exit 1

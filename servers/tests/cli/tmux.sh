@@ -1,8 +1,18 @@
 # tmux.sh — helpers for the tests that run a program in a real terminal (tmux); sourced
 # after lib.sh. The terminal's server lives in $TMP and is killed at the end.
-SOCK="$TMP/tmux.sock"
+SOCK="$TMP/tmux.0.sock"
+TERMINALS=0
 tm() { tmux -S "$SOCK" "$@"; }
 trap 'tm kill-server 2>/dev/null; cleanup' EXIT
+
+# new_terminal: ends the terminal's server and moves on to a new socket for the next one.
+# (kill-server does not wait for the server to exit: a new session on the same socket may
+# reach the old server while it goes, and fail with "server exited unexpectedly".)
+new_terminal() {
+  tm kill-server 2>/dev/null
+  TERMINALS=$((TERMINALS + 1))
+  SOCK="$TMP/tmux.$TERMINALS.sock"
+}
 
 # shows TEXT: the terminal shows TEXT now (the screen is kept in $TMP/screen).
 shows() { tm capture-pane -p -t 0 >"$TMP/screen" 2>/dev/null && grep -qF -- "$1" "$TMP/screen"; }
