@@ -188,9 +188,11 @@ def main():
     log_path = tempfile.mktemp(prefix="sw-log-")
     out_path = tempfile.mktemp(prefix="sw-out-")
     with open(log_path, "w") as log, open(out_path, "w") as out:
-        # Fast answers (speed 20), and energy enough for the squirrels to outlive the test.
-        server = subprocess.Popen([SERVER, "0", "--seed", "5", "--speed", "20", "--energy", "1000000",
-                                   "--view", "web", "--web-port", "0"], stdout=out, stderr=log)
+        # Fast answers (speed 20), and energy and time for the game to outlive the test, however
+        # slowly it runs (10^7 ticks at speed 20 are 104 minutes).
+        server = subprocess.Popen([SERVER, "0", "--seed", "5", "--speed", "20", "--energy", "10000000",
+                                   "--time-limit", "10000000", "--view", "web", "--web-port", "0"],
+                                  stdout=out, stderr=log)
     browser = None
     try:
         text = lambda: open(log_path).read()
@@ -256,8 +258,8 @@ def main():
             "window.sw && sw.frames > 0 && sw.drawn.squirrels.find(s => s.name === 'Nutty').y === 26 && sw.drawn"))
         check("a second browser watches the same game", watched["squirrels"] == moved["squirrels"])
         n1 = page.eval("sw.frames")
-        time.sleep(0.5)
-        check("the page keeps receiving the state (the clock runs)", page.eval("sw.frames") > n1)
+        check("the page keeps receiving the state (the clock runs)",
+              wait_for("another frame", lambda: page.eval("sw.frames") > n1, 10))
 
         nutty.do("quit")
         skwirl.do("quit")
