@@ -469,9 +469,24 @@ std::optional<Value> parse_complex(Interp& I, std::string_view s, int radix, cha
   return make_rectangular(I, re, *im);
 }
 
+// Racket's extflonums: a decimal real with the exponent marker t (1.5t3,
+// 2#t-1, 1/2t3) or +inf.t -inf.t +nan.t -nan.t. Racket's reader takes them
+// for extflonums, never parts of complex numbers; they are not numbers here.
+bool is_extflonum_syntax(std::string_view s) {
+  bool has_sign = !s.empty() && (s[0] == '+' || s[0] == '-');
+  std::string_view body = has_sign ? s.substr(1) : s;
+  if (ieq(body, "inf.t") || ieq(body, "nan.t")) return has_sign;
+  size_t t = s.find_first_of("tT");
+  if (t == std::string_view::npos || s.find_first_of("tT", t + 1) != std::string_view::npos) return false;
+  std::string as_e(s);
+  as_e[t] = 'e';
+  return is_real_syntax(as_e, 10, false);
+}
+
 }  // namespace
 
 bool is_number_syntax(std::string_view text, int radix) {
+  if (radix == 10 && is_extflonum_syntax(text)) return true;
   size_t i = 0;
   bool exactness = false, radix_given = false;
   while (i < text.size() && text[i] == '#') {

@@ -155,8 +155,8 @@ bool to_uint64(Value a, uint64_t* out);  // nonnegative exact integer that fits
 // `radix` (2..16) is the default radix when no prefix gives one.
 std::optional<Value> parse(Interp& I, std::string_view text, int radix = 10);
 // Would Racket's reader take this text for a number (also a ratio with a
-// zero denominator, which it rejects)? For the printer: such
-// symbols need bars. Allocates nothing.
+// zero denominator, which it rejects, and an extflonum such as 1.5t3, which
+// it reads as one)? For the printer: such symbols need bars. Allocates nothing.
 bool is_number_syntax(std::string_view text, int radix = 10);
 // Racket's spelling; exact numbers in radix 2..16, flonums always decimal.
 std::string to_string(Interp& I, Value a, int radix = 10);

@@ -54,120 +54,6 @@ bool symbol_delimiter(char32_t c) {
   }
 }
 
-bool ascii_digit(char c) { return c >= '0' && c <= '9'; }
-char lower(char c) { return c >= 'A' && c <= 'Z' ? char(c - 'A' + 'a') : c; }
-
-// A recogniser for Racket's decimal number syntax (without # prefixes,
-// which make a symbol need bars anyway). Each function returns the index
-// after the longest match at i, or npos. Extflonums (exponent marker t,
-// +inf.t) are numbers on their own but never parts of complex numbers.
-class NumberSyntax {
- public:
-  explicit NumberSyntax(std::string_view s) : s_(s) {}
-  static constexpr size_t npos = std::string_view::npos;
-
-  bool whole() const {
-    size_t n = s_.size();
-    bool ext = false;
-    size_t r = real(0, &ext);
-    if (r == n) return true;
-    if (ext) return false;
-    bool ext2 = false;
-    if (r != npos && r < n && s_[r] == '@' && real(r + 1, &ext2) == n && !ext2) return true;  // polar
-    if (imaginary(0) == n) return true;                                                      // +2i
-    if (r != npos && imaginary(r) == n) return true;                                         // 1+2i
-    return false;
-  }
-
- private:
-  bool at(size_t i, char c) const { return i < s_.size() && lower(s_[i]) == c; }
-  bool digit_at(size_t i) const { return i < s_.size() && ascii_digit(s_[i]); }
-  bool sign_at(size_t i) const { return i < s_.size() && (s_[i] == '+' || s_[i] == '-'); }
-
-  size_t digits(size_t i) const {  // digit+
-    size_t j = i;
-    while (digit_at(j)) ++j;
-    return j == i ? npos : j;
-  }
-  size_t hashes(size_t i) const {  // #*
-    while (i < s_.size() && s_[i] == '#') ++i;
-    return i;
-  }
-  size_t digits_hash(size_t i) const {  // digit+ #*
-    size_t j = digits(i);
-    return j == npos ? npos : hashes(j);
-  }
-  // inf.0 nan.0 inf.f nan.f inf.t nan.t
-  size_t special(size_t i, bool* ext) const {
-    static const char* const names[] = {"inf.0", "nan.0", "inf.f", "nan.f", "inf.t", "nan.t"};
-    for (const char* name : names) {
-      size_t k = 0;
-      while (name[k] && at(i + k, name[k])) ++k;
-      if (!name[k]) {
-        if (name[4] == 't') *ext = true;
-        return i + k;
-      }
-    }
-    return npos;
-  }
-  size_t simple(size_t i) const {
-    size_t best = npos;
-    auto take = [&](size_t j) { if (j != npos && (best == npos || j > best)) best = j; };
-    // digits# [.] #*
-    size_t a = digits_hash(i);
-    if (a != npos) {
-      take(a);
-      if (at(a, '.')) take(hashes(a + 1));
-      // digits# / digits#
-      if (at(a, '/')) take(digits_hash(a + 1));
-    }
-    // [digits] . digits#
-    size_t b = digits(i);
-    size_t dot = b == npos ? i : b;
-    if (at(dot, '.')) take(digits_hash(dot + 1));
-    return best;
-  }
-  size_t unsigned_real(size_t i, bool* ext) const {
-    size_t j = simple(i);
-    if (j == npos) return npos;
-    // exponent: e d f s l t, optional sign, digits
-    if (j < s_.size()) {
-      char m = lower(s_[j]);
-      if (m == 'e' || m == 'd' || m == 'f' || m == 's' || m == 'l' || m == 't') {
-        size_t k = j + 1;
-        if (sign_at(k)) ++k;
-        size_t e = digits(k);
-        if (e != npos) {
-          if (m == 't') *ext = true;
-          return e;
-        }
-      }
-    }
-    return j;
-  }
-  size_t real(size_t i, bool* ext) const {
-    if (sign_at(i)) {
-      size_t sp = special(i + 1, ext);
-      if (sp != npos) return sp;
-      return unsigned_real(i + 1, ext);
-    }
-    return unsigned_real(i, ext);
-  }
-  // sign [ureal | special] i
-  size_t imaginary(size_t i) const {
-    if (!sign_at(i)) return npos;
-    size_t k = i + 1;
-    bool ext = false;
-    size_t sp = special(k, &ext);
-    if (sp != npos) k = sp;
-    else if (size_t u = unsigned_real(k, &ext); u != npos) k = u;
-    if (ext) return npos;
-    return at(k, 'i') ? k + 1 : npos;
-  }
-
-  std::string_view s_;
-};
-
 // Write a symbol-like name; `keyword` drops the rules that only matter for
 // symbols (a keyword never reads as a number).
 bool plain_ascii_name(std::string_view name) {
@@ -180,7 +66,7 @@ bool plain_ascii_name(std::string_view name) {
 void write_name(std::string& out, std::string_view name, bool keyword) {
   // The usual case: printable ASCII, no delimiter, no leading #.
   if (!name.empty() && name[0] != '#' && name != "." && plain_ascii_name(name) &&
-      (keyword || !text_reads_as_number(name))) {
+      (keyword || !num::is_number_syntax(name))) {
     out += name;
     return;
   }
@@ -193,7 +79,7 @@ void write_name(std::string& out, std::string_view name, bool keyword) {
   }
   if (!cps.empty() && cps[0] == '#' && !(cps.size() >= 2 && cps[1] == '%')) special = true;
   if (name == ".") special = true;
-  if (!keyword && !special && text_reads_as_number(name)) special = true;
+  if (!keyword && !special && num::is_number_syntax(name)) special = true;
   if (!special) {
     out += name;
     return;
@@ -213,8 +99,6 @@ void write_name(std::string& out, std::string_view name, bool keyword) {
 }
 
 }  // namespace
-
-bool text_reads_as_number(std::string_view text) { return !text.empty() && NumberSyntax(text).whole(); }
 
 void write_string_literal(std::string& out, const char32_t* s, size_t n) {
   out += '"';

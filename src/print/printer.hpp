@@ -24,8 +24,6 @@ void write_char_literal(std::string& out, char32_t c);
 void write_symbol(std::string& out, std::string_view name);
 // A keyword as write shows it: #:k, #:|a b|.
 void write_keyword(std::string& out, std::string_view name);
-// Would this text read as a number (so a symbol of that name needs bars)?
-bool text_reads_as_number(std::string_view text);
 
 // The name Racket gives an anonymous lambda read from a source file: its
 // path, completed with the current directory and shortened to "..." and its

@@ -13,6 +13,7 @@
 #include "print/pretty.hpp"
 #include "print/printer.hpp"
 #include "data/hash.hpp"
+#include "data/numbers.hpp"
 #include "data/structs.hpp"
 
 using namespace ergo;
@@ -78,10 +79,10 @@ TEST_CASE("a one-line attempt stops once past its limit", "[printer]") {
 TEST_CASE("number syntax decides which symbols need bars", "[printer]") {
   for (const char* n : {"1", "-1", "+1", "1.5", ".5", "1.", "1e3", "1E3", "1d3", "1t3", "1/2", "1#", "1#.#", "1/2e3",
                         "+inf.0", "-nan.0", "+inf.t", "+i", "-i", "1+2i", "1-i", "+inf.0i", "1@2", "1/0", "1e1000"})
-    CHECK(text_reads_as_number(n));
+    CHECK(num::is_number_syntax(n));
   for (const char* n : {"", "+", "-", ".", "...", "1e", "1e+", "1.2.3", "1/2/3", "inf.0", "+.e1", "-.", "1i", "12a",
                         "1+2", "1t3+2i", "+inf.ti", "1@", ".#", "0x10", "1_000"})
-    CHECK(!text_reads_as_number(n));
+    CHECK(!num::is_number_syntax(n));
 }
 
 TEST_CASE("symbols and keywords are written so they read back", "[printer]") {
