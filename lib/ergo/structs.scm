@@ -5,3 +5,10 @@
 (define (%struct-field-caller super k)
   (let ((i (+ k (if super (%struct-type-field-count super) 0))))
     (lambda (self . args) (apply (%struct-ref self i) args))))
+
+;; Continuation marks are not kept: (current-continuation-marks) is an empty
+;; mark set, so that (raise (make-exn:fail message (current-continuation-marks)))
+;; works as in Racket.
+(struct continuation-mark-set ())
+(define %empty-continuation-marks (continuation-mark-set))
+(define (current-continuation-marks . prompt-tag) %empty-continuation-marks)

@@ -316,6 +316,16 @@ void trie_collect(Value node, std::vector<std::pair<Value, Value>>& out) {
   for (uint32_t s = 0; s < nc; ++s) trie_collect(n->vals[2 * nd + s], out);
 }
 
+// Depth-first, subnodes before entries: the order of Racket CS's fold over
+// a table (hash-map, hash-for-each, hash->list, hash-values).
+void trie_fold_collect(Value node, std::vector<std::pair<Value, Value>>& out) {
+  if (!node.is_object()) return;
+  Generic* n = node_of(node);
+  uint32_t nd = ndata(n), nc = nchildren(n);
+  for (uint32_t s = 0; s < nc; ++s) trie_fold_collect(n->vals[2 * nd + s], out);
+  for (uint32_t i = 0; i < nd; ++i) out.emplace_back(n->vals[2 * i], n->vals[2 * i + 1]);
+}
+
 Value& trie_root(Value h) { return as_generic(h)->vals[0]; }
 
 Value new_immutable(Interp& I, HashKind kind, Value root, uint32_t count) {
@@ -603,11 +613,13 @@ void hash_entries(Value h, std::vector<std::pair<Value, Value>>& out, HashOrder 
       Value* e = vector_data(entries) + 3 * i;
       if (!e[1].is_empty_slot()) out.emplace_back(e[1], e[2]);
     }
+  } else if (order == HashOrder::Fold) {
+    trie_fold_collect(trie_root(h), out);
   } else {
     trie_collect(trie_root(h), out);
   }
   auto first = out.begin() + start;
-  if (order == HashOrder::Table || first == out.end()) return;
+  if (order == HashOrder::Table || order == HashOrder::Fold || first == out.end()) return;
   int kind = orderable_kind(first->first);
   for (auto it = first; it != out.end(); ++it) {
     int k = orderable_kind(it->first);

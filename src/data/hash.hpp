@@ -61,7 +61,10 @@ size_t hash_count(Value h);
 
 // The orders in which Racket lists the entries of a table.
 enum class HashOrder {
-  Table,   // the table's own order (see above): hash-keys, hash-map, ...
+  Table,   // the table's own order (see above): hash-keys, in-hash, ...
+  Fold,    // hash-values, hash->list, hash-map, hash-for-each: for an
+           // immutable table, subnodes before entries (Racket CS folds its
+           // tries so); for a mutable one the same as Table
   Write,   // write, display and print: sorted when the keys are all reals,
            // all symbols, all keywords, all strings or all byte strings;
            // the table's order otherwise

@@ -23,6 +23,7 @@ Value make_struct_type(Interp& I, Value name, Value super, uint32_t own_fields, 
   info->transparent = transparent;
   info->mutable_fields = mutable_fields;
   info->prefab = false;
+  info->racket_set = false;
   return Value::object(g);
 }
 

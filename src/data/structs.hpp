@@ -36,6 +36,9 @@ struct StructTypeInfo {
   bool transparent;      // #:transparent (prints its fields, equal? by fields)
   bool mutable_fields;   // #:mutable on the whole type
   bool prefab;
+  bool racket_set;      // the type of racket/set's sets (lib/ergo/sets.scm): one
+                        // field, the hash table whose keys are the elements; the
+                        // printer shows (set ...) or #<set: ...>, `for` iterates the keys
 };
 
 inline StructTypeInfo* struct_type_info(Value st) {
@@ -46,6 +49,12 @@ inline Value* struct_fields(Value s) { return as_generic(s)->vals + 1; }
 inline size_t struct_nfields(Value s) { return as_generic(s)->nvals - 1; }
 inline Value struct_type_name(Value st) { return as_generic(st)->vals[kStName]; }
 inline Value struct_type_super(Value st) { return as_generic(st)->vals[kStSuper]; }
+
+// A racket/set set (see StructTypeInfo::racket_set), and its hash table.
+inline bool is_racket_set(Value v) {
+  return is_type(v, Type::Struct) && struct_type_info(struct_type_of(v))->racket_set;
+}
+inline Value racket_set_table(Value set) { return struct_fields(set)[0]; }
 
 // Create a struct type (no automatic fields, no guard, no procedure).
 Value make_struct_type(Interp& I, Value name, Value super, uint32_t own_fields, bool transparent,

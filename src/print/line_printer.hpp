@@ -96,6 +96,7 @@ struct PrintSeq {
     HashFlat,     // src: a hash table; key value key value ... (constructor notation)
     HashEntries,  // src: a hash table; one (key . value) item per entry
     Entry,        // one hash entry: src the key, aux the value (a dotted tail, never a list)
+    SetElements,  // src: a racket/set set's hash table; its keys
   };
   enum ItemKind : uint8_t { End, Element, EntryItem, Tail };
   struct Item {
@@ -111,6 +112,7 @@ struct PrintSeq {
   const char* marker = nullptr;  // constructor name
   Value marker_name;         // struct name symbol (written with write), or empty
   bool marker_struct_prefix = false;  // "struct:" before marker_name
+  bool angle = false;        // opens with "#<" and closes with ">" (#<set: 1 2>), not parentheses
   const std::vector<std::pair<Value, Value>>* order = nullptr;  // hash entries in printing order (reachable through src)
 
   bool has_marker() const { return marker || !marker_name.is_empty_slot(); }
@@ -208,6 +210,8 @@ class LinePrinter {
   // order: sorted when every key is a boolean, character, real number,
   // symbol, keyword, string, null, void or eof; insertion order otherwise.
   const std::vector<std::pair<Value, Value>>& hash_order(Value h);
+  // The elements of a racket/set set's table in printing order (the table's own).
+  const std::vector<std::pair<Value, Value>>& set_order(Value table);
   // The label prefix of a compound: writes "#n#" and returns true when v was
   // printed before, or writes "#n=" when v is labelled and seen first.
   bool write_label(PrintOut& out, Value v);
@@ -243,6 +247,7 @@ class LinePrinter {
   PrintFlavor flavor_;
   SeqFrameStack<Frame> frames_;
   std::unordered_map<const Object*, std::vector<std::pair<Value, Value>>> hash_orders_;
+  std::unordered_map<const Object*, std::vector<std::pair<Value, Value>>> set_orders_;
 };
 
 }  // namespace ergo

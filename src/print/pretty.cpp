@@ -337,10 +337,14 @@ class PrettyPrinter {
   // (item1
   //  item2
   //  item3)
+  //
+  // #<set:
+  //  item1
+  //  item2>
   void pp_list(PrintOut& out, const PrintSeq& seq, size_t extra, Layout item, bool check, Quoting q) {
-    out.put("(");
+    out.put(seq.angle ? "#<" : "(");
     size_t col = out.column();
-    push(down_frame(seq, col, col, extra, item, false, check, false, q));
+    push(down_frame(seq, col, seq.angle ? col - 1 : col, extra, item, false, check, false, q));
   }
 
   // (head item1
@@ -469,7 +473,7 @@ class PrettyPrinter {
     PrintSeq::Item it = line_.next_item(seq);
     switch (it.kind) {
       case PrintSeq::End:
-        out.put(")");
+        out.put(seq.angle ? ">" : ")");
         pop();
         return;
       case PrintSeq::Element:

@@ -49,6 +49,17 @@ bool child_of(Value v, uint32_t i, Value* out, HashChildren& hc) {
       *out = box_value(v);
       return true;
     case Type::Struct:
+      if (is_racket_set(v)) {  // its parts are its elements
+        Value table = racket_set_table(v);
+        if (hc.table != table.as_object()) {
+          hc.table = table.as_object();
+          hc.entries.clear();
+          hash_entries(table, hc.entries, HashOrder::Table);
+        }
+        if (i >= hc.entries.size()) return false;
+        *out = hc.entries[i].first;
+        return true;
+      }
       if (i >= struct_nfields(v)) return false;
       *out = struct_fields(v)[i];
       return true;

@@ -299,36 +299,6 @@ std::string procedure_label(Value f) {
   return "#<procedure:" + n + ">";
 }
 
-// Hash keys that Racket orders when printing: rank of the kind, or -1.
-int orderable_rank(Value k) {
-  if (k.is_bool()) return 0;
-  if (k.is_char()) return 1;
-  if (num::is_real(k)) return 2;
-  if (is_symbol(k)) return 3;
-  if (is_keyword(k)) return 4;
-  if (is_string(k)) return 5;
-  if (k.is_null()) return 6;
-  if (k.is_void()) return 7;
-  if (k.is_eof()) return 8;
-  return -1;
-}
-
-bool orderable_less(Interp& I, Value a, Value b) {
-  int ra = orderable_rank(a), rb = orderable_rank(b);
-  if (ra != rb) return ra < rb;
-  switch (ra) {
-    case 0: return a.is_false() && b.is_true();
-    case 1: return a.as_char() < b.as_char();
-    case 2: return num::compare(I, a, b, "hash-map") < 0;
-    case 3: return symbol_name(a) < symbol_name(b);
-    case 4: return keyword_name(a) < keyword_name(b);
-    case 5:
-      return std::u32string_view(string_data(a), string_length(a)) <
-             std::u32string_view(string_data(b), string_length(b));
-    default: return false;
-  }
-}
-
 // ",@x" reads as unquote-splicing, so (unquote @x) prints as ", @x".
 bool needs_space_after_unquote(std::string_view prefix, Value body, bool display) {
   if ((prefix != "," && prefix != "#,") || !is_symbol(body)) return false;
@@ -344,6 +314,16 @@ const char* hash_constructor(Value h) {
     case HashKind::Eqv: return "hasheqv";
     default: return "hash";
   }
+}
+
+// A set's constructor (print style) or, with angle, the name after "#<".
+const char* set_constructor(Value table, bool angle) {
+  static const char* const names[2][2][3] = {
+      {{"seteq", "seteqv", "set"}, {"mutable-seteq", "mutable-seteqv", "mutable-set"}},
+      {{"seteq:", "seteqv:", "set:"}, {"mutable-seteq:", "mutable-seteqv:", "mutable-set:"}}};
+  const HashInfo* info = hash_info(table);
+  int kind = info->kind == HashKind::Eq ? 0 : info->kind == HashKind::Eqv ? 1 : 2;
+  return names[angle][info->is_mutable][kind];
 }
 
 }  // namespace
@@ -437,6 +417,12 @@ const std::vector<std::pair<Value, Value>>& LinePrinter::hash_order(Value h) {
   return it->second;
 }
 
+const std::vector<std::pair<Value, Value>>& LinePrinter::set_order(Value table) {
+  auto [it, fresh] = set_orders_.try_emplace(table.as_object());
+  if (fresh) hash_entries(table, it->second, HashOrder::Table);
+  return it->second;
+}
+
 void LinePrinter::write_marker(PrintOut& out, const PrintSeq& seq) {
   if (seq.marker) {
     out.put(seq.marker);
@@ -496,6 +482,11 @@ PrintSeq::Item LinePrinter::next_item(PrintSeq& seq) {
       if (seq.index >= order.size()) return {PrintSeq::End, Value(), Value()};
       const auto& e = order[seq.index++];
       return {PrintSeq::EntryItem, e.first, e.second};
+    }
+    case PrintSeq::SetElements: {
+      const auto& order = *seq.order;
+      if (seq.index >= order.size()) return {PrintSeq::End, Value(), Value()};
+      return {PrintSeq::Element, order[seq.index++].first, Value()};
     }
     case PrintSeq::Entry:
       if (seq.index == 0) {
@@ -563,6 +554,15 @@ LinePrinter::Opened LinePrinter::open_compound(PrintOut& out, Value v, Quoting q
       }
       return o;
     case Type::Struct: {
+      if (is_racket_set(v)) {
+        // (set 1 2) where constructor notation applies, else #<set: 1 2>
+        seq.kind = PrintSeq::SetElements;
+        seq.src = racket_set_table(v);
+        seq.order = &set_order(seq.src);
+        seq.angle = q != Quoting::Unquoted;
+        seq.marker = set_constructor(seq.src, seq.angle);
+        return o;
+      }
       Value st = struct_type_of(v);
       bool prefab = struct_type_info(st)->prefab;
       if (prefab) o.quoting = to_quoted(out, q, v);
@@ -816,7 +816,7 @@ void LinePrinter::start(PrintOut& out, Value v, Quoting q) {
       q = o.quoting;
       continue;
     }
-    out.put("(");
+    out.put(o.seq.angle ? "#<" : "(");
     write_marker(out, o.seq);
     push(Frame{o.seq, o.quoting, !o.seq.has_marker(), false, false});
     return;
@@ -885,7 +885,7 @@ void LinePrinter::step(PrintOut& out) {
   PrintSeq::Item item = next_item(seq);
   switch (item.kind) {
     case PrintSeq::End:
-      out.put(")");
+      out.put(seq.angle ? ">" : ")");
       pop();
       return;
     case PrintSeq::Element:

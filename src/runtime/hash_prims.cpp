@@ -183,7 +183,8 @@ enum class Part { Keys, Values, Pairs };
 Value entries_list(Interp& I, const char* who, Value* a, int n, Part part) {
   if (!is_hash(a[0])) throw_wrong_type(I, who, "hash?", a[0]);
   std::vector<std::pair<Value, Value>> entries;
-  hash_entries(a[0], entries, n > 1 && a[1].is_true() ? HashOrder::Pretty : HashOrder::Table);
+  HashOrder unsorted = part == Part::Keys ? HashOrder::Table : HashOrder::Fold;
+  hash_entries(a[0], entries, n > 1 && a[1].is_true() ? HashOrder::Pretty : unsorted);
   Value l = kNull;
   for (size_t i = entries.size(); i-- > 0;) {
     auto [k, v] = entries[i];

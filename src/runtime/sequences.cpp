@@ -6,6 +6,7 @@
 #include "print/printer.hpp"
 #include "data/hash.hpp"
 #include "data/numbers.hpp"
+#include "data/structs.hpp"
 
 namespace ergo {
 
@@ -166,7 +167,7 @@ Value indexed_ref(Interp& I, Value s, Value i) {
 }
 
 void hash_rows(Interp& I, Value h, int mode, RootedValues& out) {
-  hash_each(h, [&](Value k, Value v) {
+  hash_each_in(h, HashOrder::Table, [&](Value k, Value v) {
     switch (mode) {
       case kHashKeys: out.push_back(k); break;
       case kHashValues: out.push_back(v); break;
@@ -245,6 +246,11 @@ Value p_for_seq(Interp& I, Value* a, int) {
   }
   if (is_vector(s) || is_string(s)) return s;
   if (is_hash(s)) result_arity(I, 1, 2);
+  if (is_racket_set(s)) {
+    RootedValues keys(I.heap);
+    hash_rows(I, racket_set_table(s), kHashKeys, keys);
+    return I.list_from(keys.vec().data(), keys.size());
+  }
   if (is_sequence_object(s)) {
     switch (seq_kind(s)) {
       case SeqKind::List: return seq_field(s, 1);
@@ -317,6 +323,7 @@ Value p_for_seq_rows(Interp& I, Value* a, int) {
   if (!ok) {
     // validate that it is a sequence at all, then report the arity
     bool seq = is_pair(s) || s.is_null() || is_vector(s) || is_string(s) || is_hash(s) || is_sequence_object(s) ||
+               is_racket_set(s) ||
                (num::is_number(s) && num::is_exact_integer(s) && num::sign(I, s, "for") >= 0);
     if ((is_pair(s) || s.is_null()) && !is_proper_list(s)) seq = false;
     if (!seq) not_a_sequence(I, s, print_to_string(I, a[2], PrintStyle::Display));
@@ -449,7 +456,7 @@ Value p_in_hash_pairs(Interp& I, Value* a, int) { return hash_sequence(I, a[0], 
 
 bool is_sequence_value(Interp& I, Value s) {
   if (is_pair(s) || s.is_null()) return is_proper_list(s);
-  if (is_vector(s) || is_string(s) || is_hash(s) || is_sequence_object(s)) return true;
+  if (is_vector(s) || is_string(s) || is_hash(s) || is_sequence_object(s) || is_racket_set(s)) return true;
   return num::is_number(s) && num::is_exact_integer(s) && num::sign(I, s, "sequence?") >= 0;
 }
 
@@ -534,6 +541,10 @@ void sequence_elements(Interp& I, Value s, RootedValues& out, const std::string&
     return;
   }
   if (is_hash(s)) result_arity(I, 1, 2);
+  if (is_racket_set(s)) {
+    hash_rows(I, racket_set_table(s), kHashKeys, out);
+    return;
+  }
   if (is_sequence_object(s)) {
     switch (seq_kind(s)) {
       case SeqKind::List: sequence_elements(I, seq_field(s, 1), out, who); return;

@@ -7,7 +7,8 @@ namespace ergo {
 
 // What a `for` clause may iterate over when its kind is known only at run
 // time: a proper list, an exact nonnegative integer n (0..n-1), a vector, a
-// string, a hash table (two values: key and value), or a sequence object made
+// string, a hash table (two values: key and value), a racket/set set (its
+// elements, see StructTypeInfo::racket_set), or a sequence object made
 // by in-range, in-list, in-naturals, in-vector, in-string, in-hash,
 // in-hash-keys, in-hash-values, in-hash-pairs, in-indexed or in-value.
 //

@@ -160,6 +160,15 @@ Value p_struct_type_field_count(Interp& I, Value* a, int) {
   return Value::fixnum(struct_type_info(check_type(I, "%struct-type-field-count", a[0]))->nfields);
 }
 
+// (%struct-type-is-set! type): type is racket/set's set type (see
+// StructTypeInfo::racket_set); it must have one field, the table.
+Value p_struct_type_is_set(Interp& I, Value* a, int) {
+  Value st = check_type(I, "%struct-type-is-set!", a[0]);
+  if (struct_type_info(st)->nfields != 1) throw_wrong_type(I, "%struct-type-is-set!", "one-field struct type", st);
+  struct_type_info(st)->racket_set = true;
+  return kVoid;
+}
+
 // (%struct-copy type s '((field . value) ...))
 Value p_struct_copy(Interp& I, Value* a, int) {
   Value st = check_type(I, "struct-copy", a[0]);
@@ -216,6 +225,7 @@ const PrimDef kStructPrims[] = {
     {"%struct-mutator", p_struct_mutator, 3, 3},
     {"%struct-ref", p_struct_ref_any, 2, 2},
     {"%struct-type-field-count", p_struct_type_field_count, 1, 1},
+    {"%struct-type-is-set!", p_struct_type_is_set, 1, 1},
     {"%struct-copy", p_struct_copy, 3, 3},
     {"struct?", p_struct_p, 1, 1},
     {"struct-type?", p_struct_type_p, 1, 1},
