@@ -1,5 +1,5 @@
 ;;; sets.scm — racket/set (hash sets, and lists as sets), racket/dict on hashes and association lists,
-;;; and racket/list's shuffle, cartesian-product and group-by.
+;;; and racket/list's shuffle, cartesian-product, permutations, combinations and group-by.
 
 ;; --- sets -------------------------------------------------------------------------
 ;; A hash set is a %set struct around a hash table whose keys are the elements:
@@ -258,6 +258,58 @@
 (define (cartesian-product . ls)
   (if (null? ls) '(()) (let ((rest (apply cartesian-product (cdr ls))))
                          (append-map (lambda (x) (map (lambda (r) (cons x r)) rest)) (car ls)))))
+;; Permutations in Racket's order: the first is l itself, the last its
+;; reverse, and reversing each permutation of (reverse l) gives them in
+;; lexicographic order (of positions, so equal elements are not merged).
+(define (%next-permutation! p)  ; p: a vector of indices; #f after the last
+  (let ([n (vector-length p)])
+    (let find ([i (- n 2)])
+      (cond [(< i 0) #f]
+            [(>= (vector-ref p i) (vector-ref p (+ i 1))) (find (- i 1))]
+            [else
+             (let pick ([j (- n 1)])
+               (if (> (vector-ref p j) (vector-ref p i))
+                   (let ([t (vector-ref p i)])
+                     (vector-set! p i (vector-ref p j))
+                     (vector-set! p j t))
+                   (pick (- j 1))))
+             (let flip ([a (+ i 1)] [b (- n 1)])
+               (when (< a b)
+                 (let ([t (vector-ref p a)])
+                   (vector-set! p a (vector-ref p b))
+                   (vector-set! p b t)
+                   (flip (+ a 1) (- b 1)))))
+             #t]))))
+(define (%permutations who l)
+  (unless (list? l) (raise-argument-error who "list?" l))
+  (let* ([v (list->vector (reverse l))]
+         [p (build-vector (vector-length v) values)])
+    (define (current) (for/fold ([acc '()]) ([i (in-vector p)]) (cons (vector-ref v i) acc)))
+    (let loop ([acc (list (current))])
+      (if (%next-permutation! p) (loop (cons (current) acc)) (reverse acc)))))
+(define (permutations l) (%permutations 'permutations l))
+;; A list, so built in full (Racket's is lazy).
+(define (in-permutations l) (%permutations 'in-permutations l))
+
+;; Combinations in Racket's order: all of them as binary counting over the
+;; positions (the first element is the lowest bit); k of them in
+;; lexicographic order of positions.
+(define (%combinations l k)
+  (unless (list? l) (raise-argument-error 'in-combinations "list?" l))
+  (when (and k (not (exact-nonnegative-integer? k)))
+    (raise-argument-error 'in-combinations "exact-nonnegative-integer?" 1 l k))
+  (define (choose l k)
+    (cond [(= k 0) '(())]
+          [(null? l) '()]
+          [else (append (map (lambda (c) (cons (car l) c)) (choose (cdr l) (- k 1)))
+                        (choose (cdr l) k))]))
+  (if k
+      (choose l k)
+      (for/fold ([subsets '(())]) ([x (in-list l)])
+        (append subsets (map (lambda (s) (append s (list x))) subsets)))))
+(define (combinations l [k #f]) (%combinations l k))
+(define (in-combinations l [k #f]) (%combinations l k))
+
 ;; The elements grouped by (key x), groups in order of first appearance.
 (define (group-by key l [same? equal?])
   (let loop ((l l) (groups '()))

@@ -1,6 +1,8 @@
 // reader.cpp — tokens and data: lists, strings, characters, numbers, # syntax, datum labels.
 #include "read/reader.hpp"
 
+#include <cstdlib>
+#include <new>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -523,43 +525,90 @@ namespace {
 // datum they apply to.
 enum class FrameKind { List, Prefix, Box, DatumComment, Label };
 
+// Frames are kept small (32 bytes) and a List frame allocates nothing until
+// its first item arrives, so that 10^7 open parentheses cost one frame each
+// and no heap data.
 struct Frame {
-  FrameKind kind;
-  Reader::Compound compound = Reader::Compound::List;
-  char32_t open = 0;
+  Value record = kNull;              // (head . last pair) of a List once it has an item,
+                                     // (symbol . ()) of a Prefix; () otherwise
+  union {
+    const char* text = "";           // Hash: which kind; Prefix: the prefix as written
+    uint64_t label;                  // Label
+  };
   uint32_t line = 0, col = 0;
+  char32_t open = 0;
+  FrameKind kind = FrameKind::List;
+  Reader::Compound compound = Reader::Compound::List;
   bool dotted = false;               // List: the datum after `.` was read
   bool want_tail = false;            // List: `.` was read, the tail comes next
-  Value record;                      // (head . last pair) of a List, (symbol . ()) of a Prefix
-  uint64_t label = 0;                // Label
-  const char* text = "";             // Hash: which kind; Prefix: the prefix as written
+};
+
+// A stack of frames in chunks of doubling size (64, 128, 256, ... frames):
+// growing it never copies frames, a shallow stack costs one small chunk, and
+// the untouched part of the last chunk is never written.
+class FrameStack {
+ public:
+  FrameStack() = default;
+  FrameStack(const FrameStack&) = delete;
+  FrameStack& operator=(const FrameStack&) = delete;
+  ~FrameStack() {
+    for (Frame* c : chunks_) std::free(c);
+  }
+  bool empty() const { return size_ == 0; }
+  size_t size() const { return size_; }
+  Frame& back() { return at(size_ - 1); }
+  Frame& at(size_t i) {
+    // chunk c holds the frames from kFirst * (2^c - 1) on
+    size_t j = i / kFirst + 1;
+    int c = 63 - __builtin_clzll(j);
+    return chunks_[size_t(c)][i - kFirst * ((size_t(1) << c) - 1)];
+  }
+  void push_back(const Frame& f) {
+    size_t j = size_ / kFirst + 1;
+    size_t c = size_t(63 - __builtin_clzll(j));
+    if (c == chunks_.size()) {
+      void* mem = std::malloc((kFirst << c) * sizeof(Frame));
+      if (!mem) throw std::bad_alloc();
+      chunks_.push_back(static_cast<Frame*>(mem));
+    }
+    new (&chunks_[c][size_ - kFirst * ((size_t(1) << c) - 1)]) Frame(f);
+    ++size_;
+  }
+  void pop_back() { --size_; }
+
+ private:
+  static constexpr size_t kFirst = 64;
+  std::vector<Frame*> chunks_;
+  size_t size_ = 0;
 };
 
 }  // namespace
 
 Value Reader::read() {
-  std::vector<Frame> stack;
+  FrameStack stack;
   // Each frame's Values (a List's head and last pair, a Prefix's symbol)
   // are the car and cdr of its record, a pair on the heap list `records`
   // (innermost first), so that a deep stack is traced by the collector like
-  // any old data, not rescanned as roots at every collection.
+  // any old data, not rescanned as roots at every collection. Only frames
+  // that have a record are on that list; a List frame gets its record when
+  // its first item arrives, while it is the innermost frame, so the list
+  // stays in stack order.
   RootedValue records(I.heap, kNull);
   RootedValues keep(I.heap);  // the label placeholders and data
-  auto push_frame = [&](Frame f, Value a, Value b) {
-    Value record = I.heap.cons(a, b);
-    records.set(I.heap.cons(record, records.get()));
-    f.record = record;
-    stack.push_back(f);
+  auto give_record = [&](Frame& f, Value a, Value b) {
+    f.record = I.heap.cons(a, b);
+    records.set(I.heap.cons(f.record, records.get()));
   };
+  auto push_frame = [&](const Frame& f) { stack.push_back(f); };
   auto pop_frame = [&]() {
-    records.set(cdr(records.get()));
+    if (is_pair(stack.back().record)) records.set(cdr(records.get()));
     stack.pop_back();
   };
   std::unordered_map<uint64_t, Value> labels;        // label -> datum (or its placeholder)
   std::unordered_set<uint64_t> placeholder_bits;     // placeholders still to be replaced
   std::vector<std::pair<Value, Value>> patches;      // placeholder -> datum, for the final walk
   auto finish_list = [&](Frame& f) -> Value {
-    Value head = car(f.record);
+    Value head = is_pair(f.record) ? car(f.record) : kNull;
     switch (f.compound) {
       case Compound::List: return head;
       case Compound::Vector: {
@@ -595,7 +644,8 @@ Value Reader::read() {
     switch (t.kind) {
       case TokKind::Eof:
         if (stack.empty()) return kEof;
-        for (auto it = stack.rbegin(); it != stack.rend(); ++it) {
+        for (size_t k = stack.size(); k-- > 0;) {
+          Frame* it = &stack.at(k);
           if (it->kind != FrameKind::List) continue;
           std::string o = utf8_of(it->open), w = utf8_of(closer_for(it->open));
           if (it->compound == Compound::Vector) o = "#" + o;
@@ -624,7 +674,7 @@ Value Reader::read() {
         f.line = t.line;
         f.col = t.col;
         f.text = t.text;
-        push_frame(f, kNull, kNull);
+        push_frame(f);
         break;
       }
       case TokKind::Close: {
@@ -643,7 +693,7 @@ Value Reader::read() {
       case TokKind::Dot: {
         if (stack.empty() || stack.back().kind != FrameKind::List) fail("illegal use of `.`");
         Frame& f = stack.back();
-        if (car(f.record).is_null() || f.want_tail || f.compound != Compound::List) fail("illegal use of `.`");
+        if (!is_pair(f.record) || f.want_tail || f.compound != Compound::List) fail("illegal use of `.`");
         f.want_tail = true;
         break;
       }
@@ -653,7 +703,8 @@ Value Reader::read() {
         f.text = t.text;
         f.line = t.line;
         f.col = t.col;
-        push_frame(f, t.value, kNull);
+        push_frame(f);
+        give_record(stack.back(), t.value, kNull);
         break;
       }
       case TokKind::Box:
@@ -662,7 +713,7 @@ Value Reader::read() {
         f.kind = t.kind == TokKind::Box ? FrameKind::Box : FrameKind::DatumComment;
         f.line = t.line;
         f.col = t.col;
-        push_frame(f, kNull, kNull);
+        push_frame(f);
         break;
       }
       case TokKind::LabelDef: {
@@ -678,7 +729,7 @@ Value Reader::read() {
         f.label = t.label;
         f.line = t.line;
         f.col = t.col;
-        push_frame(f, kNull, kNull);
+        push_frame(f);
         break;
       }
       case TokKind::LabelRef: {
@@ -704,12 +755,12 @@ Value Reader::read() {
             f.dotted = true;
           } else {
             Value cell = I.heap.cons(datum, kNull);
-            if (car(f.record).is_null()) {
-              I.heap.set_car(f.record, f.compound == Compound::List ? locate(cell, f.line, f.col) : cell);
+            if (!is_pair(f.record)) {
+              give_record(f, f.compound == Compound::List ? locate(cell, f.line, f.col) : cell, cell);
             } else {
               I.heap.set_cdr(cdr(f.record), cell);
+              I.heap.set_cdr(f.record, cell);
             }
-            I.heap.set_cdr(f.record, cell);
           }
           have = false;
           break;
