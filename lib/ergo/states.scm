@@ -55,7 +55,7 @@
        (let loop ((r #t))
          (if (%ergo-next! sc)
              (let ((v e))
-               (if v (loop v) #f))
+               (if v (loop v) (begin (%ergo-hide-fluents!) #f)))
              r))))))
 
 ;; (known? e): known to be true: e in every possible state.

@@ -158,6 +158,11 @@ void Interp::set_global(Value cell, Value v) {
 }
 
 void Interp::throw_undefined_global(Value symbol) {
+  if (ergo && ergo->hidden_fluent(symbol))
+    throw_exn(*this, ExnKind::Fail,
+              std::string(symbol_name(symbol)) +
+                  ": a fluent read outside a knowledge form; after define-states it has a value in each "
+                  "possible state: ask with known?, possible-values or belief");
   throw_exn(*this, ExnKind::Variable,
             std::string(symbol_name(symbol)) +
                 ": undefined;\n cannot reference an identifier before its definition\n  in module: top-level");

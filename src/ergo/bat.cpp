@@ -11,6 +11,36 @@ namespace ergo {
 
 ErgoState::ErgoState(Interp& interp) : I(interp), trail_(interp.heap) { I.heap.add_root_scanner(this); }
 
+FluentsShownScope::FluentsShownScope(ErgoState& e) : E(e) { ++E.planners_running; }
+FluentsShownScope::~FluentsShownScope() {
+  if (--E.planners_running == 0) E.hide_fluents();
+}
+
+void ErgoState::hide_fluents() {
+  if (!multi() || planners_running > 0) return;
+  size_t w = states::width(states);
+  for (size_t k = 0; k < w && k < fluents.size(); ++k)
+    I.heap.store(fluents[k].as_object(), &cell_value(fluents[k]), kUndefined);
+}
+
+void ErgoState::show_fluents() {
+  if (!multi()) return;
+  if (states::count(states) > 0) {
+    states::load(I, states, 0);
+    return;
+  }
+  for (Value cell : fluents)
+    if (cell_value(cell).is_undefined()) I.heap.store(cell.as_object(), &cell_value(cell), kFalse);
+}
+
+bool ErgoState::hidden_fluent(Value symbol) const {
+  if (!multi()) return false;
+  size_t w = states::width(states);
+  for (size_t k = 0; k < w && k < fluents.size(); ++k)
+    if (cell_symbol(fluents[k]) == symbol) return cell_value(fluents[k]).is_undefined();
+  return false;
+}
+
 ErgoState::~ErgoState() { I.heap.remove_root_scanner(this); }
 
 ErgoState& ergo_state(Interp& I) { return *I.ergo; }
@@ -365,6 +395,7 @@ Value p_display_execution(Interp& I, Value* a, int) {
 }
 
 Value p_reset_states(Interp& I, Value*, int) {
+  ergo_state(I).show_fluents();
   ergo_state(I).states = kFalse;
   return kVoid;
 }

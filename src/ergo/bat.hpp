@@ -50,6 +50,14 @@ struct ActionInfo {
 // choice point undoes the entries above the mark it saved, newest first.
 // Without a choice point nothing can be undone by search, so nothing is
 // recorded. ergo-do and save-state-excursion restore fluents from a snapshot.
+class ErgoState;
+// A planner's run: hide_fluents does nothing meanwhile (see there).
+struct FluentsShownScope {
+  explicit FluentsShownScope(ErgoState& e);
+  ~FluentsShownScope();
+  ErgoState& E;
+};
+
 class ErgoState : public Interp::Extension, public RootScanner {
  public:
   explicit ErgoState(Interp& I);
@@ -92,6 +100,24 @@ class ErgoState : public Interp::Extension, public RootScanner {
   // --- several states (states.hpp) ---
   // True after define-states: `states` is a StateSet.
   bool multi() const { return !states.is_false(); }
+  // After define-states, and when a loop over the states is done, the cells
+  // of the fluents that vary by state (those with a column) hold kUndefined:
+  // a fluent read outside known?, possible-values, belief, the sampling forms
+  // or an action (a student's mistake) then takes the VM's unbound-variable
+  // path, which Interp::throw_undefined_global turns into an error naming
+  // the mistake (see hidden_fluent). Loops over states load every cell they
+  // read (states.hpp), so they never see kUndefined; the fast path of a
+  // global read is unchanged.
+  void hide_fluents();
+  // While a planner runs (FluentsShownScope), the planner loads the cells
+  // itself and caches what they hold: hide_fluents leaves them alone.
+  int planners_running = 0;
+  // Undo hide_fluents where a new definition starts from the cells
+  // (define-states, define-fluents): they hold the first state again (#f
+  // when there is none).
+  void show_fluents();
+  // Is symbol a fluent whose cell hide_fluents emptied?
+  bool hidden_fluent(Value symbol) const;
   // Replace the set of states, recording the old one on the trail.
   void set_states(Value s) {
     trail_states();

@@ -276,6 +276,7 @@ bool ChainPlanner::search(int32_t max_states) {
 
 // (ergo-gendo program #:states #:draw?)
 Value p_ergo_gendo(Interp& I, Value* a, int argc) {
+  FluentsShownScope shown(ergo_state(I));
   KeywordArgs kw(I, "ergo-gendo", a, argc, {"states", "draw?"});
   if (kw.positional() != 1) throw_arity(I, a[-1], a, argc);
   Value program = a[0];

@@ -288,6 +288,7 @@ bool GenPlanner::search(int32_t max_states) {
 
 // (ergo-genplan goal actions #:states #:deep? #:steps #:prune #:loop? #:draw? #:loose?)
 Value p_ergo_genplan(Interp& I, Value* a, int argc) {
+  FluentsShownScope shown(ergo_state(I));
   KeywordArgs kw(I, "ergo-genplan", a, argc, {"states", "deep?", "steps", "prune", "loop?", "draw?", "loose?"});
   if (kw.positional() != 2) throw_arity(I, a[-1], a, argc);
   Value goal = a[0], acts = a[1];

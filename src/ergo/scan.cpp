@@ -118,7 +118,10 @@ Value p_scan(Interp& I, Value* a, int) {
 // Load state r.next into the cells and advance; false when none is left.
 inline bool next_state(Interp& I, Value sc) {
   ScanRaw& r = raw_of(sc);
-  if (r.next >= r.n) return false;
+  if (r.next >= r.n) {
+    ergo_state(I).hide_fluents();
+    return false;
+  }
   size_t i = size_t(r.next++);
   Entry* e = entries_of(sc);
   for (size_t j = 0, m = size_t(r.nvar); j < m; ++j) {
@@ -302,6 +305,12 @@ Value p_column_stat(Interp& I, Value* a, int) {
 
 Value p_states(Interp& I, Value*, int) { return ergo_state(I).states; }
 
+// (%ergo-hide-fluents!): after a loop over the states that stopped early.
+Value p_hide_fluents(Interp& I, Value*, int) {
+  ergo_state(I).hide_fluents();
+  return kVoid;
+}
+
 // (%ergo-states-for 'who): the states for a knowledge form, which is an
 // error (a student's mistake) when define-states has never run.
 Value p_states_for(Interp& I, Value* a, int) {
@@ -315,6 +324,7 @@ Value p_states_for(Interp& I, Value* a, int) {
 
 const PrimDef kScanPrims[] = {
     {"%ergo-states", p_states, 0, 0},
+    {"%ergo-hide-fluents!", p_hide_fluents, 0, 0},
     {"%ergo-states-for", p_states_for, 1, 1},
     {"%ergo-scan", p_scan, 1, 1},
     {"%ergo-next!", p_next, 1, 1},

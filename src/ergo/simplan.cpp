@@ -166,6 +166,7 @@ Value Planner::plan() {
 
 // (ergo-simplan goal actions [#:steps n] [#:loop? b] [#:prune thunk])
 Value p_ergo_simplan(Interp& I, Value* a, int n) {
+  FluentsShownScope shown(ergo_state(I));
   Value pos[2];
   int npos = 0;
   int64_t steps = 30;

@@ -54,6 +54,7 @@ Value p_init_fluent(Interp& I, Value* a, int) {
 // (its column is made at the end, not collected).
 Value p_states_begin(Interp& I, Value* a, int) {
   ErgoState& E = E_of(I);
+  E.show_fluents();  // fluents the new states do not set keep their first value
   E.building.clear();
   for (size_t k = 0; k < E.fluents.size(); ++k) E.building.push_back(std::make_unique<ColumnBuilder>(I));
   E.building_on = true;
@@ -92,7 +93,7 @@ Value p_states_end(Interp& I, Value*, int) {
   Value set = states::make_set(I, cols.vec().data(), w, n);
   E.set_states(set);
   E.states_defined = true;
-  if (n > 0) states::load(I, set, 0);
+  E.hide_fluents();
   return kVoid;
 }
 

@@ -3,11 +3,16 @@
 ;; the state order of ergo-semantics.md: nested loops, the first variable
 ;; outermost, the list of states last-generated first
 (define-states ((x '(red blue)) (y '(1 2))) c x d y)
-(test "the fluents hold the first state" '(blue 2) (list c d))
+(test "a bare fluent is an error"
+      '(exception "c: a fluent read outside a knowledge form; after define-states it has a value in each possible state: ask with known?, possible-values or belief")
+      (list c d))
+(define (colour) c)
+(test "also inside a procedure" #t (with-handlers ((exn:fail? (lambda (e) #t))) (colour) #f))
 (test "state order" '((blue 2) (blue 1) (red 2) (red 1)) (possible-values (list c d)))
 (test "a default weight" '(1.0) (possible-values weight))
 (test "known?" #t (known? (symbol? c)))
 (test "not known" #f (known? (eq? c 'red)))
+(test "a bare fluent is an error after a knowledge form, too" #t (with-handlers ((exn:fail? (lambda (e) #t))) c #f))
 (test "known? gives the value in the last state" '(1 2) (known? (memv d '(1 2))))
 (test "belief" 0.5 (belief (eq? c 'red)))
 (test "conditional belief" 0.5 (belief (= d 1) (eq? c 'red)))

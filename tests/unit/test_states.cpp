@@ -107,6 +107,6 @@ TEST_CASE("many states survive collections while they are built and scanned", "[
   Value s = ergo_state(I).states;
   REQUIRE(states::is_set(s));
   CHECK(states::count(s) == 20000);
-  CHECK(show(I, I.eval_string("(list (sample-mean h) (belief (eq? tag 'odd)) (car l))")) == "(9999.5 0.5 0)");
+  CHECK(show(I, I.eval_string("(list (sample-mean h) (belief (eq? tag 'odd)) (known? (pair? l)))")) == "(9999.5 0.5 #t)");
   CHECK(show(I, I.eval_string("(possible-values (car l))")).substr(0, 12) == "(19999 19998");
 }
