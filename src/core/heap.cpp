@@ -20,6 +20,11 @@ struct Heap::BlockHeader {
   uint64_t start_bits[kGranules / 64];
   uint64_t mark_bits[kGranules / 64];
   uint8_t line_live[kLinesPerBlock];
+  // The number of live lines as of the last sweep. Only a block allocated
+  // into since then can gain live lines in a minor collection (young objects
+  // are nowhere else), so the sweep recounts only those, and every block at a
+  // full collection.
+  uint16_t live_lines;
   bool allocated_since_gc;
   bool in_use;
 };
@@ -60,6 +65,7 @@ Heap::Heap() {
   reserve_bytes_ = want;
   if (memory_limit_ > want) memory_limit_ = want;
   if (const char* s = std::getenv("ERGO_GC_STRESS")) set_stress(unsigned(std::atoi(s)));
+  trace_ = std::getenv("ERGO_GC_TRACE") != nullptr;  // one line per collection on stderr
   if (const char* s = std::getenv("ERGO_NURSERY_KB")) minor_budget_ = size_t(std::atol(s)) << 10;
 }
 
@@ -396,6 +402,7 @@ void Heap::collect(bool full) {
   collecting_ = false;
   full_marking_ = false;
   if (gc_listener_) gc_listener_(full, ms);
+  if (trace_) std::fprintf(stderr, "gc %s live %zu KB heap %zu KB %.1f ms\n", full ? "full" : "minor", old_bytes_ >> 10, stats_.heap_bytes >> 10, ms);
 }
 
 void Heap::sweep(bool full) {
@@ -405,9 +412,11 @@ void Heap::sweep(bool full) {
     if (full || b->allocated_since_gc) {
       for (size_t w = 0; w < kGranules / 64; ++w) b->start_bits[w] &= b->mark_bits[w];
       b->allocated_since_gc = false;
+      size_t n = 0;
+      for (size_t l = kHeaderLines; l < kLinesPerBlock; ++l) n += b->line_live[l];
+      b->live_lines = uint16_t(n);
     }
-    size_t live = 0;
-    for (size_t l = kHeaderLines; l < kLinesPerBlock; ++l) live += b->line_live[l];
+    size_t live = b->live_lines;
     if (live == 0) free_blocks_.push_back(b);
     else if (live < kLinesPerBlock - kHeaderLines) recyclable_blocks_.push_back(b);
   }

@@ -258,6 +258,7 @@ class Heap {
   int inhibit_ = 0;
   unsigned stress_ = 0;
   unsigned stress_count_ = 0;
+  bool trace_ = false;  // ERGO_GC_TRACE: report every collection on stderr
   bool collecting_ = false;
   bool full_marking_ = false;
   HeapStats stats_;

@@ -38,6 +38,9 @@ measure() {
   printf '%s\n' "${runs[@]}" | sort -n | sed -n "$(( (rounds + 1) / 2 ))p"
 }
 
+echo "Run of $(date -u '+%Y-%m-%d %H:%M UTC') on $(nproc) cores; load average at the start: $(cut -d' ' -f1-3 /proc/loadavg)."
+echo
+
 ratio() { awk -v a="$1" -v b="$2" 'BEGIN{ if (a == "-" || b == "-" || b + 0 == 0) print "-"; else printf "%.1fx", a / b }'; }
 mb() { awk -v k="$1" 'BEGIN{ if (k == "-") print "-"; else printf "%.0f", k / 1024 }'; }
 
@@ -119,3 +122,5 @@ echo
 echo "## Online reaction time (tests/bench/online)"
 echo
 "$here/online/run.sh" "$ergo"
+echo
+echo "Load average at the end: $(cut -d' ' -f1-3 /proc/loadavg)."
