@@ -263,14 +263,18 @@ void Heap::mark_object(Object* o) {
   if (o->type() != Type::Flonum) mark_stack_.push_back(o);
 }
 
+// Children are pushed last field first, so the first fields are traced
+// first and the last one (a list's cdr, the next frame of a chain of
+// continuation frames) waits on the mark stack alone: a long chain keeps the
+// stack short instead of leaving one entry per link behind.
 void Heap::trace_children(Object* o) {
   if (o->type() == Type::Pair) {
     auto p = static_cast<Pair*>(o);
-    mark_value(p->car);
     mark_value(p->cdr);
+    mark_value(p->car);
   } else if (o->type() != Type::Flonum) {
     auto g = static_cast<Generic*>(o);
-    for (uint32_t i = 0; i < g->nvals; ++i) mark_value(g->vals[i]);
+    for (uint32_t i = g->nvals; i-- > 0;) mark_value(g->vals[i]);
   }
 }
 

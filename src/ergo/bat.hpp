@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/interp.hpp"
+#include "core/segmented_roots.hpp"
 #include "ergo/states.hpp"
 
 namespace ergo {
@@ -155,7 +156,7 @@ class ErgoState : public Interp::Extension, public RootScanner {
   void add_context(Value exn_payload);
 
  private:
-  AppendOnlyRoots trail_;
+  SegmentedRoots trail_;
   std::unordered_map<uint64_t, size_t> fluent_index_;  // cell bits -> index in fluents
   void apply_effects(Value action);
   // apply a definition's procedure to the action's arguments

@@ -114,6 +114,9 @@ class Machine {
   }
   Value program_from(Value thunk, const char* who) { return program_of(call0(thunk), who); }
   Value as_element_list(Value v, const char* who);
+  // The entries of r as a list, oldest first; with release, r is emptied as
+  // the list grows (its chunks freed), so the two are never both whole.
+  Value list_of(SegmentedRoots& r, bool release);
   Value compose(int how, Value c, Value p);
 
   // A step: the action a (or #f for a test) is performed if legal.
@@ -133,9 +136,9 @@ class Machine {
   size_t trail_base_;  // trail entries below belong to an enclosing search
 
   Value prog_, succ_, fail_, c_;
-  AppendOnlyRoots hist_;    // actions performed, oldest first
-  AppendOnlyRoots splits_;  // branching: the kSplit entry of each action of hist_
-  AppendOnlyRoots chains_;  // branching: the chains of the groups completed
+  SegmentedRoots hist_;    // actions performed, oldest first
+  SegmentedRoots splits_;  // branching: the kSplit entry of each action of hist_
+  SegmentedRoots chains_;  // branching: the chains of the groups completed
   Value result_ = kFalse;
   int64_t count_ = 0;
 };
@@ -151,6 +154,15 @@ Value Machine::as_element_list(Value v, const char* who) {
   while (is_pair(t)) t = cdr(t);
   if (!t.is_null()) throw_wrong_type(I, who, "(or/c list? exact-nonnegative-integer?)", v);
   return v;
+}
+
+Value Machine::list_of(SegmentedRoots& r, bool release) {
+  Value l = kNull;  // on the C++ stack: a root
+  for (size_t i = r.size(); i-- > 0;) {
+    l = I.heap.cons(r[i], l);
+    if (release && i % SegmentedRoots::kChunk == 0) r.truncate(i);
+  }
+  return l;
 }
 
 Value Machine::compose(int how, Value c, Value p) {
@@ -228,7 +240,7 @@ Machine::Next Machine::branch_final() {
     enter_group(i, hist_[i], groups, index, succ_, fail_);
     return Next::Succ;
   }
-  result_ = I.list_from(chains_.data(), chains_.size());
+  result_ = list_of(chains_, false);
   return Next::Done;
 }
 
@@ -237,7 +249,7 @@ Machine::Next Machine::final() {
     case DoMode::Branching:
       return branch_final();
     case DoMode::First:
-      result_ = I.list_from(hist_.data(), hist_.size());
+      result_ = list_of(hist_, true);
       return Next::Done;
     case DoMode::Count:
       ++count_;
@@ -247,7 +259,7 @@ Machine::Next Machine::final() {
       I.error_port().write("Online program complete\n");
       return Next::Done;
     case DoMode::Offline: {
-      Value acts = I.list_from(hist_.data(), hist_.size());
+      Value acts = list_of(hist_, false);
       RootedValue keep(I.heap, acts);
       std::string s = "\n";
       print_value(I, s, acts, PrintStyle::Display);

@@ -2,6 +2,7 @@
 #include <catch2/catch.hpp>
 
 #include "core/interp.hpp"
+#include "core/segmented_roots.hpp"
 #include "print/printer.hpp"
 #include "read/reader.hpp"
 #include "vm/vm.hpp"
@@ -40,6 +41,28 @@ TEST_CASE("garbage is reclaimed", "[heap]") {
   I.eval_string("(churn 2000000)", "test");
   I.heap.collect(true);
   CHECK(I.heap.stats().heap_bytes < before + (size_t(64) << 20));
+}
+
+TEST_CASE("segmented roots keep their entries across chunks and truncations", "[heap]") {
+  Interp I;
+  SegmentedRoots roots(I.heap);
+  const size_t n = 3 * SegmentedRoots::kChunk + 5;
+  for (size_t i = 0; i < n; ++i) roots.push_back(I.heap.cons(Value::fixnum(int64_t(i)), kNull));
+  I.heap.collect(false);
+  roots.truncate(SegmentedRoots::kChunk + 1);  // frees chunks; the entries pushed next are rescanned
+  for (size_t i = roots.size(); i < n; ++i) roots.push_back(I.heap.cons(Value::fixnum(-int64_t(i)), kNull));
+  for (int i = 0; i < 4; ++i) I.heap.collect(i % 2 == 1);
+  // the garbage of the collections above is reused: dead entries would now read wrong
+  for (int i = 0; i < 100000; ++i) I.heap.cons(Value::fixnum(7), kNull);
+  REQUIRE(roots.size() == n);
+  bool ok = true;
+  for (size_t i = 0; i < n; ++i) {
+    int64_t want = i <= SegmentedRoots::kChunk ? int64_t(i) : -int64_t(i);
+    ok = ok && is_pair(roots[i]) && car(roots[i]).as_fixnum() == want;
+  }
+  CHECK(ok);
+  roots.truncate(0);
+  CHECK(roots.empty());
 }
 
 TEST_CASE("reader keeps source locations on lists", "[reader]") {

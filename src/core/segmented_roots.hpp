@@ -1,0 +1,67 @@
+// segmented_roots.hpp — a long stack of root Values in fixed chunks: it grows without copying and shrinks by freeing.
+#pragma once
+
+#include <algorithm>
+#include <memory>
+#include <vector>
+
+#include "core/heap.hpp"
+
+namespace ergo {
+
+// The interface of AppendOnlyRoots (push_back, truncate, indexing) for stacks
+// that grow to millions of entries, such as the trail of fluent changes and
+// the history of a search: the entries live in chunks of kChunk values, so
+// growing never copies nor holds an old and a new array at once (a vector's
+// peak while it doubles), and truncating frees the chunks above the new size
+// (one spare chunk is kept, so a search that backtracks across a chunk
+// boundary does not allocate at every crossing). There is no contiguous
+// data(): read entries by index.
+//
+// As with AppendOnlyRoots, a minor collection rescans only the entries pushed
+// since the last one: an entry is never overwritten in place (truncate, then
+// push, rescans from the truncation point).
+class SegmentedRoots : public RootScanner {
+ public:
+  static constexpr size_t kChunk = size_t(1) << 13;  // values (64 KB)
+
+  explicit SegmentedRoots(Heap& heap) : heap_(heap) { heap_.add_root_scanner(this); }
+  ~SegmentedRoots() override { heap_.remove_root_scanner(this); }
+  SegmentedRoots(const SegmentedRoots&) = delete;
+  SegmentedRoots& operator=(const SegmentedRoots&) = delete;
+
+  void push_back(Value v) {
+    if (size_ == chunks_.size() * kChunk) chunks_.push_back(std::make_unique<Value[]>(kChunk));
+    chunks_[size_ / kChunk][size_ % kChunk] = v;
+    ++size_;
+  }
+  void truncate(size_t n) {
+    if (n >= size_) return;
+    size_ = n;
+    if (scanned_ > n) scanned_ = n;
+    size_t keep = (n + kChunk - 1) / kChunk + 1;  // the chunks in use and one spare
+    if (chunks_.size() > keep) chunks_.resize(keep);
+  }
+  size_t size() const { return size_; }
+  bool empty() const { return size_ == 0; }
+  Value operator[](size_t i) const { return chunks_[i / kChunk][i % kChunk]; }
+  Value back() const { return (*this)[size_ - 1]; }
+
+  void scan_roots(Heap& heap) override {
+    size_t from = heap.full_collection() ? 0 : scanned_;
+    for (size_t i = from; i < size_;) {
+      size_t c = i / kChunk, end = std::min(size_, (c + 1) * kChunk);
+      heap.mark_range(&chunks_[c][i % kChunk], &chunks_[c][0] + (end - c * kChunk));
+      i = end;
+    }
+    scanned_ = size_;
+  }
+
+ private:
+  Heap& heap_;
+  std::vector<std::unique_ptr<Value[]>> chunks_;
+  size_t size_ = 0;
+  size_t scanned_ = 0;  // entries below were reported to the last collection
+};
+
+}  // namespace ergo
