@@ -21,11 +21,18 @@
 (define %endo-interfaces '())
 
 ;; The rest: after writing an action, an 'out interface pauses before it
-;; takes the next one. The original system rests 0.1 s, which caps a robot at
-;; 10 endogenous actions a second and adds up to 0.1 s to a reaction; the
-;; book's transcripts show that pace. The rest of an interface is, in order:
-;; its own (define-interface 'out expr #:rest seconds), the #:rest of the
-;; ergo-do that runs it, and %default-interface-rest.
+;; takes the next one. The original system rests 0.1 s after every action,
+;; which caps a robot at 10 endogenous actions a second and adds up to 0.1 s
+;; to every reaction. The book's transcripts need that pace where the robot
+;; is simulated on the console: a writer that prints its actions (displayln,
+;; write-endogenous) shows them at that pace, and how its actions interleave
+;; with the exogenous actions arriving meanwhile depends on it. A writer that
+;; sends its actions elsewhere (to a robot manager over TCP, which takes the
+;; time an action takes) has no reason to wait. So the rest of an interface
+;; is, in order: its own (define-interface 'out expr #:rest seconds), the
+;; #:rest of the ergo-do that runs it, and by default
+;; %default-interface-rest after an action whose writing printed on the
+;; standard output (%console-output-count moved), none after one that did not.
 (define %default-interface-rest 0.1)
 
 (define (%check-rest who secs)
@@ -118,7 +125,7 @@
                   (else (channel-put exog-chan a) (loop))))))))
   (define (endo-loop entry chan)
     (define name (describe 'out endo entry))
-    (define rest (or (caddr entry) run-rest %default-interface-rest))
+    (define rest (or (caddr entry) run-rest))  ; #f: the default (see above)
     (define (stopped e)
       (fail! (format "~a failed: ~a" name (error-text e)))
       (sync/timeout 0 (channel-put-evt exog-chan wake))
@@ -131,8 +138,10 @@
         (let loop ()
           (let ((a (channel-get chan)))
             (when a
-              (writer a)
-              (when (> rest 0) (sleep rest)))
+              (let ((printed (%console-output-count)))
+                (writer a)
+                (let ((r (or rest (if (= printed (%console-output-count)) 0 %default-interface-rest))))
+                  (when (> r 0) (sleep r)))))
             (loop))))))
   (define (apply-exogenous)
     (check-failure)
@@ -154,6 +163,7 @@
   (define (stop-threads)
     (for-each kill-thread threads)
     (eprintf "Stopping all interface monitors.\n"))
+  (%check-rest 'ergo-do run-rest)
   (eprintf "Starting monitors for ~a exogenous and ~a endogenous interfaces.\n" (length exog) (length endo))
   ;; the handler is in place before the first monitor starts, so that a break
   ;; arriving while they start still stops the ones already running

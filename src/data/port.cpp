@@ -99,6 +99,7 @@ void Port::write(std::string_view utf8) {
   if (utf8.empty()) return;
   auto hold = lock_output();
   put(utf8);
+  bytes_written_ += utf8.size();
   size_t nl = utf8.rfind('\n');
   if (nl == std::string_view::npos) {
     for (unsigned char c : utf8) if ((c & 0xc0) != 0x80) ++column_;

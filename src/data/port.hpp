@@ -60,6 +60,8 @@ class Port {
   }
   // Column of the next character written (for pretty-printing, fresh-line).
   size_t column() const { return column_; }
+  // Bytes written to this port so far (buffered or delivered).
+  uint64_t bytes_written() const { return bytes_written_; }
   // Forget the column (the REPL does after reading input that the terminal echoed).
   void reset_column() { column_ = 0; }
 
@@ -114,6 +116,7 @@ class Port {
   unsigned direction_;
   bool closed_ = false;
   size_t column_ = 0;
+  uint64_t bytes_written_ = 0;
   size_t read_depth_limit_ = 0;
   std::mutex out_mutex_;
 

@@ -218,6 +218,13 @@ Value p_flush_output(Interp& I, Value* a, int n) {
   return kVoid;
 }
 
+// (%console-output-count): the bytes written so far to the process's
+// standard output (whatever current-output-port is), for the online run's
+// rest (lib/ergo/online.scm).
+Value p_console_output_count(Interp& I, Value*, int) {
+  return Value::fixnum(int64_t(port_of(I.stdout_port)->bytes_written()));
+}
+
 // ---------------------------------------------------------------------------
 // Input
 // ---------------------------------------------------------------------------
@@ -753,6 +760,7 @@ const PrimDef kIoPrims[] = {
     {"eprintf", p_eprintf, 1, -1},
     {"format", p_format, 1, -1},
     {"flush-output", p_flush_output, 0, 1},
+    {"%console-output-count", p_console_output_count, 0, 0},
     // input
     {"read", p_read, 0, 1},
     {"read-char", p_read_char, 0, 1},
