@@ -105,17 +105,21 @@ for b in fib tak ack nqueens mazefun primes deriv; do
     read -r r _ <<<"$(measure racket -f "$here/classic/$b.scm" -e '(time (bench))')"
   fi
   q=$(ratio "$e" "$g")
-  within=$(awk -v q="${q%x}" 'BEGIN{ if (q == "-") print "-"; else print (q <= 1.5 ? "yes" : "no") }')
-  faster=$(awk -v q="${q%x}" 'BEGIN{ if (q == "-") print "-"; else print (q < 1 ? "yes" : "no") }')
+  # judged on the times themselves, not on the rounded ratio
+  within=$(awk -v e="$e" -v g="$g" 'BEGIN{ if (e == "-" || g == "-") print "-"; else print (e <= 1.5 * g ? "yes" : "no") }')
+  faster=$(awk -v e="$e" -v g="$g" 'BEGIN{ if (e == "-" || g == "-") print "-"; else print (e < g ? "yes" : "no") }')
   echo "| $b | $e | $e0 | $g | $r | $q | $within | $faster |"
 done
 
 # --- start-up -------------------------------------------------------------------
 echo
-startup=$(for _ in $(seq 21); do
-  /usr/bin/time -f '%e' "$ergo" -e '(void)' 2>&1 >/dev/null | tail -1; done | sort -n)
-echo "Start-up, an empty program (\`ergo -e '(void)'\`, elapsed over 21 processes):" \
-  "best $(head -1 <<<"$startup") s, median $(sed -n 11p <<<"$startup") s."
+# elapsed and cpu (user + system) ms of each of 21 processes, to the millisecond
+startup=$(TIMEFORMAT='%3R %3U %3S'; for _ in $(seq 21); do
+  { time "$ergo" -e '(void)' >/dev/null 2>&1; } 2>&1 | tail -1; done)
+el=$(awk '{ printf "%.0f\n", $1 * 1000 }' <<<"$startup" | sort -n)
+cpu=$(awk '{ printf "%.0f\n", ($2 + $3) * 1000 }' <<<"$startup" | sort -n)
+echo "Start-up, an empty program (\`ergo -e '(void)'\`, 21 processes): elapsed best $(head -1 <<<"$el") ms," \
+  "median $(sed -n 11p <<<"$el") ms; cpu (user + system) best $(head -1 <<<"$cpu") ms, median $(sed -n 11p <<<"$cpu") ms."
 
 # --- online ----------------------------------------------------------------------
 echo

@@ -27,4 +27,5 @@ one_run() {  # one_run REST ROUNDS FLOOD LABEL
 echo "| rest of the 'out interface | round trips | round trips a second | median | 99th percentile | max | exogenous actions absorbed a second |"
 echo "|---|---:|---:|---:|---:|---:|---:|"
 one_run 0 "$rounds" "$flood" "off (\`#:rest 0\`)"
-one_run 0.1 20 0 "0.1 s (the book's pace)"
+one_run default "$rounds" 0 "the default (a writer to TCP: no rest)"
+one_run 0.1 20 0 "0.1 s (\`#:rest 0.1\`, the book's pace)"
