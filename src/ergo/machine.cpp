@@ -324,20 +324,18 @@ Value Machine::run(Value program) {
             c_ = kFalse;
             next = Next::Succ;
             break;
-          case ProgKind::If: {
-            Value v = I.call1(prog_op(p, 0), Value::fixnum(0));
-            prog_ = program_of(I.call1(prog_op(p, 0), Value::fixnum(v.is_true() ? 1 : 2)), ":if");
+          case ProgKind::If:
+            prog_ = program_of(I.call0(prog_op(p, 0)), ":if");
             break;
-          }
           case ProgKind::When:
           case ProgKind::Unless: {
-            Value v = I.call1(prog_op(p, 0), kTrue);
-            bool take = prog_kind(p) == ProgKind::When ? v.is_true() : v.is_false();
-            if (take) {
-              prog_ = program_of(I.call1(prog_op(p, 0), kFalse), prog_kind(p) == ProgKind::When ? ":when" : ":unless");
-            } else {
+            // the chooser gives the body, or #f when it is not taken
+            Value body = I.call0(prog_op(p, 0));
+            if (body.is_false()) {
               c_ = kFalse;
               next = Next::Succ;
+            } else {
+              prog_ = program_of(body, prog_kind(p) == ProgKind::When ? ":when" : ":unless");
             }
             break;
           }
@@ -436,14 +434,14 @@ Value Machine::run(Value program) {
             break;
           }
           case ProgKind::While: {
-            Value v = I.call1(prog_op(p, 0), kTrue);
-            bool stop = prog_op(p, 1).is_true() ? v.is_true() : v.is_false();
-            if (stop) {
+            // the chooser gives the body of the next round, or #f at the end
+            Value v = I.call0(prog_op(p, 0));
+            if (v.is_false()) {
               c_ = kFalse;
               next = Next::Succ;
               break;
             }
-            Value body = program_of(I.call1(prog_op(p, 0), kFalse), prog_op(p, 1).is_true() ? ":until" : ":while");
+            Value body = program_of(v, prog_op(p, 1).is_true() ? ":until" : ":while");
             prog_ = make_seq(I, body, p, E.begin_atomic);
             break;
           }

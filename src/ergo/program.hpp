@@ -19,9 +19,9 @@ enum class ProgKind : int {
   Act,        // (:act e): [thunk] — a step performing the action e
   Pre,        // (:>> e ...): [thunk] — evaluate for effect, then continue
   Post,       // (:<< e ...): [thunk] — evaluate if execution backtracks through here
-  If,         // (:if c p q): [selector: (s 0) is c, (s 1) p, (s 2) q]
-  When,       // (:when c p ...): [selector: (s #t) is c, (s #f) the body]
-  Unless,     // (:unless c p ...): [selector, as :when]
+  If,         // (:if c p q): [chooser: a thunk giving p or q as c says]
+  When,       // (:when c p ...): [chooser: a thunk giving the body, or #f when c is false]
+  Unless,     // (:unless c p ...): [chooser: the body, or #f when c is true]
   Delay,      // (:let ...): [thunk returning the program to run]
   Seq,        // two programs in sequence: [p1, p2, atomic?]
   Choose,     // (:choose p ...): [vector of thunks]
@@ -33,7 +33,7 @@ enum class ProgKind : int {
   ForAll,     // (:for-all v l p ...): [list-thunk, body-procedure]
   ForAllRest, // [remaining list, body-procedure]
   ForSome,    // (:for-some v l p ...): [list-thunk, body-procedure]
-  While,      // (:while c p ...) / (:until ...): [selector, as :when; until?]
+  While,      // (:while c p ...) / (:until ...): [chooser: the next round's body or #f; until?]
   Star,       // (:star p ...): [body-thunk]
   StarDepth,  // the star at a repetition count: [body-thunk, count]
   Repeat,     // the body a fixed number of times: [body-thunk, count]

@@ -54,40 +54,39 @@ Value m_act(Interp& I, Value* a, int) { return one_thunk(I, a[0], "%p-act", true
 Value m_pre(Interp& I, Value* a, int) { return one_thunk(I, a[0], "%p-pre", false); }
 Value m_post(Interp& I, Value* a, int) { return one_thunk(I, a[0], "%p-post", false); }
 
-// The parts of a node that are evaluated at different times share one
-// procedure, which the machine calls with a selector: one closure per node
-// rather than one per part. (lambda (k) (if k first second)), k #t or #f.
-Value selector2(FormBuilder& B, Value name, Value first, Value second) {
-  Value k = B.fresh("part");
-  return node_lambda(B, name, B.list({k}), B.list({B.list({B.kw("if"), k, first, second})}));
+// The condition of a node and the program it selects are evaluated at the
+// same moment (the program's parts when the condition has chosen them), so
+// one procedure of no arguments does both: the machine makes one call per
+// :if, :when, :unless or :while step, and the node is that one closure.
+// (lambda () (if c p q)); for :when and the others, the branch that runs
+// nothing is #f, which no program expression gives (a body is a :begin,
+// which checks its parts are programs).
+Value chooser(FormBuilder& B, Value name, Value c, Value then, Value otherwise) {
+  return node_lambda(B, name, kNull, B.list({B.list({B.kw("if"), c, then, otherwise})}));
 }
 
-// (:if c p q): the selector is 0 (c), 1 (p) or 2 (q)
+// (:if c p q): the chooser gives p or q
 Value m_if(Interp& I, Value* a, int) {
   Value form = a[0];
   FormBuilder B(I, form);
   auto ps = parts(I, form);
   need(I, form, ps.size() == 3);
-  Value k = B.fresh("part");
-  Value zero = B.list({B.kw("eq?"), k, Value::fixnum(0)});
-  Value one = B.list({B.kw("eq?"), k, Value::fixnum(1)});
   Value name = location_name(B, form);
-  Value sel = node_lambda(B, name, B.list({k}),
-                          B.list({B.list({B.kw("if"), zero, ps[0], B.list({B.kw("if"), one, ps[1], ps[2]})})}));
-  return B.located(B.list({B.kw("%p-if"), sel, name_arg(B, name)}));
+  return B.located(B.list({B.kw("%p-if"), chooser(B, name, ps[0], ps[1], ps[2]), name_arg(B, name)}));
 }
 
-// (:when c p ...) (:unless c p ...): the selector is #t (c) or #f (the body)
-Value when_unless(Interp& I, Value form, const char* ctor) {
+// (:when c p ...) (:unless c p ...): the chooser gives the body, or #f
+Value when_unless(Interp& I, Value form, const char* ctor, bool when) {
   FormBuilder B(I, form);
   auto ps = parts(I, form);
   need(I, form, ps.size() >= 1);
   Value body = begin_of(B, cdr(cdr(form)));
   Value name = location_name(B, form);
-  return B.located(B.list({B.kw(ctor), selector2(B, name, ps[0], body), name_arg(B, name)}));
+  Value sel = when ? chooser(B, name, ps[0], body, kFalse) : chooser(B, name, ps[0], kFalse, body);
+  return B.located(B.list({B.kw(ctor), sel, name_arg(B, name)}));
 }
-Value m_when(Interp& I, Value* a, int) { return when_unless(I, a[0], "%p-when"); }
-Value m_unless(Interp& I, Value* a, int) { return when_unless(I, a[0], "%p-unless"); }
+Value m_when(Interp& I, Value* a, int) { return when_unless(I, a[0], "%p-when", true); }
+Value m_unless(Interp& I, Value* a, int) { return when_unless(I, a[0], "%p-unless", false); }
 
 // (:let ((v e) ...) p ...) and (:let name ((v e) ...) p ...)
 Value m_let(Interp& I, Value* a, int) {
@@ -147,14 +146,16 @@ Value for_form(Interp& I, Value form, const char* ctor) {
 Value m_for_all(Interp& I, Value* a, int) { return for_form(I, a[0], "%p-for-all"); }
 Value m_for_some(Interp& I, Value* a, int) { return for_form(I, a[0], "%p-for-some"); }
 
-// (:while c p ...) (:until c p ...): the selector is #t (c) or #f (the body)
+// (:while c p ...) (:until c p ...): the chooser gives the body of the next
+// round, or #f when the loop ends
 Value loop_form(Interp& I, Value form, bool until) {
   FormBuilder B(I, form);
   auto ps = parts(I, form);
   need(I, form, ps.size() >= 1);
   Value body = begin_of(B, cdr(cdr(form)));
   Value name = location_name(B, form);
-  return B.located(B.list({B.kw("%p-while"), selector2(B, kFalse, ps[0], body), Value::boolean(until), name_arg(B, name)}));
+  Value sel = until ? chooser(B, kFalse, ps[0], kFalse, body) : chooser(B, kFalse, ps[0], body, kFalse);
+  return B.located(B.list({B.kw("%p-while"), sel, Value::boolean(until), name_arg(B, name)}));
 }
 Value m_while(Interp& I, Value* a, int) { return loop_form(I, a[0], false); }
 Value m_until(Interp& I, Value* a, int) { return loop_form(I, a[0], true); }
