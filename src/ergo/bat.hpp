@@ -7,8 +7,8 @@
 #include <unordered_map>
 #include <vector>
 
-#include "core/interp.hpp"
 #include "core/segmented_roots.hpp"
+#include "core/interp.hpp"
 #include "ergo/states.hpp"
 
 namespace ergo {
