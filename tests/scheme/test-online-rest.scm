@@ -18,23 +18,28 @@
 (define (quiet act) (write act sink))             ; sends the action elsewhere
 (define (loud act) (printf "; ~a\n" act))          ; prints it on the console
 
-;; five actions with a rest of 0.1 s after each take at least 0.5 s; with
-;; none they take a few milliseconds (the bounds leave room for a loaded machine)
+;; The rests here are 0.2 s, so five actions with a rest after each take at
+;; least 1 s; with none they take a few milliseconds (the bounds leave room
+;; for a loaded machine).
+(define book-rest %default-interface-rest)
+(set! %default-interface-rest 0.2)
 (only-out quiet)
-(test "no rest after an action sent elsewhere" #t (< (elapsed-ms (lambda () (ergo-do #:mode 'online (five)))) 400))
+(test "no rest after an action sent elsewhere" #t (< (elapsed-ms (lambda () (ergo-do #:mode 'online (five)))) 700))
 (test "... and every action was written" "(go! 0)(go! 1)(go! 2)(go! 3)(go! 4)" (get-output-string sink))
 (only-out loud)
-(test "the book's rest after an action printed on the console" #t
-      (>= (elapsed-ms (lambda () (ergo-do #:mode 'online (five)))) 450))
+(test "the default rest after an action printed on the console" #t
+      (>= (elapsed-ms (lambda () (ergo-do #:mode 'online (five)))) 950))
 (only-out loud 0)
-(test "#:rest 0 on the interface turns it off" #t (< (elapsed-ms (lambda () (ergo-do #:mode 'online (five)))) 400))
-(only-out quiet 0.1)
-(test "#:rest on the interface" #t (>= (elapsed-ms (lambda () (ergo-do #:mode 'online (five)))) 450))
+(test "#:rest 0 on the interface turns it off" #t (< (elapsed-ms (lambda () (ergo-do #:mode 'online (five)))) 700))
+(only-out quiet 0.2)
+(test "#:rest on the interface" #t (>= (elapsed-ms (lambda () (ergo-do #:mode 'online (five)))) 950))
 (only-out quiet)
-(test "#:rest of the ergo-do" #t (>= (elapsed-ms (lambda () (ergo-do #:mode 'online #:rest 0.1 (five)))) 450))
+(test "#:rest of the ergo-do" #t (>= (elapsed-ms (lambda () (ergo-do #:mode 'online #:rest 0.2 (five)))) 950))
 (only-out loud 0)
 (test "the interface's own rest before the ergo-do's" #t
-      (< (elapsed-ms (lambda () (ergo-do #:mode 'online #:rest 0.1 (five)))) 400))
+      (< (elapsed-ms (lambda () (ergo-do #:mode 'online #:rest 0.2 (five)))) 700))
 (test-error "a negative rest" (define-interface 'out quiet #:rest -1))
 (test-error "a rest that is not a number" (ergo-do #:mode 'online #:rest 'slow (five)))
 (set! %endo-interfaces '())
+(set! %default-interface-rest book-rest)
+(test "the default rest is the book's pace" 0.1 %default-interface-rest)
