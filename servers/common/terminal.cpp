@@ -30,13 +30,20 @@ void Terminal::restore() {
   raw_ = false;
 }
 
+// Each row is cleared before its line is written, and the rows below the
+// frame after it, from the start of the next row: clearing after a line as
+// wide as the terminal would erase its last character. No newline follows
+// the last row of the terminal (it would scroll the first line away).
 void Terminal::draw(const std::vector<std::string>& lines) {
+  int rows = 0, columns = 0;
+  size(out_fd_, rows, columns);
   std::string s = "\x1b[H";
-  for (const std::string& l : lines) {
-    s += l;
-    s += "\x1b[K\r\n";
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    if (i > 0) s += "\r\n";
+    s += "\x1b[K";
+    s += lines[i];
   }
-  s += "\x1b[J";
+  if (rows <= 0 || lines.size() < static_cast<std::size_t>(rows)) s += "\r\n\x1b[J";
   write_all(s);
 }
 

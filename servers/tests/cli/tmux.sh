@@ -16,3 +16,12 @@ screen_has() {
 
 # wait_status SECONDS: waits (at most SECONDS) for $TMP/status (EXIT=N) to be written.
 wait_status() { wait_until "$1" test -s "$TMP/status"; }
+
+# shows_match REGEX, screen_matches REGEX: as shows and screen_has, for an
+# extended regular expression.
+shows_match() { tm capture-pane -p -t 0 >"$TMP/screen" 2>/dev/null && grep -qE -- "$1" "$TMP/screen"; }
+screen_matches() {
+  wait_until 15 shows_match "$1" && return 0
+  echo "the screen never matched '$1'; it shows:"; cat "$TMP/screen"
+  return 1
+}
