@@ -3,9 +3,10 @@
 
 #include <array>
 #include <deque>
+#include <iterator>
+#include <optional>
 #include <vector>
 
-#include "line_splitter.hpp"
 
 namespace carchase {
 
@@ -14,13 +15,14 @@ using asio::ip::tcp;
 using boost::system::error_code;
 
 // One driver's connection. Invariants: at most one read and one write are
-// pending; unsent_ counts the bytes queued and not yet written; end() runs
-// on_gone exactly once, and after it no handler touches the link.
+// pending, and no read while pending_ holds lines (so at most one read's
+// lines wait); unsent_ counts the bytes queued and not yet written; end()
+// runs on_gone exactly once, and after it no handler touches the link.
 class DriverLink::Session : public std::enable_shared_from_this<Session> {
  public:
   Session(DriverLink& link, tcp::socket socket, servers::SessionInfo info)
       : link_(link), socket_(std::move(socket)), info_(std::move(info)),
-        splitter_(link.config_.max_line) {}
+        stream_(link.config_.max_line) {}
 
   const servers::SessionInfo& info() const { return info_; }
 
@@ -44,7 +46,7 @@ class DriverLink::Session : public std::enable_shared_from_this<Session> {
   void resume() {
     if (paused_ && !ended_) {
       paused_ = false;
-      read_more();
+      serve_pending();
     }
   }
 
@@ -61,53 +63,53 @@ class DriverLink::Session : public std::enable_shared_from_this<Session> {
 
  private:
   void read_more() {
-    if (link_.handlers_.can_take && !link_.handlers_.can_take()) {
-      paused_ = true;
-      return;
-    }
     auto self = shared_from_this();
     socket_.async_read_some(asio::buffer(buffer_), [this, self](error_code ec, std::size_t n) {
-      if (ended_) return;
-      std::vector<servers::LineSplitter::Line> lines;
-      if (n > 0) splitter_.feed(buffer_.data(), n, lines);
-      if (ec == asio::error::eof)
-        if (auto last = splitter_.finish()) lines.push_back(std::move(*last));
-      for (const auto& l : lines) {
-        if (!serve(l)) return;
-      }
+      if (ended_ || ec == asio::error::operation_aborted) return;
+      std::vector<DriverLine> lines;
+      if (n > 0) stream_.feed(buffer_.data(), n, lines);
       if (ec == asio::error::eof) {
-        end("the driver closed the connection");
+        stream_.finish(lines);
+        closed_ = "the driver closed the connection";
       } else if (ec) {
-        if (ec != asio::error::operation_aborted) end("the connection failed: " + ec.message());
-      } else {
-        read_more();
+        closed_ = "the connection failed: " + ec.message();
       }
+      pending_.insert(pending_.end(), std::make_move_iterator(lines.begin()),
+                      std::make_move_iterator(lines.end()));
+      serve_pending();
     });
   }
 
-  // One line; false when it ended the session.
-  bool serve(const servers::LineSplitter::Line& l) {
-    DriverLine d;
-    if (l.overlong) {
-      d.kind = DriverLine::Kind::Garbage;
-      d.why = "a line of " + std::to_string(l.length) + " bytes is longer than the limit of " +
-              std::to_string(splitter_.max_line());
-    } else {
-      d = classify_driver_line(l.text);
+  // Hands on the lines read, while the game takes them; then reads more, or
+  // ends the session when the driver has closed its end.
+  void serve_pending() {
+    while (!pending_.empty()) {
+      DriverLine& d = pending_.front();
+      const bool takes = d.kind == DriverLine::Kind::Perform || d.kind == DriverLine::Kind::Ignored;
+      if (takes && link_.handlers_.can_take && !link_.handlers_.can_take()) {
+        paused_ = true;
+        return;
+      }
+      DriverLine line = std::move(d);
+      pending_.pop_front();
+      switch (line.kind) {
+        case DriverLine::Kind::Blank: continue;
+        case DriverLine::Kind::Garbage:
+          link_.log_.warn("driver {} sent garbage ({}): closing the connection", info_.number, line.why);
+          end("it sent garbage");
+          return;
+        case DriverLine::Kind::Ignored:
+          link_.log_.warn("driver {}: ignoring {}", info_.number, line.why);
+          break;
+        case DriverLine::Kind::Perform: break;
+      }
+      if (link_.handlers_.on_line) link_.handlers_.on_line(info_, line);
+      if (ended_) return;
     }
-    switch (d.kind) {
-      case DriverLine::Kind::Blank: return true;
-      case DriverLine::Kind::Garbage:
-        link_.log_.warn("driver {} sent garbage ({}): closing the connection", info_.number, d.why);
-        end("it sent garbage");
-        return false;
-      case DriverLine::Kind::Ignored:
-        link_.log_.warn("driver {}: ignoring {}", info_.number, d.why);
-        break;
-      case DriverLine::Kind::Perform: break;
-    }
-    if (link_.handlers_.on_line) link_.handlers_.on_line(info_, d);
-    return !ended_;
+    if (closed_)
+      end(*closed_);
+    else
+      read_more();
   }
 
   void write_next() {
@@ -132,8 +134,10 @@ class DriverLink::Session : public std::enable_shared_from_this<Session> {
   DriverLink& link_;
   tcp::socket socket_;
   servers::SessionInfo info_;
-  servers::LineSplitter splitter_;
+  DriverStream stream_;
   std::array<char, 4096> buffer_{};
+  std::deque<DriverLine> pending_;          // read, not yet handed on
+  std::optional<std::string> closed_;       // how the driver's end closed, once it has
   std::deque<std::string> queue_;
   std::size_t unsent_ = 0;
   bool writing_ = false, paused_ = false, ended_ = false;
@@ -152,8 +156,7 @@ bool DriverLink::listen() {
   listener_.start(
       [this](const std::string&) -> std::optional<std::string> {
         if (!active_) return std::nullopt;
-        return "driver " + std::to_string(active_->info().number) + " (" + active_->info().peer +
-               ") is driving";
+        return refusal_reason(active_->info().number, active_->info().peer);
       },
       [this](tcp::socket socket, std::string peer) {
         servers::SessionInfo info{++sessions_, peer};

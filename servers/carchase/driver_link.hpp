@@ -18,14 +18,14 @@ namespace carchase {
 
 // Listens where the Unity ErgoServer does (127.0.0.1:8123 unless told
 // otherwise) and serves one driver at a time on the caller's io_context: a
-// driver that connects while another drives is closed at once. Each line the
-// driver sends is classified (classify_driver_line) and handed to on_line;
-// a garbage line, or one longer than max_line, ends the session. When a
-// session ends, however it ends, on_gone is called and the next driver may
-// connect. Reports are sent only to a connected driver (a report no one
-// hears is dropped); a driver that lets kMaxUnsent bytes of reports pile up
-// unread is dropped. Reading pauses while can_take() is false (the game's
-// queue is full) until resume().
+// driver that connects while another drives is closed at once. The lines
+// the driver sends are read by a DriverStream, and each but the blank ones
+// handed to on_line; a garbage line ends the session. When a session ends,
+// however it ends, on_gone is called and the next driver may connect.
+// Reports are sent only to a connected driver (a report no one hears is
+// dropped); a driver that lets kMaxUnsent bytes of reports pile up unread is
+// dropped. While can_take() is false (the game's queue is full), lines wait
+// and reading pauses until resume(): no line is lost.
 class DriverLink {
  public:
   static constexpr std::size_t kMaxUnsent = 1 << 20;

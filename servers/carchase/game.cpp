@@ -9,7 +9,7 @@ namespace carchase {
 
 Game::Game(const GameConfig& config) : config_(config), world_(make_terrain(config.terrain)) {}
 
-bool Game::queue(Command c) {
+bool Game::queue(std::optional<Command> c) {
   if (!wants_more()) return false;
   commands_.push_back(c);
   return true;
@@ -21,15 +21,18 @@ FrameOutcome Game::step() {
   if (!commands_.empty()) {
     out.performed = commands_.front();
     commands_.pop_front();
-    apply(*out.performed, world_.joyride().controls);
-    last_command_ = command_name(*out.performed);
+    if (out.performed) {
+      apply(*out.performed, world_.joyride().controls);
+      last_command_ = command_name(*out.performed);
+    }
   }
   switch (config_.patrol) {
     case PatrolDriver::Chaser: world_.patrol().controls = chaser_.keys(world_); break;
     case PatrolDriver::Keyboard: world_.patrol().controls = patrol_keys_; break;
     case PatrolDriver::Parked: world_.patrol().controls = Controls{}; break;
   }
-  for (double d : world_.step()) out.reports.push_back(object_detect_report(d));
+  for (double d : world_.step())
+    out.reports.push_back(d > 0 ? object_detected_report(d) : object_gone_report());
   if (!out.reports.empty()) last_report_ = out.reports.back();
   if (world_.caught())
     end_ = End::Caught;

@@ -24,8 +24,9 @@ struct GameConfig {
 };
 
 // What one frame did: the command the JoyRide car performed (at most one a
-// frame, as the Unity ErgoServer reads one line a frame) and the sensor's
-// reports, as lines to send to the driver.
+// frame, as the Unity ErgoServer hands on one line a frame; none when the
+// frame's line was one the car ignores) and the sensor's reports, as lines
+// to send to the driver.
 struct FrameOutcome {
   std::optional<Command> performed;
   std::vector<std::string> reports;
@@ -34,7 +35,8 @@ struct FrameOutcome {
 // Invariants: the clock (the world's frames) runs only between start() and
 // the end; the JoyRide car keeps its controls from one driver to the next,
 // as the Unity car does, and the commands of a driver that has gone are
-// still performed; at most kMaxQueued commands wait.
+// still performed; at most kMaxQueued commands wait (nullopt for a line the
+// car ignores, which takes its frame as in the Unity game).
 class Game {
  public:
   static constexpr std::size_t kMaxQueued = 64;
@@ -46,9 +48,10 @@ class Game {
   void start() { started_ = true; }
   bool started() const { return started_; }
 
-  // A command from the driver, performed at the next frames in order;
-  // false (and dropped) when kMaxQueued wait already.
-  bool queue(Command c);
+  // A command from the driver (nullopt: a line the car ignores), taken at
+  // the next frames in order, one a frame; false (and dropped) when
+  // kMaxQueued wait already.
+  bool queue(std::optional<Command> c);
   bool wants_more() const { return commands_.size() < kMaxQueued; }
 
   // The Patrol car's keys, when a player drives it.
@@ -73,7 +76,7 @@ class Game {
   World world_;
   Chaser chaser_;
   Controls patrol_keys_;
-  std::deque<Command> commands_;
+  std::deque<std::optional<Command>> commands_;
   bool started_ = false;
   End end_ = End::None;
   std::string last_command_, last_report_;

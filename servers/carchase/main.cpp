@@ -169,8 +169,9 @@ class Runner {
       redraw();
     };
     h.on_line = [this](const servers::SessionInfo&, const DriverLine& d) {
-      if (d.kind == DriverLine::Kind::Perform && !game_.queue(d.command))
-        log_.warn("too many commands waiting: dropping {}", command_name(d.command));
+      std::optional<Command> c;
+      if (d.kind == DriverLine::Kind::Perform) c = d.command;
+      if (!game_.queue(c)) log_.warn("too many commands waiting: dropping one");
     };
     h.on_gone = [this](const servers::SessionInfo& s, const std::string&) {
       driver_ = "waiting on " + link_.where();

@@ -1,6 +1,7 @@
 // protocol.cpp — classifying the driver's lines and writing the sensor's reports.
 #include "protocol.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <utility>
@@ -58,34 +59,64 @@ DriverLine classify_driver_line(std::string_view line) {
       return d;
     }
   }
-  servers::ActionLine parsed = servers::parse_action_line(line);
-  switch (parsed.kind) {
-    case servers::ActionLine::Kind::Blank:
-      return d;
-    case servers::ActionLine::Kind::Malformed:
-      d.kind = DriverLine::Kind::Ignored;
-      d.why = fmt::format("{} is not one datum: {}", servers::string_literal(servers::abbreviate(line)),
-                          parsed.error);
-      return d;
-    case servers::ActionLine::Kind::Action:
-      break;
-  }
-  const servers::Action& a = parsed.action;
-  std::optional<Command> c = a.datum.is_symbol() ? command_named(a.name) : std::nullopt;
-  if (!c) {
-    d.kind = DriverLine::Kind::Ignored;
-    d.why = fmt::format("{} is not a command of the JoyRide car", servers::abbreviate(a.text()));
+  std::string_view action = line.substr(0, line.find(';'));
+  const std::size_t first = action.find_first_not_of(" \t");
+  if (first == std::string_view::npos) return d;   // Blank
+  action = action.substr(first, action.find_last_not_of(" \t") + 1 - first);
+  if (std::optional<Command> c = command_named(action)) {
+    d.kind = DriverLine::Kind::Perform;
+    d.command = *c;
     return d;
   }
-  d.kind = DriverLine::Kind::Perform;
-  d.command = *c;
+  d.kind = DriverLine::Kind::Ignored;
+  servers::ActionLine parsed = servers::parse_action_line(line);
+  if (parsed.kind == servers::ActionLine::Kind::Malformed)
+    d.why = fmt::format("{} is not one datum: {}", servers::string_literal(servers::abbreviate(line)),
+                        parsed.error);
+  else
+    d.why = fmt::format("{} is not a command of the JoyRide car", servers::abbreviate(action));
   return d;
 }
 
-std::string object_detect_report(double distance) {
-  double rounded = std::round(distance * 100) / 100;
-  if (rounded == 0) return "(object-detect! 0)";
+void DriverStream::take(const servers::LineSplitter::Line& line, std::vector<DriverLine>& out) {
+  if (garbage_) return;
+  DriverLine d;
+  if (line.overlong) {
+    d.kind = DriverLine::Kind::Garbage;
+    d.why = fmt::format("a line longer than the limit of {} bytes", splitter_.max_line());
+  } else {
+    d = classify_driver_line(line.text);
+  }
+  garbage_ = d.kind == DriverLine::Kind::Garbage;
+  out.push_back(std::move(d));
+}
+
+void DriverStream::feed(const char* data, std::size_t size, std::vector<DriverLine>& out) {
+  if (garbage_) return;
+  std::vector<servers::LineSplitter::Line> lines;
+  splitter_.feed(data, size, lines);
+  for (const servers::LineSplitter::Line& l : lines) take(l, out);
+  if (splitter_.overlong()) {   // the line has gone over the limit: no need to wait for its end
+    servers::LineSplitter::Line l;
+    l.overlong = true;
+    take(l, out);
+  }
+}
+
+void DriverStream::finish(std::vector<DriverLine>& out) {
+  if (garbage_) return;
+  if (std::optional<servers::LineSplitter::Line> last = splitter_.finish()) take(*last, out);
+}
+
+std::string object_detected_report(double distance) {
+  double rounded = std::max(kMinObjectReport, std::round(distance * 100) / 100);
   return fmt::format("(object-detect! {})", servers::format_real(rounded));
+}
+
+std::string object_gone_report() { return "(object-detect! 0)"; }
+
+std::string refusal_reason(int driver, const std::string& peer) {
+  return fmt::format("driver {} ({}) is driving", driver, peer);
 }
 
 }  // namespace carchase

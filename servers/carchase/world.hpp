@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "car.hpp"
+#include "protocol.hpp"
 #include "terrain.hpp"
 
 namespace carchase {
@@ -22,8 +23,8 @@ class LookAhead {
   static constexpr double kReach = 50;
   static constexpr int kPatrolId = -1;
   // A report is never below this, so that a touching object is not taken for
-  // the 0 that means "clear".
-  static constexpr double kMinReport = 0.01;
+  // the 0 that means "clear" (the protocol's least report).
+  static constexpr double kMinReport = kMinObjectReport;
 
   static Box region(const Car& car);
 

@@ -27,6 +27,8 @@ class LineSplitter {
   std::optional<Line> finish();
 
   std::size_t max_line() const { return max_line_; }
+  // Whether the line being read is already longer than max_line.
+  bool overlong() const { return overlong_; }
 
  private:
   Line take();

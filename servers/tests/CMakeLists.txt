@@ -3,6 +3,9 @@ find_package(Catch2 REQUIRED)
 file(GLOB SERVERS_UNIT_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp")
 add_executable(servers_unit_tests ${SERVERS_UNIT_SOURCES})
 target_link_libraries(servers_unit_tests PRIVATE elevator_logic sonar_logic squirrel_logic carchase_logic Catch2::Catch2)
+# The protocol cases that the Unity ErgoServer's tests read too.
+target_compile_definitions(servers_unit_tests PRIVATE
+                           CARCHASE_PROTOCOL_CASES="${CMAKE_SOURCE_DIR}/tests/carchase/protocol-cases.txt")
 add_test(NAME servers-unit COMMAND servers_unit_tests)
 
 # End-to-end tests: the servers as programs, on pipes, terminals and loopback sockets.

@@ -1,8 +1,9 @@
 #!/bin/bash
 # unity-scripts.sh SOURCE-DIR — the CarChase Unity scripts compile with Mono's C# compiler
 # against the UnityEngine stand-in (warnings are errors), and their tests pass under mono:
-# the ErgoServer's framing, commands, reports and faults over loopback, and the scripts'
-# frames, triggers and keys.
+# the ErgoServer's framing, commands, reports and faults over loopback, the protocol cases
+# that carchase-server passes too (protocol-cases.txt), and the scripts' frames, triggers
+# and keys.
 SRC=$1
 UNITY="$SRC/projects/carchase/unity"
 TMP=$(mktemp -d)
@@ -16,4 +17,4 @@ mcs -nologo -warnaserror -target:library -out:"$TMP/scripts.dll" \
 echo "ok - the scripts compile"
 # With the tests.
 mcs -nologo -warnaserror -out:"$TMP/tests.exe" "$UNITY"/Assets/*.cs "$UNITY"/tests/*.cs
-timeout 120 mono "$TMP/tests.exe"
+CARCHASE_PROTOCOL_CASES="$SRC/tests/carchase/protocol-cases.txt" timeout 120 mono "$TMP/tests.exe"

@@ -67,8 +67,9 @@ check "a new driver is taken" wait_log game 'driver 2 connected'
 printf 'reverse!\n' >&5
 check "... and drives" wait_log game 'JoyRide reverse!'
 head -c 200 /dev/zero | tr '\0' x >&5
-printf '\n' >&5
-check "a line over --max-line is garbage too" wait_log game 'driver 2 sent garbage \(a line of 200 bytes is longer than the limit of 64\)'
+check "a line over --max-line is garbage too, before its newline comes" \
+  wait_log game 'driver 2 sent garbage \(a line longer than the limit of 64 bytes\)'
+check "... the driver sees the end of the stream" eof_on 5
 exec 5<&-
 
 exec 6<>"/dev/tcp/127.0.0.1/$PORT"

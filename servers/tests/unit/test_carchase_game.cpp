@@ -44,6 +44,18 @@ TEST_CASE("one command a frame, in order", "[carchase][game]") {
   CHECK(g.world().joyride().speed() > 0);
 }
 
+TEST_CASE("a line the car ignores takes its frame, as in the Unity game", "[carchase][game]") {
+  Game g(config(PatrolDriver::Parked));
+  g.start();
+  CHECK(g.queue(std::nullopt));
+  CHECK(g.queue(Command::Go));
+  CHECK_FALSE(g.step().performed);
+  CHECK(g.world().frame() == 1);
+  FrameOutcome b = g.step();
+  REQUIRE(b.performed);
+  CHECK(*b.performed == Command::Go);
+}
+
 TEST_CASE("the queue is bounded", "[carchase][game]") {
   Game g(config(PatrolDriver::Parked));
   for (std::size_t i = 0; i < Game::kMaxQueued; ++i) REQUIRE(g.queue(Command::Go));

@@ -53,11 +53,11 @@ TEST_CASE("driver lines: commands, blanks, ignored data and garbage", "[carchase
   CHECK(classify_driver_line(std::string("\0junk", 5)).kind == DriverLine::Kind::Garbage);
 }
 
-TEST_CASE("reports: (object-detect! D) in hundredths, 0 for clear", "[carchase][protocol]") {
-  CHECK(object_detect_report(12.3456) == "(object-detect! 12.35)");
-  CHECK(object_detect_report(48) == "(object-detect! 48.0)");
-  CHECK(object_detect_report(0.01) == "(object-detect! 0.01)");
-  CHECK(object_detect_report(0) == "(object-detect! 0)");
+TEST_CASE("reports: (object-detect! D) in hundredths, never 0 for an object; 0 for clear", "[carchase][protocol]") {
+  CHECK(object_detected_report(12.3456) == "(object-detect! 12.35)");
+  CHECK(object_detected_report(48) == "(object-detect! 48.0)");
+  CHECK(object_detected_report(0.001) == "(object-detect! 0.01)");
+  CHECK(object_gone_report() == "(object-detect! 0)");
 }
 
 TEST_CASE("keys from terminal bytes, sequences cut anywhere", "[carchase][keyboard]") {

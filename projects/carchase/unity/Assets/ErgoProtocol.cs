@@ -62,7 +62,8 @@ public class ErgoLineFramer {
     }
 }
 
-// The JoyRide car's protocol, as the headless game (carchase-server) speaks it too.
+// The JoyRide car's protocol, as the headless game (carchase-server) speaks
+// it too: tests/carchase/protocol-cases.txt holds both to the same answers.
 public static class ErgoProtocol {
     // The endogenous actions the JoyRide car performs, bare symbols.
     public static readonly string[] Commands = {
@@ -78,12 +79,12 @@ public static class ErgoProtocol {
         return null;
     }
 
-    // The action a line holds, without the spaces round it: null for a blank
-    // line or a comment (from ';').
+    // The action a line holds, without the spaces and tabs round it: null
+    // for a blank line or a comment (from ';').
     public static string ActionOf(string line) {
         int semicolon = line.IndexOf(';');
         if (semicolon >= 0) line = line.Substring(0, semicolon);
-        line = line.Trim();
+        line = line.Trim(' ', '\t');
         return line.Length == 0 ? null : line;
     }
 
@@ -97,13 +98,20 @@ public static class ErgoProtocol {
     public const double MinReport = 0.01;
 
     // The look-ahead sensor's report of an object at a distance, rounded to
-    // hundredths (at least MinReport) and written with a decimal point
-    // whatever the machine's culture: (object-detect! 12.35).
+    // hundredths (halves away from zero; at least MinReport) and written with
+    // a decimal point whatever the machine's culture: (object-detect! 12.35).
     public static string ObjectDetected(double distance) {
-        double rounded = Math.Max(MinReport, Math.Round(distance, 2));
+        double rounded = Math.Max(MinReport, Math.Round(distance, 2, MidpointRounding.AwayFromZero));
         return "(object-detect! " + rounded.ToString("0.0#", CultureInfo.InvariantCulture) + ")";
     }
 
     // The report that nothing is ahead any more.
     public const string ObjectGone = "(object-detect! 0)";
+
+    // The line a second program is sent before it is closed, while the
+    // driver numbered `driver` (connected from `peer`, "127.0.0.1:40312")
+    // drives.
+    public static string Refusal(int driver, string peer) {
+        return "(refused \"driver " + driver + " (" + peer + ") is driving\")";
+    }
 }

@@ -13,7 +13,8 @@ using System.Threading;
 // queues an exogenous action, which a writer thread sends. When the program
 // goes away, or sends garbage (see ErgoLineFramer), its connection is closed
 // and the next program may connect; the game goes on meanwhile. A program
-// that connects while another is connected is closed at once.
+// that connects while another is connected is sent why it is refused
+// (ErgoProtocol.Refusal) and closed at once.
 //
 // Invariants: `actions`, `reports` and `client` are the only state the
 // threads share, each changed under its own lock, and no thread holds two
@@ -32,6 +33,7 @@ public class ErgoServer {
 
     private readonly object clientLock = new object();
     private volatile TcpClient client;   // changed under clientLock; read anywhere
+    private string clientPeer;           // where client connected from
     private int clients;
 
     private readonly Queue<string> actions = new Queue<string>();
@@ -123,24 +125,55 @@ public class ErgoServer {
             }
             bool busy;
             int number;
+            string peer, driving;
+            try {
+                peer = next.Client.RemoteEndPoint.ToString();
+            } catch (Exception) {   // gone already
+                next.Close();
+                continue;
+            }
             lock (clientLock) {
                 busy = client != null;
                 number = busy ? clients : clients + 1;
+                driving = clientPeer;
             }
             if (busy) {
-                log("ErgoServer: refusing a second program while program " + number + " drives");
-                next.Close();
+                log("ErgoServer: refusing " + peer + " while program " + number + " drives");
+                string refusal = ErgoProtocol.Refusal(number, driving);
+                var refuse = new Thread(() => Refuse(next, refusal));
+                refuse.IsBackground = true;
+                refuse.Start();
                 continue;
             }
             lock (reports) reports.Clear();   // none are left from the last program
             lock (clientLock) {
                 client = next;
+                clientPeer = peer;
                 clients = number;
             }
             log("ErgoServer: a connection from ERGO (program " + number + ")");
             var session = new Thread(() => Serve(next, number));
             session.IsBackground = true;
             session.Start();
+        }
+    }
+
+    // Sends a refused program why, then closes its connection once it has
+    // closed its end or a second has passed (closing at once, with its lines
+    // unread, could reset the connection before it reads why).
+    private static void Refuse(TcpClient c, string refusal) {
+        try {
+            NetworkStream stream = c.GetStream();
+            byte[] bytes = Encoding.UTF8.GetBytes(refusal + "\n");
+            stream.Write(bytes, 0, bytes.Length);
+            c.Client.Shutdown(SocketShutdown.Send);
+            c.ReceiveTimeout = 1000;
+            var drain = new byte[4096];
+            while (stream.Read(drain, 0, drain.Length) > 0) {}
+        } catch (Exception) {
+            // gone, or a second has passed
+        } finally {
+            c.Close();
         }
     }
 
@@ -159,7 +192,7 @@ public class ErgoServer {
             Drop();
             how = e.Message;
         }
-        log("ErgoServer: program " + number + " is gone: " + how + "; waiting for another");
+        log("ErgoServer: program " + number + " is gone: " + how + (running ? "; waiting for another" : ""));
     }
 
     // Reads the program's lines into `actions` until it goes; says why it went.

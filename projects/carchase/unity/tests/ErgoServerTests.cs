@@ -104,12 +104,13 @@ public static class ErgoServerTests {
         });
     }
 
-    [Check("server: a second program is closed at once; the first drives on")]
+    [Check("server: a second program is told why and closed at once; the first drives on")]
     public static void SecondClient() {
         WithServer(s => {
             using (var first = new Loopback(s.Port)) {
                 Assert.True(Loopback.WaitUntil(() => s.connected), "the first program is connected");
                 using (var second = new Loopback(s.Port)) {
+                    Assert.Equal(ErgoProtocol.Refusal(1, first.LocalEnd), second.ReadLine(), "why it is refused");
                     Assert.True(second.ClosedByServer(), "the second is closed");
                 }
                 first.Send("go!\n");

@@ -20,6 +20,11 @@ public class Loopback : IDisposable {
         reader = new StreamReader(stream, Encoding.UTF8);
     }
 
+    // This end's address, "127.0.0.1:40312", as the server sees the peer.
+    public string LocalEnd {
+        get { return client.Client.LocalEndPoint.ToString(); }
+    }
+
     public void Send(string text) {
         byte[] b = Encoding.UTF8.GetBytes(text);
         stream.Write(b, 0, b.Length);
