@@ -19,7 +19,9 @@ public class JoyRideCar : MonoBehaviour {
     private int forwardDir = 0;   // 1 forward, -1 backward, 0 no force
 
     void Awake() {
-        // The book's amounts are per frame; carchase-server runs 60 frames a second.
+        // The book's amounts are per frame; carchase-server runs 60 frames a
+        // second. (Unity ignores targetFrameRate while VSync is on.)
+        QualitySettings.vSyncCount = 0;
         Application.targetFrameRate = 60;
         // Made here, before any Start, so that the LookAhead finds it.
         server = new ErgoServer(port);

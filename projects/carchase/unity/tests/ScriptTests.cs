@@ -11,6 +11,7 @@ public static class ScriptTests {
         script.port = 0;
         Life.Call(script, "Awake");
         Assert.Equal(60, Application.targetFrameRate, "the frame rate the book's per-frame amounts assume");
+        Assert.Equal(0, QualitySettings.vSyncCount, "VSync off, without which Unity ignores the frame rate");
         script.server.log = message => { };
         Life.Call(script, "Start");
         return script;

@@ -117,6 +117,10 @@ public static class Application {
     public static void Quit() { quitRequests++; }
 }
 
+public static class QualitySettings {
+    public static int vSyncCount = 1;
+}
+
 // The axes a test sets stand for the keys held.
 public static class Input {
     public static readonly Dictionary<string, float> axes = new Dictionary<string, float>();
