@@ -6,7 +6,8 @@
 #
 # Robust on a loaded machine: every look at the screen waits (tmux may show a frame
 # half drawn), and the game the keys drive runs at a quarter of real time, so that
-# the cars are still moving (not yet against a wall) for many seconds of wall time.
+# the cars are still moving (not yet against a wall) for many seconds of wall time;
+# each game has a tmux server of its own (new_terminal).
 SERVER=$1
 . "$(dirname "$0")/lib.sh"
 . "$(dirname "$0")/tmux.sh"
@@ -60,7 +61,7 @@ check "... the terminal is given back, with the result line on it" \
 check "... and the view gone" bash -c "! grep -q 'driver: ' '$TMP/screen'"
 check "... the driver's connection is closed" eof_on 3
 exec 3<&-
-tm kill-server 2>/dev/null
+new_terminal
 
 # The end of a game stays on the screen until q.
 start_in_terminal 100 40 "'$SERVER' 0 --seed 1 --speed 25 --patrol chaser"
@@ -73,7 +74,7 @@ tm send-keys -t 0 q
 wait_status 15
 check "... then exits with status 0" grep -qx "EXIT=0" "$TMP/status"
 exec 3<&-
-tm kill-server 2>/dev/null
+new_terminal
 
 start_in_terminal 50 10 "'$SERVER' 0"
 wait_status 15
