@@ -186,10 +186,10 @@ public class ErgoServer {
             writer.IsBackground = true;
             writer.Start();
             how = ReadLoop(c);
-            Drop();
+            Drop(c);
             writer.Join(2000);
         } catch (Exception e) {   // the game stopped while the session began
-            Drop();
+            Drop(c);
             how = e.Message;
         }
         log("ErgoServer: program " + number + " is gone: " + how + (running ? "; waiting for another" : ""));
@@ -240,8 +240,8 @@ public class ErgoServer {
                 byte[] bytes = Encoding.UTF8.GetBytes(act + "\n");
                 stream.Write(bytes, 0, bytes.Length);
             }
-        } catch (Exception) {
-            Drop();
+        } catch (Exception) {   // c failed, or was closed before this thread began
+            Drop(c);
         }
     }
 
@@ -249,16 +249,20 @@ public class ErgoServer {
         return client == c && running;
     }
 
-    // Closes the program's connection and forgets the reports it has not
-    // been sent; the actions it sent are still taken. (The two locks are
-    // never held together.)
-    private void Drop() {
-        TcpClient gone;
+    // Closes the connection c (by default, the program's) and, when c is the
+    // program's, forgets the reports it has not been sent; the actions it
+    // sent are still taken. A session's threads drop only their own
+    // connection: a writer thread that fails late must not drop the next
+    // program. (The two locks are never held together.)
+    private void Drop(TcpClient c = null) {
+        bool current;
         lock (clientLock) {
-            gone = client;
-            client = null;
+            if (c == null) c = client;
+            current = c != null && client == c;
+            if (current) client = null;
         }
-        if (gone != null) gone.Close();
+        if (c != null) c.Close();
+        if (!current) return;
         lock (reports) {
             reports.Clear();
             Monitor.PulseAll(reports);
