@@ -7,6 +7,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "core/segmented_roots.hpp"
 #include "core/interp.hpp"
 #include "ergo/states.hpp"
 
@@ -181,7 +182,7 @@ class ErgoState : public Interp::Extension, public RootScanner {
   void add_context(Value exn_payload);
 
  private:
-  AppendOnlyRoots trail_;
+  SegmentedRoots trail_;
   std::unordered_map<uint64_t, size_t> fluent_index_;  // cell bits -> index in fluents
   void apply_effects(Value action);
   // apply a definition's procedure to the action's arguments
