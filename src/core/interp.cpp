@@ -83,6 +83,7 @@ void Interp::install_extension(int slot, std::unique_ptr<Extension> e) {
 }
 
 void Interp::throw_undefined_global(Value symbol) {
+  if (hooks.undefined_global) hooks.undefined_global(*this, symbol);
   throw_exn(*this, ExnKind::Variable,
             std::string(symbol_name(symbol)) +
                 ": undefined;\n cannot reference an identifier before its definition\n  in module: top-level");

@@ -92,11 +92,15 @@ class Evaluator {
 //                  style; Racket's error value->string handler)
 //   flush_standard_output  flush the standard output and error ports (the
 //                  data layer's), before the process exits on a signal
+//   undefined_global  may raise a more telling error than "undefined" for
+//                  a read of a global without a value (ERGO: a fluent read
+//                  outside a knowledge form after define-states)
 struct CoreHooks {
   void (*store_hook)(Interp& I, Value cell, Value v) = nullptr;
   std::vector<void (*)(Interp& I, Value exn)> exn_annotators;
   std::string (*show_value)(Interp& I, Value v, PrintStyle style) = nullptr;
   void (*flush_standard_output)(Interp& I) = nullptr;
+  void (*undefined_global)(Interp& I, Value symbol) = nullptr;
 };
 
 class Interp : public RootScanner {

@@ -11,6 +11,36 @@ namespace ergo {
 
 ErgoState::ErgoState(Interp& interp) : I(interp), trail_(interp.heap) { I.heap.add_root_scanner(this); }
 
+FluentsShownScope::FluentsShownScope(ErgoState& e) : E(e) { ++E.planners_running; }
+FluentsShownScope::~FluentsShownScope() {
+  if (--E.planners_running == 0) E.hide_fluents();
+}
+
+void ErgoState::hide_fluents() {
+  if (!multi() || planners_running > 0) return;
+  size_t w = states::width(states);
+  for (size_t k = 0; k < w && k < fluents.size(); ++k)
+    I.heap.store(fluents[k].as_object(), &cell_value(fluents[k]), kUndefined);
+}
+
+void ErgoState::show_fluents() {
+  if (!multi()) return;
+  if (states::count(states) > 0) {
+    states::load(I, states, 0);
+    return;
+  }
+  for (Value cell : fluents)
+    if (cell_value(cell).is_undefined()) I.heap.store(cell.as_object(), &cell_value(cell), kFalse);
+}
+
+bool ErgoState::hidden_fluent(Value symbol) const {
+  if (!multi()) return false;
+  size_t w = states::width(states);
+  for (size_t k = 0; k < w && k < fluents.size(); ++k)
+    if (cell_symbol(fluents[k]) == symbol) return cell_value(fluents[k]).is_undefined();
+  return false;
+}
+
 ErgoState::~ErgoState() { I.heap.remove_root_scanner(this); }
 
 ErgoState& ergo_state(Interp& I) { return *static_cast<ErgoState*>(I.extension(kErgoStateSlot)); }
@@ -364,6 +394,7 @@ Value p_display_execution(Interp& I, Value* a, int) {
 }
 
 Value p_reset_states(Interp& I, Value*, int) {
+  ergo_state(I).show_fluents();
   ergo_state(I).states = kFalse;
   return kVoid;
 }
@@ -390,6 +421,13 @@ void register_bat(Interp& I) {
   // change of the state; an error in an action's prerequisite, effects or
   // sensing names the action.
   I.hooks.store_hook = [](Interp& I, Value cell, Value v) { ergo_state(I).set_fluent(cell, v); };
+  I.hooks.undefined_global = [](Interp& I, Value symbol) {
+    if (ergo_state(I).hidden_fluent(symbol))
+      throw_exn(I, ExnKind::Fail,
+                std::string(symbol_name(symbol)) +
+                    ": a fluent read outside a knowledge form; after define-states it has a value in each "
+                    "possible state: ask with known?, possible-values or belief");
+  };
   I.hooks.exn_annotators.push_back([](Interp& I, Value exn) { ergo_state(I).add_context(exn); });
   I.define_primitives(kBatPrims);
 }

@@ -222,6 +222,7 @@ int32_t ChainPlanner::outcome(const Outcomes& o, int32_t idx, Node* next) {
 
 // (ergo-gendo program #:states #:draw?)
 Value p_ergo_gendo(Interp& I, Value* a, int argc) {
+  FluentsShownScope shown(ergo_state(I));
   PlannerArgs kw(I, "ergo-gendo", a, argc, {"states", "draw?"});
   if (kw.positional() != 1) throw_arity(I, a[-1], a, argc);
   Value program = a[0];
