@@ -686,6 +686,7 @@ LambdaNode* Analyzer::analyze_toplevel(Value form) {
   auto lam = arena.make<LambdaNode>();
   lam->loc = Compiler::location_of(form);
   lam->nslots = 2;
+  lam->toplevel = true;
   current_lambda = lam;
   Scope* s = new_scope(nullptr, lam);
   toplevel_form = form;

@@ -83,6 +83,9 @@ struct SeqNode : Node {
 struct LambdaNode : Node {
   LambdaNode() : Node(NodeKind::Lambda) {}
   LambdaNode* parent = nullptr;
+  // The lambda around a top-level form: its body is not in tail position,
+  // so its frame stays while the form runs and errors name the form's line.
+  bool toplevel = false;
   std::vector<Var*> params;       // slot order: required, optional, rest, keywords
   std::vector<Node*> defaults;    // per param: default expression or null
   int nreq = 0;

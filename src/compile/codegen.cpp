@@ -108,7 +108,13 @@ class Emitter {
     }
     for (Var* v : lam->params)
       if (v->boxed()) emit(encode(OP_LBOX, v->slot));
-    gen(lam->body, Ctx::Tail);
+    if (lam->toplevel) {
+      gen(lam->body, Ctx::Value);
+      emit(encode(OP_RETURN));
+      pop();
+    } else {
+      gen(lam->body, Ctx::Tail);
+    }
     return finish();
   }
 

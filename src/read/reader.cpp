@@ -545,7 +545,12 @@ Value Reader::read() {
   // any old data, not rescanned as roots at every collection.
   RootedValue records(I.heap, kNull);
   RootedValues keep(I.heap);  // the label placeholders and data
+  // The nesting bound: the port's own (a TCP peer's), or the Interp's.
+  const size_t max_depth = in.read_depth_limit() ? in.read_depth_limit() : I.limits.read_depth;
   auto push_frame = [&](Frame f, Value a, Value b) {
+    if (stack.size() >= max_depth)
+      fail_at(f.line, f.col, "nesting too deep: more than " + std::to_string(max_depth) +
+                                 " levels of lists, vectors, quotes and boxes");
     Value record = I.heap.cons(a, b);
     records.set(I.heap.cons(record, records.get()));
     f.record = record;

@@ -18,7 +18,9 @@ class Port;
 // end of file inside a datum raises exn:fail:read:eof.
 //
 // Compound data are assembled on an explicit stack (read()), so nesting
-// depth costs heap memory, never C++ stack. Beyond Racket's syntax it reads
+// depth costs heap memory, never C++ stack. The depth is bounded by the
+// port's read_depth_limit, or else the Interp's limits.read_depth: deeper
+// input is a read error at the opening that goes too deep. Beyond Racket's syntax it reads
 // R7RS's: #u8(...) bytevectors, datum labels #n= and #n#, \x<hex>; escapes
 // in strings and |symbols|, line continuations, #!fold-case and
 // #!no-fold-case (which last until the Reader is gone).

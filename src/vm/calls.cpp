@@ -57,14 +57,19 @@ Value Vm::apply(Value proc, const Value* args, int argc) {
     const uint32_t* pc;
     int level;
     Value* level_base;
+    const CodeInfo* tail_site_code;
+    const uint32_t* tail_site_pc;
     ~Restore() {
       vm.sp_ = base;
       vm.fp_ = fp;
       vm.pc_ = pc;
       vm.level_ = level;
       vm.level_base_ = level_base;
+      vm.tail_site_code_ = tail_site_code;
+      vm.tail_site_pc_ = tail_site_pc;
     }
-  } restore{*this, base, fp_, pc_, level_, level_base_};
+  } restore{*this, base, fp_, pc_, level_, level_base_, tail_site_code_, tail_site_pc_};
+  tail_site_code_ = nullptr;  // the nested run's errors are located in it
 
   ++level_;
   level_base_ = base;

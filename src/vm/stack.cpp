@@ -87,6 +87,7 @@ SrcLoc lookup_srcloc(const CodeInfo* ci, const uint32_t* pc) {
 }  // namespace
 
 SrcLoc Vm::current_location() const {
+  if (tail_site_code_) return lookup_srcloc(tail_site_code_, tail_site_pc_);
   if (!fp_ || fp_ <= stack_base_ || fp_ > sp_) return {};
   Value f = fp_[-1];
   if (!is_closure(f)) return {};
@@ -99,6 +100,15 @@ std::vector<SrcLoc> Vm::backtrace(size_t max_frames) const {
   std::vector<SrcLoc> out;
   const Value* fp = fp_;
   const uint32_t* pc = pc_;
+  if (tail_site_code_) {
+    // the running frame was replaced by a tail call: resume at its return
+    out.push_back(lookup_srcloc(tail_site_code_, tail_site_pc_));
+    Value rfp = tail_site_ret_fp_, rpc = tail_site_ret_pc_;
+    if (!rfp.is_fixnum() || !rpc.is_fixnum() || rpc.as_fixnum() < 0) return out;
+    fp = stack_base_ + rfp.as_fixnum();
+    if (!is_closure(fp[-1])) return out;
+    pc = code_info(closure_code(fp[-1]))->insns + return_bytecode_offset(rpc);
+  }
   while (fp && fp > stack_base_ && fp <= sp_ && out.size() < max_frames) {
     Value f = fp[-1];
     if (!is_closure(f)) break;

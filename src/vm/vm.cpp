@@ -122,14 +122,21 @@ Value Vm::run(Value* entry_slot, int entry_argc) {
         if (__builtin_expect(argc < info->min_args || (info->max_args >= 0 && argc > info->max_args), 0))
           throw_arity(I, f, call_slot + 1, argc);
         if (!info->vm_op) {
+          // In tail position the caller's frame is already replaced: keep its
+          // call site for the location of the primitive's errors.
+          if (tail) tail_site_code_ = ci, tail_site_pc_ = pc, tail_site_ret_fp_ = ret_fp, tail_site_ret_pc_ = ret_pc;
           r = info->fn(I, call_slot + 1, argc);
+          tail_site_code_ = nullptr;
           sp = call_slot;
           if (!tail) { PUSH(r); NEXT(); }
           goto do_return;
         }
       }
       Call c{call_slot, argc, ret_fp, ret_pc, tail};
-      switch (call_other(c, r)) {
+      if (tail) tail_site_code_ = ci, tail_site_pc_ = pc, tail_site_ret_fp_ = ret_fp, tail_site_ret_pc_ = ret_pc;
+      Then then = call_other(c, r);
+      tail_site_code_ = nullptr;
+      switch (then) {
         case Then::Recall:
           argc = c.argc;
           goto do_call;
@@ -722,6 +729,7 @@ Value Vm::run(Value* entry_slot, int entry_argc) {
       Value payload = pending_raise;
       pending_raise = Value();
       Call c = raise_call(Call{e_base, 0, e_ret_fp, e_ret_pc, e_tail}, payload, pending_continuable);
+      tail_site_code_ = nullptr;
       fp = fp_;
       pc = pc_;
       if (fp && fp > stack_base_ && is_closure(fp[-1])) {

@@ -152,6 +152,14 @@ class Vm : public RootScanner {
   const uint32_t* pc_ = nullptr;
   int level_ = 0;
   Value* level_base_ = nullptr;  // sp at the start of the innermost run
+  // While a primitive (or anything but a closure) called in tail position
+  // runs, the call site in the frame it replaced, and that frame's return
+  // (tail_site_code_ is null otherwise): current_location and backtrace
+  // start there, so its errors name the call. Saved and cleared by a nested
+  // run (apply).
+  const CodeInfo* tail_site_code_ = nullptr;
+  const uint32_t* tail_site_pc_ = nullptr;
+  Value tail_site_ret_fp_, tail_site_ret_pc_;
 
   // Shared with native code (vm/native_abi.hpp).
   NativeContext native_;

@@ -59,5 +59,63 @@ timeout --preserve-status -s INT 2 "$ergo" -e '(define-syntax-rule (m x ...) (m 
 check "Ctrl-C breaks a long expansion: status 1" "1" "$rc"
 contains "Ctrl-C breaks a long expansion: user break" "user break" "$(cat err)"
 
+# --- errors name where they happen ------------------------------------------------------------
+printf '(define (main)\n  (ergo-do 5))\n' > not-program.scm
+check "ergo-do given a non-program: the error names the call" \
+  "not-program.scm:2:2: Argument to ergo-do is not an ERGO program" "$(timeout 20 "$ergo" -f not-program.scm -m 2>&1)"
+printf '(define k #f)\n(sort (list 3 2 1) (lambda (a b) (call/cc (lambda (c) (set! k c))) (< a b)))\n(k 1)\n' > barrier.scm
+check "a continuation barrier: the error names the call" \
+  "barrier.scm:3:0: continuation application: attempt to cross a continuation barrier" \
+  "$(timeout 20 "$ergo" -f barrier.scm 2>&1)"
+
+# --- deep nesting ----------------------------------------------------------------------
+python3 -c "import sys; sys.stdout.write('(' * 10**7)" > open.scm
+out=$(timeout 120 "$ergo" -f open.scm 2>&1); rc=$?
+check "10^7 unclosed ( from a file: status 1, not a signal" "1" "$rc"
+contains "10^7 unclosed ( from a file: a read error naming the file" "open.scm:1:9999999: read: expected a \`)\` to close \`(\`" "$out"
+python3 -c "import sys; sys.stdout.write('(' * 10**7 + ')' * 10**7)" > balanced.scm
+out=$(timeout 120 "$ergo" -f balanced.scm 2>&1); rc=$?
+check "10^7 nested () from a file: status 1, not a signal" "1" "$rc"
+contains "10^7 nested () from a file: an error naming the file" "balanced.scm:1:4095: compile: expression nested too deeply" "$out"
+python3 -c "import sys; n = 10**6; sys.stdout.write('(' * n + 'car' + ')' * n)" > app.scm
+out=$(timeout 120 "$ergo" -f app.scm 2>&1); rc=$?
+check "a 10^6-deep application: status 1" "1" "$rc"
+contains "a 10^6-deep application: the error has a location" "app.scm:1:" "$out"
+printf "(define x '%s%s)\n(display (length x))\n" "$(python3 -c "print('(' * 10**6, end='')")" \
+  "$(python3 -c "print(')' * 10**6, end='')")" > data.scm
+check "10^6-deep quoted data is fine" "1" "$(timeout 120 "$ergo" -f data.scm 2>&1)"
+
+python3 -c "import sys; sys.stdout.write(\"'\" * (10**7 + 1))" > quotes.scm
+out=$(timeout 120 "$ergo" -f quotes.scm 2>&1); rc=$?
+check "10^7 + 1 quote marks in a file: status 1" "1" "$rc"
+contains "... a read error at the mark too deep" "quotes.scm:1:10000000: read: nesting too deep: more than 10000000 levels" "$out"
+
+# --- 10^7 ( from a TCP peer, to an online interface --------------------------------------
+cat > peer.scm <<'SCM'
+(define-fluents n 0)
+(define-action (tick! k) n k)
+(define (main port)
+  (define in (car (open-tcp-client (string->number port) "127.0.0.1")))
+  (define-interface 'in (lambda () (read in)))
+  (ergo-do #:mode 'online (:while (= n 0) (:wait))))
+SCM
+python3 - > peer.port 2>peer.log <<'PY' &
+import socket, sys
+s = socket.socket()
+s.bind(("127.0.0.1", 0)); s.listen(1)
+print(s.getsockname()[1], flush=True)
+c, _ = s.accept()
+try:
+    c.sendall(b"(" * 10**7)
+    c.recv(1)
+except OSError:
+    pass
+PY
+for i in $(seq 200); do [ -s peer.port ] && break; sleep 0.05; done
+out=$(timeout 120 "$ergo" -f peer.scm -m "$(cat peer.port)" 2>&1); rc=$?
+check "10^7 ( from a TCP peer: status 1, not a signal" "1" "$rc"
+contains "... the interface fails with the peer's read bound" "read: nesting too deep: more than 1000 levels" "$out"
+kill %% 2>/dev/null
+
 if [ $failures -ne 0 ]; then echo "$failures failed"; exit 1; fi
 echo "all passed"

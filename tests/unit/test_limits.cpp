@@ -96,3 +96,37 @@ TEST_CASE("recursion through primitives stops before the C++ stack ends, on a sm
   });
   CHECK(result == "error: out of memory: Scheme recursion through primitives too deep (the C++ stack is nearly used up)");
 }
+TEST_CASE("deeply nested code is a syntax error on a small stack", "[limits]") {
+  std::string result;
+  on_stack(size_t(8) << 20, [&] {
+    Engine e;
+    e.set_read_depth_limit(10000000);
+    std::string text;
+    for (int i = 0; i < 200000; ++i) text += "(+ 1 ";
+    text += "0";
+    text += std::string(200000, ')');
+    result = value_of(e, text);
+  });
+  CHECK(result.find("compile: expression nested too deeply") != std::string::npos);
+}
+
+TEST_CASE("the Engine bounds the nesting of the text it reads, with a clear error", "[limits]") {
+  Engine e;
+  std::string deep = "'" + std::string(20000, '(') + std::string(20000, ')');
+  CHECK(value_of(e, deep) ==
+        "error: read: nesting too deep: more than 10000 levels of lists, vectors, quotes and boxes");
+  std::string fine = "(length '" + std::string(5000, '(') + std::string(5000, ')') + ")";
+  CHECK(value_of(e, fine) == "1");
+  e.set_read_depth_limit(100000);
+  CHECK(value_of(e, "(length " + deep + ")") == "1");
+}
+
+TEST_CASE("reading 10^6 levels on a small stack", "[limits]") {
+  std::string result;
+  on_stack(size_t(8) << 20, [&] {
+    Engine e;
+    e.set_read_depth_limit(2000000);
+    result = value_of(e, "(length '" + std::string(1000000, '(') + std::string(1000000, ')') + ")");
+  });
+  CHECK(result == "1");
+}
