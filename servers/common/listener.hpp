@@ -41,10 +41,11 @@ class Listener {
   Listener(const Listener&) = delete;
   Listener& operator=(const Listener&) = delete;
 
-  // Binds and listens; logs "listening on HOST:PORT" (a notice), or the
+  // Binds and listens; logs "listening on HOST:PORT" (a notice; not when
+  // `announce` is false, for a caller that says it in its own words), or the
   // error ("the port is already taken (is another <what> running?)") and
   // returns false.
-  bool open(const ServerConfig& config, const std::string& what);
+  bool open(const ServerConfig& config, const std::string& what, bool announce = true);
   // Where it listens, once open: "127.0.0.1:8123", and the port alone.
   const std::string& where() const;
   std::uint16_t port() const;
