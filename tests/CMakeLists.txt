@@ -8,14 +8,34 @@ if(ERGO_UNIT_SOURCES)
   add_test(NAME unit COMMAND ergo_unit_tests)
 endif()
 
+# Collection stress (src/core/heap.hpp, Heap::set_stress) for the gc-stress
+# tests: a collection at every ERGO_GC_STRESS-th allocation that misses the
+# inline path (there is no inline path under stress), and every
+# ERGO_GC_STRESS_FULL-th of those a full one, so that both the minor and the
+# major collector run in the middle of every kind of operation.
+# They are registered with -DERGO_GC_STRESS_TESTS=ON: at these sizes the
+# Scheme tests alone take minutes more (docs/reliability.md).
+option(ERGO_GC_STRESS_TESTS "Register the gc-stress tests (the Scheme tests and the corpus under collection stress)" OFF)
+set(ERGO_GC_STRESS_ENV "ERGO_GC_STRESS=1000;ERGO_GC_STRESS_FULL=50")
+
 # Scheme-level tests: each tests/scheme/*.scm prints "ok N" lines and fails
 # with a nonzero status (see tests/scheme/harness.scm).
 file(GLOB ERGO_SCHEME_TESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/scheme/test-*.scm")
+# Each runs again under collection stress (label gc-stress, see below).
 foreach(t ${ERGO_SCHEME_TESTS})
   get_filename_component(name ${t} NAME_WE)
-  add_test(NAME scheme-${name}
-           COMMAND $<TARGET_FILE:ergo> -f ${CMAKE_CURRENT_SOURCE_DIR}/scheme/harness.scm -f ${t} -e "(test-summary)"
-           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/scheme)
+  set(variants "")
+  if(ERGO_GC_STRESS_TESTS)
+    set(variants "gc-")
+  endif()
+  foreach(variant "" ${variants})
+    add_test(NAME scheme-${variant}${name}
+             COMMAND $<TARGET_FILE:ergo> -f ${CMAKE_CURRENT_SOURCE_DIR}/scheme/harness.scm -f ${t} -e "(test-summary)"
+             WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/scheme)
+  endforeach()
+  if(ERGO_GC_STRESS_TESTS)
+    set_tests_properties(scheme-gc-${name} PROPERTIES ENVIRONMENT "${ERGO_GC_STRESS_ENV}" LABELS gc-stress TIMEOUT 900)
+  endif()
 endforeach()
 
 # The book's conformance corpus, when ../shared/conformance is present. The
@@ -25,6 +45,14 @@ add_test(NAME conformance
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 # Some cases listen on port 8123, as do the servers' end-to-end tests.
 set_tests_properties(conformance PROPERTIES RESOURCE_LOCK tcp-port-8123)
+# The corpus again under collection stress.
+if(ERGO_GC_STRESS_TESTS)
+  add_test(NAME conformance-gc-stress
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/conformance/run-conformance.sh $<TARGET_FILE:ergo>
+           WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(conformance-gc-stress PROPERTIES ENVIRONMENT "${ERGO_GC_STRESS_ENV}"
+                       LABELS gc-stress RESOURCE_LOCK tcp-port-8123 TIMEOUT 1800)
+endif()
 
 # The command line and the piped REPL, end to end.
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/run-cli-tests.sh $<TARGET_FILE:ergo>)

@@ -1,6 +1,7 @@
 // datum_reader.cpp — the incremental Scheme datum reader (a character state machine).
 #include "datum_reader.hpp"
 
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -58,6 +59,30 @@ std::string describe_char(char c) {
   unsigned char u = static_cast<unsigned char>(c);
   if (u < 0x20 || u == 0x7f) return fmt::format("control character 0x{:02x}", u);
   return fmt::format("'{}'", c);
+}
+
+// Appends the UTF-8 encoding of the code point written in hex; false for no
+// digits, a surrogate or a value beyond U+10FFFF.
+bool append_code_point(std::string& out, const std::string& hex) {
+  if (hex.empty()) return false;
+  unsigned long u = std::stoul(hex, nullptr, 16);
+  if (u > 0x10FFFF || (u >= 0xD800 && u <= 0xDFFF)) return false;
+  if (u < 0x80) {
+    out += static_cast<char>(u);
+  } else if (u < 0x800) {
+    out += static_cast<char>(0xC0 | (u >> 6));
+    out += static_cast<char>(0x80 | (u & 0x3F));
+  } else if (u < 0x10000) {
+    out += static_cast<char>(0xE0 | (u >> 12));
+    out += static_cast<char>(0x80 | ((u >> 6) & 0x3F));
+    out += static_cast<char>(0x80 | (u & 0x3F));
+  } else {
+    out += static_cast<char>(0xF0 | (u >> 18));
+    out += static_cast<char>(0x80 | ((u >> 12) & 0x3F));
+    out += static_cast<char>(0x80 | ((u >> 6) & 0x3F));
+    out += static_cast<char>(0x80 | (u & 0x3F));
+  }
+  return true;
 }
 
 }  // namespace
@@ -187,7 +212,7 @@ bool DatumReader::feed(std::string_view text, std::vector<Datum>& out) {
       ++column_;
     }
     const bool inside = !stack_.empty() || state_ == State::Atom || state_ == State::String ||
-                        state_ == State::StringEscape;
+                        state_ == State::StringEscape || state_ == State::StringHex;
     const bool starts = state_ == State::Between && !is_space(c) && c != ';';
     if (max_pending_ && (inside || starts) && ++pending_ > max_pending_) {
       int l = stack_.empty() ? token_line_ : stack_.front().line;
@@ -215,9 +240,28 @@ bool DatumReader::feed(std::string_view text, std::vector<Datum>& out) {
           case 'r': token_ += '\r'; break;
           case '"': token_ += '"'; break;
           case '\\': token_ += '\\'; break;
+          case 'x':
+            hex_.clear();
+            state_ = State::StringHex;
+            continue;
           default:
             fail(line, column, fmt::format("unknown string escape \\{}", c));
             return false;
+        }
+        state_ = State::String;
+        continue;
+      case State::StringHex:
+        if (c != ';') {
+          if (!std::isxdigit(static_cast<unsigned char>(c)) || hex_.size() == 6) {
+            fail(line, column, fmt::format("{} in a \\x escape, which is hex digits ended by ;", describe_char(c)));
+            return false;
+          }
+          hex_ += c;
+          continue;
+        }
+        if (!append_code_point(token_, hex_)) {
+          fail(line, column, fmt::format("\\x{}; is not a character", hex_));
+          return false;
         }
         state_ = State::String;
         continue;
@@ -294,7 +338,7 @@ bool DatumReader::finish(std::vector<Datum>& out) {
   if (error_) return false;
   if (state_ == State::Atom) finish_atom(out);
   if (state_ == State::Comment) state_ = State::Between;
-  if (state_ == State::String || state_ == State::StringEscape) {
+  if (state_ == State::String || state_ == State::StringEscape || state_ == State::StringHex) {
     fail(token_line_, token_column_, "a string that is never closed");
     return false;
   }

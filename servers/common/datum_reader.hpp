@@ -13,7 +13,7 @@ namespace servers {
 
 // Reads a stream of data fed in arbitrary chunks. Accepts symbols, numbers
 // (integers, decimals, exponents, n/d, +inf.0 -inf.0 +nan.0), strings with
-// escapes, #t #f #true #false, lists in ( ) or [ ], 'x for (quote x), and
+// escapes (\n \t \r \" \\ and \x<hex>;, as string_literal writes them), #t #f #true #false, lists in ( ) or [ ], 'x for (quote x), and
 // ; comments. Anything else (` and , marks, #-syntax, |symbols|, control
 // characters) is an error. The reader never recurses: open lists and quote
 // marks live on an explicit stack, whose depth is limited to kMaxDepth. Invariant: after the first error, the reader
@@ -45,7 +45,7 @@ class DatumReader {
   bool idle() const { return stack_.empty() && state_ == State::Between; }
 
  private:
-  enum class State { Between, Atom, String, StringEscape, Comment };
+  enum class State { Between, Atom, String, StringEscape, StringHex, Comment };
   struct Open {
     char close;          // ')' or ']'; '\'' for a quote mark awaiting its datum
     int line, column;    // of the opening bracket
@@ -63,6 +63,7 @@ class DatumReader {
   State state_ = State::Between;
   std::vector<Open> stack_;
   std::string token_;
+  std::string hex_;             // the digits of a \x<hex>; escape being read
   int token_line_ = 1, token_column_ = 1;
   int line_ = 1, column_ = 1;   // of the next character
   std::size_t pending_ = 0;     // bytes since the current top-level datum began

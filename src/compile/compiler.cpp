@@ -6,6 +6,9 @@
 #include "compile/codegen.hpp"
 #include "print/printer.hpp"
 
+#include <unordered_set>
+#include <vector>
+
 namespace ergo {
 
 Compiler::Compiler(Interp& interp) : I(interp) { register_core_forms(*this); }
@@ -55,6 +58,46 @@ Value Compiler::expand_once(Value form, bool* expanded) {
 void Compiler::expansion_too_deep(Value form) {
   Analyzer A(I, *this);
   A.expansion_too_deep(form);
+}
+
+// Following cars and cdrs from form, without entering (quote ...), comes
+// back to a pair still on the way: a datum label (#0=(a . #0#)) made the code
+// contain itself, and expanding or analysing it would never end. An explicit
+// stack, so a long or deep form needs no C++ recursion.
+static bool cyclic_outside_quote(Interp& I, Value form) {
+  const Value quote = I.intern("quote");
+  std::unordered_set<Object*> on_path, done;
+  struct Step { Value pair; int next; };  // next: 0 the car, 1 the cdr, 2 both visited
+  std::vector<Step> path;
+  auto enter = [&](Value v) {
+    if (!is_pair(v)) return false;
+    Object* o = v.as_object();
+    if (on_path.count(o)) return true;
+    if (done.count(o)) return false;
+    if (car(v) == quote) { done.insert(o); return false; }
+    on_path.insert(o);
+    path.push_back({v, 0});
+    return false;
+  };
+  if (enter(form)) return true;
+  while (!path.empty()) {
+    Step& s = path.back();
+    if (s.next == 2) {
+      on_path.erase(s.pair.as_object());
+      done.insert(s.pair.as_object());
+      path.pop_back();
+      continue;
+    }
+    Value child = s.next == 0 ? car(s.pair) : cdr(s.pair);
+    ++s.next;  // before enter, which may grow path and move s
+    if (enter(child)) return true;
+  }
+  return false;
+}
+
+void Compiler::reject_cyclic_code(Value form) {
+  if (is_pair(form) && cyclic_outside_quote(I, form))
+    syntax_error(form, "cyclic code: a datum label (#n=) makes the expression contain itself");
 }
 
 void Compiler::syntax_error(Value form, const std::string& message) {

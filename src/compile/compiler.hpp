@@ -48,6 +48,9 @@ class Compiler {
   [[noreturn]] void syntax_error(Value form, const std::string& message);
   // Analyzer::expansion_too_deep, for the top level's own expansion loop.
   [[noreturn]] void expansion_too_deep(Value form);
+  // A syntax error when form, outside its quoted parts, contains itself
+  // (read from #0=(a . #0#)): such code would be expanded for ever.
+  void reject_cyclic_code(Value form);
 
   Interp& interp() { return I; }
 

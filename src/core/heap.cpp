@@ -59,7 +59,10 @@ Heap::Heap() {
   reserve_base_ = reinterpret_cast<char*>(a);
   reserve_bytes_ = want;
   if (memory_limit_ > want) memory_limit_ = want;
-  if (const char* s = std::getenv("ERGO_GC_STRESS")) set_stress(unsigned(std::atoi(s)));
+  if (const char* s = std::getenv("ERGO_GC_STRESS")) {
+    const char* full = std::getenv("ERGO_GC_STRESS_FULL");
+    set_stress(unsigned(std::atoi(s)), full ? unsigned(std::atoi(full)) : 0);
+  }
   if (const char* s = std::getenv("ERGO_NURSERY_KB")) minor_budget_ = size_t(std::atol(s)) << 10;
 }
 
@@ -73,9 +76,11 @@ Heap::~Heap() {
   munmap(reserve_base_, reserve_bytes_);
 }
 
-void Heap::set_stress(unsigned every_n) {
+void Heap::set_stress(unsigned every_n, unsigned full_every) {
   stress_ = every_n;
   stress_count_ = 0;
+  stress_full_every_ = full_every;
+  stress_collections_ = 0;
   if (stress_) { bump_ = limit_ = nullptr; }
 }
 
@@ -182,7 +187,9 @@ void Heap::maybe_collect_before_alloc(size_t bytes) {
   if (stress_) {
     if (++stress_count_ >= stress_) {
       stress_count_ = 0;
-      collect(false);
+      bool full = stress_full_every_ && ++stress_collections_ >= stress_full_every_;
+      if (full) stress_collections_ = 0;
+      collect(full);
     }
     return;
   }

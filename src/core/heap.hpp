@@ -163,8 +163,10 @@ class Heap {
   void inhibit() { ++inhibit_; }
   void uninhibit() { --inhibit_; }
   // Collect at every n-th slow-path allocation and never bump-allocate
-  // inline (0 turns stress mode off). Used by the GC-stress test build.
-  void set_stress(unsigned every_n);
+  // inline (0 turns stress mode off); every full_every-th of those
+  // collections is a full one (0: all minor). ERGO_GC_STRESS=N and
+  // ERGO_GC_STRESS_FULL=M set them for the GC-stress tests.
+  void set_stress(unsigned every_n, unsigned full_every = 0);
   void set_memory_limit(size_t bytes) { memory_limit_ = bytes; }
   size_t memory_limit() const { return memory_limit_; }
   const HeapStats& stats() const { return stats_; }
@@ -258,6 +260,8 @@ class Heap {
   int inhibit_ = 0;
   unsigned stress_ = 0;
   unsigned stress_count_ = 0;
+  unsigned stress_full_every_ = 0;    // every so many stress collections is full (0: never)
+  unsigned stress_collections_ = 0;   // stress collections since the last full one
   bool collecting_ = false;
   bool full_marking_ = false;
   HeapStats stats_;

@@ -250,6 +250,7 @@ void Interp::safe_point() {
 
 Value Interp::eval(Value datum) {
   RootedValue keep(heap, datum);
+  compiler_->reject_cyclic_code(datum);
   for (size_t steps = 0;; ++steps) {
     bool expanded = false;
     if (steps >= limits.macro_expansion_depth) compiler_->expansion_too_deep(datum);

@@ -27,6 +27,9 @@ bool is_space(int32_t c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r
 bool is_intraline_space(int32_t c) { return c == ' ' || c == '\t'; }
 bool is_hex(int32_t c) { return c >= 0 && c < 128 && std::isxdigit(c); }
 uint32_t hex_value(int32_t d) { return uint32_t(std::isdigit(d) ? d - '0' : std::tolower(d) - 'a' + 10); }
+// A character is a Unicode scalar value: up to U+10FFFF, not a surrogate
+// (as Racket's reader and integer->char require).
+bool is_scalar_value(uint32_t v) { return v <= 0x10FFFF && (v < 0xD800 || v > 0xDFFF); }
 
 char32_t closer_for(char32_t open) { return open == '(' ? ')' : open == '[' ? ']' : '}'; }
 
@@ -165,7 +168,7 @@ void Reader::read_bar_symbol_part(std::string& tok) {
           v = v * 16 + hex_value(in.read_char());
           ++n;
         }
-        if (n == 0 || in.read_char() != ';') fail("bad `\\x` escape in `|` symbol");
+        if (n == 0 || in.read_char() != ';' || !is_scalar_value(v)) fail("bad `\\x` escape in `|` symbol");
         utf8_append(tok, char32_t(v));
         break;
       }
@@ -237,12 +240,15 @@ Value Reader::read_string_body() {
           in.read_char();
           uint32_t v = 0;
           for (char d : digits) v = v * 16 + hex_value(d);
+          if (!is_scalar_value(v)) fail("escape sequence \\x" + digits + "; in string is not a character");
           s.push_back(v);
           break;
         }
         uint32_t v = 0;
         size_t used = std::min(digits.size(), size_t(maxd));
         for (size_t k = 0; k < used; ++k) v = v * 16 + hex_value(digits[k]);
+        if (!is_scalar_value(v))
+          fail("escape sequence \\" + std::string(1, char(e)) + digits.substr(0, used) + " in string is not a character");
         s.push_back(v);
         for (size_t k = used; k < digits.size(); ++k) s.push_back(char32_t(digits[k]));
         break;
@@ -280,7 +286,10 @@ Value Reader::read_char_literal() {
   if ((c == 'x' || c == 'u' || c == 'U') && !rest.empty() && rest.size() <= 8) {
     bool hex = true;
     for (char d : rest) hex = hex && std::isxdigit(static_cast<unsigned char>(d));
-    if (hex) return Value::character(char32_t(std::stoul(rest, nullptr, 16)));
+    if (hex) {
+      auto v = uint32_t(std::stoul(rest, nullptr, 16));
+      if (is_scalar_value(v)) return Value::character(char32_t(v));
+    }
   }
   if (c >= '0' && c <= '7' && rest.size() == 2) {
     bool oct = true;

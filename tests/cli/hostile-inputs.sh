@@ -68,6 +68,12 @@ check "a continuation barrier: the error names the call" \
   "barrier.scm:3:0: continuation application: attempt to cross a continuation barrier" \
   "$(timeout 20 "$ergo" -f barrier.scm 2>&1)"
 
+# --- cyclic code ------------------------------------------------------------------------
+printf '(display 1)\n#0=(display . #0#)\n' > cyclic.scm
+out=$(timeout 20 "$ergo" -f cyclic.scm 2>&1); rc=$?
+check "code that contains itself: status 1, not a hang" "1" "$rc"
+contains "... a syntax error naming the file and line" "cyclic.scm:2:3: display: cyclic code" "$out"
+
 # --- deep nesting ----------------------------------------------------------------------
 python3 -c "import sys; sys.stdout.write('(' * 10**7)" > open.scm
 out=$(timeout 120 "$ergo" -f open.scm 2>&1); rc=$?

@@ -33,3 +33,13 @@
     (if (= i n) (cons 'my-or (reverse (cons 'done acc))) (loop (+ i 1) (cons #f acc)))))
 (define done 'reached)
 (test "2000 nested my-or expansions" 'reached (eval (my-or-of 2000)))
+
+;; code that contains itself (found by tests/fuzz/fuzz_eval: it was expanded for ever)
+(define (cyclic-code-message text)
+  (with-handlers ((exn:fail:syntax? exn-message)) (eval (read (open-input-string text))) 'no-error))
+(test "a cyclic application is a syntax error"
+      #t (regexp-match? #rx"cyclic code: a datum label" (cyclic-code-message "#0=(list 1 . #0#)")))
+(test "a cyclic operator position too"
+      #t (regexp-match? #rx"cyclic code" (cyclic-code-message "(#0=(lambda (x) #0#) 1)")))
+(test "quoted cyclic data is fine" 1 (car (eval (read (open-input-string "'#0=(1 . #0#)")))))
+(test "shared, not cyclic, code is fine" '(2 2) (eval (read (open-input-string "(list #0=(+ 1 1) #0#)"))))

@@ -52,3 +52,20 @@
       (let ((p (open-input-bytes (bytes #xE0 #x80))))
         (let* ((a (peek-char p)) (b (read-char p)))
           (list (char->integer a) (char->integer b)))))
+
+;; a character literal or string escape must name a Unicode scalar value
+;; (racket -e: "bad character constant"), not a surrogate or beyond U+10FFFF
+(define (read-failure s)
+  (with-handlers ((exn:fail:read? exn-message)) (read (open-input-string s)) 'no-error))
+(test "#\\uD800 is not a character" "read: bad character constant `#\\uD800`" (read-failure "#\\uD800"))
+(test "#\\xDFFF is not a character" "read: bad character constant `#\\xDFFF`" (read-failure "#\\xDFFF"))
+(test "#\\U110000 is not a character" "read: bad character constant `#\\U110000`" (read-failure "#\\U110000"))
+(test "#\\U10FFFF is" 1114111 (char->integer (read (open-input-string "#\\U10FFFF"))))
+(test "\\uD800 in a string" "read: escape sequence \\uD800 in string is not a character"
+      (read-failure "\"\\uD800\""))
+(test "\\xD800; in a string" "read: escape sequence \\xD800; in string is not a character"
+      (read-failure "\"\\xD800;\""))
+(test "\\U00110000 in a string" "read: escape sequence \\U00110000 in string is not a character"
+      (read-failure "\"\\U00110000\""))
+(test "\\x110000; in a |symbol|" "read: bad `\\x` escape in `|` symbol" (read-failure "|\\x110000;|"))
+(test "\\uE000 in a string is" '(57344) (codes (read (open-input-string "\"\\uE000\""))))

@@ -144,6 +144,28 @@ TEST_CASE("string literals escape control characters", "[datum]") {
   CHECK(string_literal("a\x1b[2Jb\n") == "\"a\\x1b;[2Jb\\n\"");
 }
 
+TEST_CASE("strings read back as string_literal writes them, \\x escapes too", "[datum]") {
+  // found by tests/fuzz/fuzz_server_datum: a NUL in a string was written as
+  // \x00; which the reader did not take
+  std::string nul_text("say \"a\0b\"", 10);
+  std::vector<Datum> d = read_all(nul_text);
+  REQUIRE(d.size() == 2);
+  CHECK(to_text(d[1]) == "\"a\\x00;b\"");
+  CHECK(round_trip(to_text(d[1])) == to_text(d[1]));
+  d = read_all("\"\\x3bb; \\x1F600; \\x41;\"");
+  REQUIRE(d.size() == 1);
+  CHECK(d[0].text == "\xce\xbb \xf0\x9f\x98\x80 A");
+  std::string error;
+  read_all("\"\\xD800;\"", &error);
+  CHECK(error == "1:8: \\xD800; is not a character");
+  read_all("\"\\x41\"", &error);
+  CHECK(error.find("in a \\x escape, which is hex digits ended by ;") != std::string::npos);
+  read_all("\"\\x110000;\"", &error);
+  CHECK(error.find("is not a character") != std::string::npos);
+  read_all("\"\\x4", &error);
+  CHECK(error == "1:1: a string that is never closed");
+}
+
 TEST_CASE("reals print so that Scheme reads them back as inexact", "[datum]") {
   CHECK(format_real(7.0) == "7.0");
   CHECK(format_real(7.26) == "7.26");

@@ -1,0 +1,7 @@
+(define (f n) (if (= n 0) 1 (* n (f (- n 1))))) (f 20)
+(let loop ((i 0)) (when (< i 10) (loop (+ i 1))))
+(call/cc (lambda (k) (dynamic-wind void (lambda () (k 1)) void)))
+(with-handlers ((exn:fail? exn-message)) (car 1))
+(define-syntax-rule (swap! a b) (let ((t a)) (set! a b) (set! b t)))
+(string-append "a" (number->string (expt 2 100)))
+(vector-map + #(1 2) #(3 4)) (hash-ref (make-hash (list (cons 1 2))) 1)
