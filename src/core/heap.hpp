@@ -262,6 +262,7 @@ class Heap {
   unsigned stress_count_ = 0;
   unsigned stress_full_every_ = 0;    // every so many stress collections is full (0: never)
   unsigned stress_collections_ = 0;   // stress collections since the last full one
+  bool trace_ = false;  // ERGO_GC_TRACE: report every collection on stderr
   bool collecting_ = false;
   bool full_marking_ = false;
   HeapStats stats_;

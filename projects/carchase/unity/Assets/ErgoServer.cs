@@ -13,7 +13,8 @@ using System.Threading;
 // queues an exogenous action, which a writer thread sends. When the program
 // goes away, or sends garbage (see ErgoLineFramer), its connection is closed
 // and the next program may connect; the game goes on meanwhile. A program
-// that connects while another is connected is closed at once.
+// that connects while another is connected is sent why it is refused
+// (ErgoProtocol.Refusal) and closed at once.
 //
 // Invariants: `actions`, `reports` and `client` are the only state the
 // threads share, each changed under its own lock, and no thread holds two
@@ -32,6 +33,7 @@ public class ErgoServer {
 
     private readonly object clientLock = new object();
     private volatile TcpClient client;   // changed under clientLock; read anywhere
+    private string clientPeer;           // where client connected from
     private int clients;
 
     private readonly Queue<string> actions = new Queue<string>();
@@ -123,24 +125,55 @@ public class ErgoServer {
             }
             bool busy;
             int number;
+            string peer, driving;
+            try {
+                peer = next.Client.RemoteEndPoint.ToString();
+            } catch (Exception) {   // gone already
+                next.Close();
+                continue;
+            }
             lock (clientLock) {
                 busy = client != null;
                 number = busy ? clients : clients + 1;
+                driving = clientPeer;
             }
             if (busy) {
-                log("ErgoServer: refusing a second program while program " + number + " drives");
-                next.Close();
+                log("ErgoServer: refusing " + peer + " while program " + number + " drives");
+                string refusal = ErgoProtocol.Refusal(number, driving);
+                var refuse = new Thread(() => Refuse(next, refusal));
+                refuse.IsBackground = true;
+                refuse.Start();
                 continue;
             }
             lock (reports) reports.Clear();   // none are left from the last program
             lock (clientLock) {
                 client = next;
+                clientPeer = peer;
                 clients = number;
             }
             log("ErgoServer: a connection from ERGO (program " + number + ")");
             var session = new Thread(() => Serve(next, number));
             session.IsBackground = true;
             session.Start();
+        }
+    }
+
+    // Sends a refused program why, then closes its connection once it has
+    // closed its end or a second has passed (closing at once, with its lines
+    // unread, could reset the connection before it reads why).
+    private static void Refuse(TcpClient c, string refusal) {
+        try {
+            NetworkStream stream = c.GetStream();
+            byte[] bytes = Encoding.UTF8.GetBytes(refusal + "\n");
+            stream.Write(bytes, 0, bytes.Length);
+            c.Client.Shutdown(SocketShutdown.Send);
+            c.ReceiveTimeout = 1000;
+            var drain = new byte[4096];
+            while (stream.Read(drain, 0, drain.Length) > 0) {}
+        } catch (Exception) {
+            // gone, or a second has passed
+        } finally {
+            c.Close();
         }
     }
 
@@ -153,13 +186,13 @@ public class ErgoServer {
             writer.IsBackground = true;
             writer.Start();
             how = ReadLoop(c);
-            Drop();
+            Drop(c);
             writer.Join(2000);
         } catch (Exception e) {   // the game stopped while the session began
-            Drop();
+            Drop(c);
             how = e.Message;
         }
-        log("ErgoServer: program " + number + " is gone: " + how + "; waiting for another");
+        log("ErgoServer: program " + number + " is gone: " + how + (running ? "; waiting for another" : ""));
     }
 
     // Reads the program's lines into `actions` until it goes; says why it went.
@@ -207,8 +240,8 @@ public class ErgoServer {
                 byte[] bytes = Encoding.UTF8.GetBytes(act + "\n");
                 stream.Write(bytes, 0, bytes.Length);
             }
-        } catch (Exception) {
-            Drop();
+        } catch (Exception) {   // c failed, or was closed before this thread began
+            Drop(c);
         }
     }
 
@@ -216,16 +249,20 @@ public class ErgoServer {
         return client == c && running;
     }
 
-    // Closes the program's connection and forgets the reports it has not
-    // been sent; the actions it sent are still taken. (The two locks are
-    // never held together.)
-    private void Drop() {
-        TcpClient gone;
+    // Closes the connection c (by default, the program's) and, when c is the
+    // program's, forgets the reports it has not been sent; the actions it
+    // sent are still taken. A session's threads drop only their own
+    // connection: a writer thread that fails late must not drop the next
+    // program. (The two locks are never held together.)
+    private void Drop(TcpClient c = null) {
+        bool current;
         lock (clientLock) {
-            gone = client;
-            client = null;
+            if (c == null) c = client;
+            current = c != null && client == c;
+            if (current) client = null;
         }
-        if (gone != null) gone.Close();
+        if (c != null) c.Close();
+        if (!current) return;
         lock (reports) {
             reports.Clear();
             Monitor.PulseAll(reports);
