@@ -12,10 +12,10 @@ from conftest import ErgoPeer, EV3_DIR, LogCapture, WAIT_SECONDS
 
 
 class ManagerProcess(object):
-    """`simulate.py --show --speed 0 MANAGER --port 0`, its two outputs captured."""
+    """`simulate.py --show --speed SPEED MANAGER --port 0` (speed 0: as fast as the threads allow), its two outputs captured."""
 
-    def __init__(self, manager, *manager_args):
-        command = [sys.executable, os.path.join(EV3_DIR, 'simulate.py'), '--show', '--speed', '0',
+    def __init__(self, manager, *manager_args, speed=0):
+        command = [sys.executable, os.path.join(EV3_DIR, 'simulate.py'), '--show', '--speed', str(speed),
                    manager, '--port', '0'] + list(manager_args)
         env = dict(os.environ, PYTHONDONTWRITEBYTECODE='1', PYTHONUNBUFFERED='1')
         self.process = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
@@ -78,8 +78,17 @@ def test_garbage_and_unknown_actions_are_reported_and_the_robot_still_obeys(deli
     assert m.out.count(r'\bturn (left|right|around) at\b') == 0      # no bad action moved the robot
 
 
-def test_a_connection_dropped_on_the_road_stops_the_robot_and_the_next_session_goes_on(delivery_manager):
-    m = delivery_manager
+def test_a_connection_dropped_on_the_road_stops_the_robot_and_the_next_session_goes_on():
+    # On the real clock: with time running as fast as the threads allow (speed 0), a loaded
+    # machine can let the robot reach the next tag before the manager's reader sees the close.
+    m = ManagerProcess('delivery_manager.py', speed=1)
+    try:
+        dropped_on_the_road(m)
+    finally:
+        m.stop()
+
+
+def dropped_on_the_road(m):
     peer = ErgoPeer(m.port)
     peer.send_line('leave-location!')
     m.out.wait_for(r'leave 1$')
