@@ -4,6 +4,7 @@
 
 #include "core/interp.hpp"
 #include "ergo/engine.hpp"
+#include "ergo/search_record.hpp"
 #include "print/pretty.hpp"
 #include "read/reader.hpp"
 #include "data/port.hpp"
@@ -68,7 +69,9 @@ const char* kReplHelp =
     ";   ,help          show this list\n"
     ";   ,exit [code]   leave the REPL (and ergo) with the status code, 0 by default\n"
     ";   ,enter FILE    load FILE (a string or a name) into the session\n"
-    ";   ,quit          the same as ,exit\n";
+    ";   ,quit          the same as ,exit\n"
+    ";   ,why           why the last ergo-do or ergo-simplan found nothing: where it failed, the\n"
+    ";                  fluents there, its steps and backtracks (as #:why #t prints it)\n";
 
 template <class Next>
 bool repl_command(Interp& I, Value d, Next next, bool* quit, int* status) {
@@ -89,6 +92,8 @@ bool repl_command(Interp& I, Value d, Next next, bool* quit, int* status) {
     } else {
       protect(I, [&] { I.load_file(path); });
     }
+  } else if (name == "why") {
+    out.write(last_search_explanation(I));
   } else {
     report_error(I, "unknown REPL command ," + name + " (,help lists them)");
   }

@@ -2,6 +2,7 @@
 #include "ergo/bat.hpp"
 
 #include "compile/compiler.hpp"
+#include "ergo/search_record.hpp"
 #include "print/printer.hpp"
 #include "data/port.hpp"
 #include "data/structs.hpp"

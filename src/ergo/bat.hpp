@@ -12,6 +12,8 @@
 
 namespace ergo {
 
+struct SearchReport;  // search_record.hpp
+
 // An Action object (Type::Action) is the definition made by define-action:
 //   vals [name (symbol), prerequisite procedure or #f, sensing procedure or #f,
 //         effects: Vector of (fluent cell, procedure) pairs laid out flat]
@@ -148,6 +150,11 @@ class ErgoState : public Interp::Extension, public RootScanner {
   bool states_defined = false;
 
   void scan_roots(Heap& heap) override;
+
+  // --- searches (search_record.hpp) ---
+  std::unique_ptr<SearchReport> last_search;  // the last search that was not inside another, for ,why
+  bool why_asked = false;                     // #:why of the search procedure running
+  int searches_running = 0;                   // searches in progress (an inner one records nothing)
 
   // The actions whose prerequisite or effects are being evaluated
   // (innermost last), and what part: errors raised there name the action.

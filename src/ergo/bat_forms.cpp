@@ -85,7 +85,7 @@ Value m_define_action(Interp& I, Value* a, int) {
     if (is_keyword(key)) {
       std::string_view k = keyword_name(key);
       if (k == "prereq") {
-        prereq = B.lambda(params, B.list({expr}));
+        prereq = B.located_like(B.lambda(params, B.list({expr})), expr);  // #:why shows where it is
         prereq_expr = expr;
       } else if (k == "sensing") {
         sensing = B.lambda(params, B.list({expr}));

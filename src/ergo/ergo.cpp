@@ -11,6 +11,7 @@
 namespace ergo {
 
 void register_sampling(Interp& I);
+void register_search_record(Interp& I);
 
 void register_ergo(Interp& I) {
   register_bat(I);
@@ -21,6 +22,7 @@ void register_ergo(Interp& I) {
   register_planners(I);
   register_games(I);
   register_sampling(I);
+  register_search_record(I);
 }
 
 }  // namespace ergo

@@ -6,6 +6,8 @@
 #include "ergo/fsa.hpp"
 #include "ergo/machine.hpp"
 #include "ergo/planners.hpp"
+#include "ergo/progress_line.hpp"
+#include "ergo/search_record.hpp"
 #include "ergo/program.hpp"
 #include "ergo/states.hpp"
 #include "data/equal.hpp"
@@ -84,6 +86,7 @@ class ChainPlanner {
   bool search(int32_t max_states);
 
   PlanTrail plan_;
+  ProgressLine* progress = nullptr;  // counts the plan states visited
   Value action(int32_t a) const { return actions_[size_t(a)]; }
   Value result(int32_t r) const { return results_[size_t(r)]; }
 
@@ -170,6 +173,7 @@ bool ChainPlanner::search(int32_t max_states) {
     switch (op) {
       case Op::State: {
         // registers q n k chs
+        progress->step(frames_.size());
         bool any_empty = false, any_left = false;
         for (int32_t i = chs_from; i < chs_to; ++i) {
           if (refs_[size_t(i)].pos == chain_len(refs_[size_t(i)].c)) any_empty = true;
@@ -274,9 +278,9 @@ bool ChainPlanner::search(int32_t max_states) {
 
 }  // namespace
 
-// (ergo-gendo program #:states #:draw?)
+// (ergo-gendo program #:states #:draw? #:why)
 Value p_ergo_gendo(Interp& I, Value* a, int argc) {
-  KeywordArgs kw(I, "ergo-gendo", a, argc, {"states", "draw?"});
+  KeywordArgs kw(I, "ergo-gendo", a, argc, {"states", "draw?", "why"});
   if (kw.positional() != 1) throw_arity(I, a[-1], a, argc);
   Value program = a[0];
   if (!is_program(program)) throw_exn(I, ExnKind::Fail, "Argument to ergo-gendo is not an ERGO program");
@@ -292,7 +296,11 @@ Value p_ergo_gendo(Interp& I, Value* a, int argc) {
 
   int64_t t0 = plan_clock_ms();
   GendoBranches branches(I);
-  Value chains = run_program(I, program, DoMode::Branching, nullptr, &branches);
+  Value chains;
+  {
+    WhyScope why(I, kw.flag("why", false));  // #:why: explain why the program was not successful
+    chains = run_program(I, program, DoMode::Branching, nullptr, &branches);
+  }
   RootedValue keep_chains(I.heap, chains);
   Port& err = I.error_port();
   if (chains.is_false()) {
@@ -304,12 +312,15 @@ Value p_ergo_gendo(Interp& I, Value* a, int argc) {
   err.write("Program produced " + std::to_string(nchains) + " chains\n");
 
   ChainPlanner cp(I);
+  ProgressLine progress(I, "ergo-gendo", true);
+  cp.progress = &progress;
   cp.add_chains(chains);
   Value plan = kFalse;
   if (cp.all_empty()) {
     plan = kNull;
   } else {
     for (int64_t maxq = 0; maxq < max_states; ++maxq) {
+      progress.set_detail("plan size " + std::to_string(maxq));
       if (cp.search(int32_t(std::min<int64_t>(maxq, INT32_MAX)))) {
         plan = plan_to_list(I, cp.plan_, [&](int32_t x) { return cp.action(x); },
                             [&](int32_t r) { return cp.result(r); });
@@ -317,6 +328,7 @@ Value p_ergo_gendo(Interp& I, Value* a, int argc) {
       }
     }
   }
+  progress.clear();
   if (plan.is_false()) return kFalse;
   RootedValue keep(I.heap, plan);
   err.write("Plan found after " + std::to_string(plan_clock_ms() - t0) + " ms.\n");

@@ -4,6 +4,7 @@
 #include "ergo/bat.hpp"
 #include "ergo/fsa.hpp"
 #include "ergo/planners.hpp"
+#include "ergo/progress_line.hpp"
 #include "ergo/worlds.hpp"
 #include "runtime/keyword_args.hpp"
 #include "data/port.hpp"
@@ -54,6 +55,7 @@ class GenPlanner {
 
   uint64_t candidates = 0;
   PlanTrail plan_;
+  ProgressLine* progress = nullptr;  // counts the actions tried
 
  private:
   struct Frame {  // the outcomes of a node still to solve
@@ -208,6 +210,7 @@ bool GenPlanner::search(int32_t max_states) {
           op = Op::Fail;
           break;
         }
+        progress->step(size_t(o_.steps - d));
         groups = wt_.partition(b, act);
         idx = 0;
         push_history(q, b, h);
@@ -321,12 +324,17 @@ Value p_ergo_genplan(Interp& I, Value* a, int argc) {
   Port& err = I.error_port();
   err.write("Searching for a plan of size ");
   GenPlanner planner(I, scope, sets, goal, acts, o, wt, start);
+  ProgressLine progress(I, "ergo-genplan", true);
+  planner.progress = &progress;
   bool found = false;
   for (int64_t st = o.deep ? 1 : o.states; st <= o.states && !found; ++st) {
+    progress.clear();
+    progress.set_detail("plan size " + std::to_string(st));
     err.write(std::to_string(st) + " ");
     err.flush();
     found = planner.search(int32_t(std::min<int64_t>(st, INT32_MAX)));
   }
+  progress.clear();
   err.write("\nConsidered " + std::to_string(planner.candidates) + " sensing outcomes from actions\n");
   if (!found) return kFalse;
   Value plan = plan_to_list(I, planner.plan_, [&](int32_t x) { return wt.action(x); },

@@ -3,6 +3,7 @@
 
 #include "ergo/bat.hpp"
 #include "ergo/program.hpp"
+#include "ergo/search_record.hpp"
 #include "print/printer.hpp"
 #include "read/reader.hpp"
 #include "data/port.hpp"
@@ -65,9 +66,14 @@ class Machine {
  public:
   Machine(Interp& I, DoMode mode, OnlineHooks* online, BranchHooks* branch, size_t trail_base)
       : I(I), E(ergo_state(I)), mode_(mode), online_(online), branch_(branch), trail_base_(trail_base), hist_(I.heap),
-        splits_(I.heap), chains_(I.heap) {}
+        splits_(I.heap), chains_(I.heap),
+        rec_(I, branch ? "ergo-gendo" : "ergo-do", mode == DoMode::First || mode == DoMode::Count || branch) {
+    if (online) rec_.set_online();
+  }
 
   Value run(Value program);
+  // The run is over with this result: record it (search_record.hpp).
+  void finish(Value result) { rec_.finish(mode_ == DoMode::Count ? result.as_fixnum() > 0 : !result.is_false()); }
 
  private:
   Value frame(FrameKind k, Value flag, std::initializer_list<Value> ops) {
@@ -133,6 +139,11 @@ class Machine {
   AppendOnlyRoots chains_;  // branching: the chains of the groups completed
   Value result_ = kFalse;
   int64_t count_ = 0;
+  SearchRecorder rec_;
+  // A branch fails here: tell the recorder (online, the path is what was done).
+  void why(FailCause c, Value subject = kFalse, Value proc = kFalse) {
+    rec_.failed(c, online_ ? rec_.performed_count() : hist_.size(), hist_.data(), subject, proc);
+  }
 };
 
 Value Machine::as_element_list(Value v, const char* who) {
@@ -175,6 +186,7 @@ Machine::Next Machine::step(Value a) {
   if (online_) {
     online_->send_endogenous(a);
     E.change_state(a);
+    rec_.performed(a);
     // A step commits: nothing before it can be undone.
     set_fail(frame(kFailBottom, kFalse, {}));
     E.commit_to(trail_base_);
@@ -183,6 +195,7 @@ Machine::Next Machine::step(Value a) {
     hist_.push_back(a);
   }
   c_ = kFalse;
+  rec_.step(hist_.size());
   return Next::Succ;
 }
 
@@ -257,6 +270,7 @@ Machine::Next Machine::final() {
         result_ = keep.get();
         return Next::Done;
       }
+      why(FailCause::Rejected);
       return Next::Fail;
     }
   }
@@ -279,10 +293,12 @@ Value Machine::run(Value program) {
             next = Next::Succ;
             break;
           case ProgKind::Fail:
+            why(FailCause::FailNode);
             next = Next::Fail;
             break;
           case ProgKind::Test: {
             Value v = call0(prog_op(p, 0));
+            if (v.is_false()) why(FailCause::Test, kFalse, prog_op(p, 0));
             next = v.is_false() ? Next::Fail : step(kFalse);
             break;
           }
@@ -295,6 +311,7 @@ Value Machine::run(Value program) {
                                             print_to_string(I, a, PrintStyle::Print) +
                                             "\n  (an action with parameters is written (:act (name arg ...)))");
             next = step(a);
+            if (next == Next::Fail) why(FailCause::Prereq, a, prog_op(p, 0));
             break;
           }
           case ProgKind::Pre:
@@ -408,6 +425,7 @@ Value Machine::run(Value program) {
           case ProgKind::ForSome: {
             Value l = as_element_list(call0(prog_op(p, 0)), ":for-some");
             if (!is_pair(l)) {
+              why(FailCause::NoElement, kFalse, prog_op(p, 0));
               next = Next::Fail;
               break;
             }
@@ -519,6 +537,7 @@ Value Machine::run(Value program) {
 
       case Next::Fail: {
         Value f = fail_;
+        if (frame_kind(f) >= kFailChoose && frame_kind(f) <= kFailStar) rec_.backtrack();
         switch (frame_kind(f)) {
           case kFailBottom:
             if (online_) {
@@ -595,11 +614,13 @@ Value p_ergo_do(Interp& I, Value* a, int n) {
   Value mode = I.intern("first");
   Value rest = kFalse;
   Value program = kUndefined;
+  bool why = false;
   for (int i = 0; i < n; ++i) {
     if (is_keyword(a[i]) && i + 1 < n) {
       std::string_view k = keyword_name(a[i]);
       if (k == "mode") mode = a[++i];
       else if (k == "rest") rest = a[++i];
+      else if (k == "why") why = a[++i].is_true();
       else throw_contract(I, "ergo-do", "unknown keyword #:" + std::string(k));
     } else {
       program = a[i];
@@ -614,6 +635,7 @@ Value p_ergo_do(Interp& I, Value* a, int n) {
   else
     throw_exn(I, ExnKind::Fail,
               print_to_string(I, mode, PrintStyle::Display) + " is incorrect mode of execution");
+  WhyScope scope(I, why);  // #:why: explain on standard error if nothing is found
   if (m == DoMode::Online) {
     Value online = I.global_value("%ergo-do-online");
     if (online.is_undefined()) throw_exn(I, ExnKind::Fail, "ergo-do: online execution is not available");
@@ -643,9 +665,11 @@ Value run_program(Interp& I, Value program, DoMode mode, OnlineHooks* online, Br
   E.begin_atomic = true;
   if ((mode == DoMode::Branching) != (branch != nullptr)) throw_exn(I, ExnKind::Fail, "ergo-do: bad branching run");
   Machine m(I, mode, online, branch, trail_base);
-  return m.run(program);
+  Value result = m.run(program);
+  m.finish(result);
+  return result;
 }
 
-void register_machine(Interp& I) { I.define_primitive("ergo-do", p_ergo_do, 1, 5, kPrimKeywords); }
+void register_machine(Interp& I) { I.define_primitive("ergo-do", p_ergo_do, 1, 7, kPrimKeywords); }
 
 }  // namespace ergo

@@ -2,6 +2,7 @@
 #include <chrono>
 
 #include "ergo/bat.hpp"
+#include "ergo/search_record.hpp"
 #include "ergo/simplan.hpp"
 #include "ergo/states.hpp"
 #include "data/equal.hpp"
@@ -25,7 +26,7 @@ class Planner {
  public:
   Planner(Interp& I, Value goal, Value acts, int64_t steps, bool loop, Value prune)
       : I(I), E(ergo_state(I)), goal_(goal), acts_(acts), steps_(steps), loop_(loop), prune_(prune),
-        keep_(I.heap), path_(I.heap), seen_(I.heap), others_(I.heap) {}
+        keep_(I.heap), path_(I.heap), seen_(I.heap), others_(I.heap), rec_(I, "ergo-simplan", true) {}
 
   Value plan();
 
@@ -51,6 +52,10 @@ class Planner {
   RootedValues path_;    // actions chosen so far
   RootedValues seen_;    // states on the current path (loop checking)
   RootedValues others_;  // [the set of states] when there are several (conformant planning)
+  SearchRecorder rec_;
+  void why(FailCause c, Value subject = kFalse, Value proc = kFalse) {
+    rec_.failed(c, path_.size(), path_.vec().data(), subject, proc);
+  }
 };
 
 // Conformant planning (the book's Section 12.1): the plan found in the
@@ -88,12 +93,26 @@ Value Planner::search(int64_t n) {
   // push a level for its actions.
   auto enter = [&](int64_t d) -> bool {
     Value cur = loop_ ? E.current_state_vector() : kFalse;
-    if (d == n) return I.call0(goal_).is_true() && works_in_other_states();
+    if (d == n) {
+      if (I.call0(goal_).is_false()) {
+        why(FailCause::Goal, kFalse, goal_);
+        return false;
+      }
+      if (works_in_other_states()) return true;
+      why(FailCause::OtherStates);
+      return false;
+    }
     if (loop_) {
       for (Value s : seen_.vec())
-        if (equal(I, s, cur)) return false;
+        if (equal(I, s, cur)) {
+          why(FailCause::Loop);
+          return false;
+        }
     }
-    if (pruned()) return false;
+    if (pruned()) {
+      why(FailCause::Pruned, kFalse, prune_);
+      return false;
+    }
     Value acts = actions();
     keep_.push_back(acts);
     levels.push_back(Level{acts, E.trail_mark()});
@@ -104,14 +123,19 @@ Value Planner::search(int64_t n) {
   while (!levels.empty()) {
     Level& lv = levels.back();
     E.undo_to(lv.mark);
+    if (path_.size() >= levels.size()) rec_.backtrack();
     path_.vec().resize(levels.size() - 1);
     bool advanced = false;
     while (is_pair(lv.remaining)) {
       Value a = car(lv.remaining);
       lv.remaining = cdr(lv.remaining);
-      if (E.legal(a).is_false()) continue;
+      if (E.legal(a).is_false()) {
+        why(FailCause::Prereq, a);
+        continue;
+      }
       E.change_state(a);
       path_.push_back(a);
+      rec_.step(path_.size());
       int64_t depth = int64_t(levels.size());
       if (enter(depth)) return I.list_from(path_.vec().data(), path_.size());
       advanced = true;
@@ -154,23 +178,29 @@ Value Planner::plan() {
   }
   E.trail_on = true;
   for (int64_t n = 0;; ++n) {
+    rec_.set_detail("plans of " + std::to_string(n) + " actions");
     Value p = search(n);
     if (!p.is_false()) {
+      rec_.finish(true);
       long ms = long(std::chrono::duration_cast<std::chrono::milliseconds>(clock::now() - start).count());
       I.output_port().write("Plan found after " + std::to_string(ms) + " ms.\n");
       return p;
     }
-    if (n >= steps_) return kFalse;
+    if (n >= steps_) {
+      rec_.finish(false);
+      return kFalse;
+    }
   }
 }
 
-// (ergo-simplan goal actions [#:steps n] [#:loop? b] [#:prune thunk])
+// (ergo-simplan goal actions [#:steps n] [#:loop? b] [#:prune thunk] [#:why b])
 Value p_ergo_simplan(Interp& I, Value* a, int n) {
   Value pos[2];
   int npos = 0;
   int64_t steps = 30;
   bool loop = false;
   Value prune = kFalse;
+  bool why = false;
   for (int i = 0; i < n; ++i) {
     if (is_keyword(a[i]) && i + 1 < n) {
       std::string_view k = keyword_name(a[i]);
@@ -182,6 +212,8 @@ Value p_ergo_simplan(Interp& I, Value* a, int n) {
         loop = v.is_true();
       } else if (k == "prune") {
         prune = v;
+      } else if (k == "why") {
+        why = v.is_true();
       } else {
         throw_contract(I, "ergo-simplan", "unknown keyword #:" + std::string(k));
       }
@@ -198,6 +230,7 @@ Value p_ergo_simplan(Interp& I, Value* a, int n) {
     throw_exn(I, ExnKind::Fail, "Argument 2 to ergo-simplan must be a list or nullary function");
   if (!prune.is_false() && !is_nullary_procedure(prune))
     throw_exn(I, ExnKind::Fail, "Prune for ergo-simplan must be a function of no arguments");
+  WhyScope scope(I, why);  // #:why: explain on standard error if no plan is found
   Planner p(I, pos[0], pos[1], steps, loop, prune);
   return p.plan();
 }

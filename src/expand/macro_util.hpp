@@ -47,9 +47,13 @@ class FormBuilder {
   Value thunk_body(Value body_list) { return lambda(kNull, body_list); }
   Value str(const std::string& s) { return keep(I.make_string(s)); }
   // Give a built form the source location of the macro use.
-  Value located(Value form) {
-    if (is_pair(form) && is_pair(use_) && use_.as_object()->has(kPairHasLoc)) {
-      form.as_object()->set_payload(use_.as_object()->payload());
+  Value located(Value form) { return located_like(form, use_); }
+  // Give a built form the source location of src (a pair read from a file),
+  // or else that of the macro use.
+  Value located_like(Value form, Value src) {
+    if (!is_pair(src) || !src.as_object()->has(kPairHasLoc)) src = use_;
+    if (is_pair(form) && is_pair(src) && src.as_object()->has(kPairHasLoc)) {
+      form.as_object()->set_payload(src.as_object()->payload());
       form.as_object()->set(kPairHasLoc);
     }
     return form;
