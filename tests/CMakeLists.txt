@@ -51,6 +51,13 @@ endforeach()
 # The REPL and its keys in a real terminal (tmux).
 add_test(NAME repl-tty COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/repl-tty.sh $<TARGET_FILE:ergo>)
 
+# Why a search found nothing: #:why #t, ERGO_WHY and ,why on programs whose failure point is known.
+add_test(NAME why COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/why.sh $<TARGET_FILE:ergo>)
+
+# The progress line of ergo-do, ergo-simplan, ergo-genplan and ergo-gendo in a real terminal (tmux).
+add_test(NAME progress-tty
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/progress-tty.sh $<TARGET_FILE:ergo> ${CMAKE_SOURCE_DIR}/examples)
+
 # The EV3 robot managers (servers/ev3, Python): pytest units and ergo end to end.
 add_subdirectory(ev3)
 

@@ -154,7 +154,9 @@ class ErgoState : public Interp::Extension, public RootScanner {
   // --- searches (search_record.hpp) ---
   std::unique_ptr<SearchReport> last_search;  // the last search that was not inside another, for ,why
   bool why_asked = false;                     // #:why of the search procedure running
-  int searches_running = 0;                   // searches in progress (an inner one records nothing)
+  std::shared_ptr<SearchReport> inner_search; // the last nested search that found nothing, for the one around it
+  int searches_running = 0;                   // searches in progress (the inner ones are nested)
+  bool progress_line_live = false;            // a ProgressLine may be drawn (progress_line.hpp)
 
   // The actions whose prerequisite or effects are being evaluated
   // (innermost last), and what part: errors raised there name the action.

@@ -186,6 +186,7 @@ Machine::Next Machine::step(Value a) {
   if (branch_) {
     Value groups = branch_->split(a);
     enter_group(hist_.size(), a, groups, 0, succ_, fail_);
+    rec_.step(hist_.size());
     return Next::Succ;
   }
   if (online_) {
@@ -486,6 +487,11 @@ Value Machine::run(Value program) {
             // find the actions offline first, then perform them one by one
             Value body = program_from(prog_op(p, 0), ":search");
             Value acts = run_program(I, body, DoMode::First, nullptr);
+            if (acts.is_false()) {
+              why(FailCause::SearchFailed, kFalse, prog_op(p, 0));
+              next = Next::Fail;
+              break;
+            }
             RootedValue keep(I.heap, acts);
             Value name = prog_name(p);
             Value test = make_program(I, ProgKind::Test, name, {I.make_primitive_with_data(

@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include "core/interp.hpp"
+#include "ergo/bat.hpp"
 #include "data/port.hpp"
 
 namespace ergo {
@@ -30,7 +31,18 @@ int terminal_width() {
 }  // namespace
 
 ProgressLine::ProgressLine(Interp& interp, const char* who, bool wanted)
-    : I(interp), who_(who), enabled_(wanted && ::isatty(2) == 1), start_(Clock::now()), last_draw_(start_) {}
+    : I(interp),
+      who_(who),
+      enabled_(wanted && !ergo_state(interp).progress_line_live && ::isatty(2) == 1),
+      start_(Clock::now()),
+      last_draw_(start_) {
+  if (enabled_) ergo_state(I).progress_line_live = true;
+}
+
+ProgressLine::~ProgressLine() {
+  clear();
+  if (enabled_) ergo_state(I).progress_line_live = false;
+}
 
 void ProgressLine::tick(size_t depth) {
   until_tick_ = kTickSteps;

@@ -14,14 +14,15 @@ class Interp;
 // has run for more than a second, then redrawn at most four times a second.
 // It is drawn where the cursor is, which is saved and restored around it,
 // so that what the program prints next starts where it would have; clear()
-// erases it. Invariant: `shown_` is true exactly when text of ours is on
+// erases it. One line at a time: a search inside another one draws none
+// while the outer one's is live (ErgoState::progress_line_live). Invariant: `shown_` is true exactly when text of ours is on
 // the screen after the cursor.
 class ProgressLine {
  public:
   using Clock = std::chrono::steady_clock;
 
   ProgressLine(Interp& I, const char* who, bool wanted);
-  ~ProgressLine() { clear(); }
+  ~ProgressLine();
   ProgressLine(const ProgressLine&) = delete;
   ProgressLine& operator=(const ProgressLine&) = delete;
 

@@ -151,10 +151,10 @@ WhyScope::~WhyScope() { ergo_state(I).why_asked = saved_; }
 
 SearchRecorder::SearchRecorder(Interp& interp, const char* who, bool progress)
     : I(interp),
-      active_(ergo_state(interp).searches_running == 0),
+      nested_(ergo_state(interp).searches_running > 0),
       uncaught_(std::uncaught_exceptions()),
       report_(std::make_unique<SearchReport>(interp.heap)),
-      progress_(interp, who, progress && ergo_state(interp).searches_running == 0) {
+      progress_(interp, who, progress) {
   report_->who = who;
   ++ergo_state(I).searches_running;
 }
@@ -162,31 +162,40 @@ SearchRecorder::SearchRecorder(Interp& interp, const char* who, bool progress)
 SearchRecorder::~SearchRecorder() {
   progress_.clear();
   --ergo_state(I).searches_running;
-  if (finished_ || !active_) return;
+  if (finished_ || nested_) return;
   // Left by an error (an online run that stops, a Scheme error): keep the
   // record; explain it only when asked, and never let that throw here.
   if (std::uncaught_exceptions() > uncaught_) {
     report_->stopped = true;
     report_->steps = progress_.steps();
     try {
-      ++ergo_state(I).searches_running;  // the explanation runs no search
-      bool print = ergo_state(I).why_asked || why_from_environment();
-      if (print) {
-        I.error_port().write(describe_search(I, *report_));
-        I.error_port().flush();
-      }
-      --ergo_state(I).searches_running;
-      ergo_state(I).last_search = std::move(report_);
+      ErgoState& E = ergo_state(I);
+      if (E.why_asked || why_from_environment()) print_explanation(*report_);
+      E.last_search = std::move(report_);
     } catch (...) {
     }
   }
+}
+
+void SearchRecorder::print_explanation(const SearchReport& r) {
+  ErgoState& E = ergo_state(I);
+  ++E.searches_running;  // the explanation runs no search
+  std::string text;
+  try {
+    text = describe_search(I, r);
+  } catch (...) {
+    --E.searches_running;
+    throw;
+  }
+  --E.searches_running;
+  I.error_port().write(text);
+  I.error_port().flush();
 }
 
 void SearchRecorder::performed(Value action) {
   ++performed_;
   report_->online = true;
   report_->performed = performed_;
-  if (!active_) return;
   RootedValues& p = report_->path;
   if (p.size() >= 2 * kPathKept) {
     std::vector<Value> last(p.vec().end() - long(kPathKept), p.vec().end());
@@ -220,12 +229,13 @@ void SearchRecorder::record(FailCause cause, size_t depth, const Value* path, Va
     ++r.more;
     return;
   }
-  SearchReport::Entry e{cause, 1, subject, proc, 0, 0};
+  SearchReport::Entry e{cause, 1, subject, proc, 0, 0, nullptr};
+  if (cause == FailCause::SearchFailed) e.inner = std::move(E.inner_search);
   r.values.push_back(subject);
   r.values.push_back(proc);
   r.nstates = E.multi() ? states::count(E.states) : 0;
   // the fluents that decided it: those of the prerequisite, for an action
-  Value decider = proc;
+  Value decider = cause == FailCause::SearchFailed ? kFalse : proc;  // (the search's own failures say)
   if (cause == FailCause::Prereq) {
     Value def = E.action_definition(subject);
     decider = def.is_false() ? kFalse : as_generic(def)->vals[kActPrereq];
@@ -243,102 +253,98 @@ void SearchRecorder::record(FailCause cause, size_t depth, const Value* path, Va
 
 void SearchRecorder::finish(bool found, bool print) {
   progress_.clear();
-  if (!active_ || finished_) return;
+  if (finished_) return;
   finished_ = true;
   report_->found = found;
   report_->steps = progress_.steps();
   ErgoState& E = ergo_state(I);
-  if (!found && (print || E.why_asked || why_from_environment())) {
-    ++E.searches_running;  // the explanation runs no search
-    std::string text = describe_search(I, *report_);
-    --E.searches_running;
-    I.error_port().write(text);
-    I.error_port().flush();
+  if (nested_) {  // for the search around it to explain (FailCause::SearchFailed)
+    E.inner_search = found ? nullptr : std::shared_ptr<SearchReport>(std::move(report_));
+    return;
   }
+  E.inner_search.reset();
+  if (!found && (print || E.why_asked || why_from_environment())) print_explanation(*report_);
   E.last_search = std::move(report_);
 }
 
-std::string describe_search(Interp& I, const SearchReport& r) {
+namespace {
+
+// The deepest point of a report and what failed there, each line after
+// `indent`; `more` says the actions are after those of an outer search.
+std::string describe_failures(Interp& I, const SearchReport& r, const std::string& indent, bool more) {
   std::string out;
-  std::string counts = plural(r.steps, "step", "steps") + ", " + plural(r.backtracks, "backtrack", "backtracks");
-  if (r.found) return r.who + " succeeded (" + counts + ").\n";
-  if (r.online) {
-    out += r.who + (r.stopped ? ": the online run stopped" : ": the online run failed") + " after " +
-           plural(r.performed, "action", "actions") +
-           " (" + counts + ").\n";
-  } else if (r.stopped) {
-    out += r.who + " was stopped by an error (" + counts + ").\n";
-  } else {
-    out += r.who + " found nothing (" + counts + ").\n";
-  }
-  if (r.entries.empty() && r.more == 0) {
-    if (r.online && !r.path.empty()) {
-      out += "  The last actions performed:";
-      if (r.path.size() < r.performed) out += " ...";
-      for (Value a : r.path.vec()) out += " " + shown(I, a, PrintStyle::Write);
-      out += ".\n";
-    } else if (!r.stopped) {
-      out += "  Nothing failed: no branch of the search was tried.\n";
-    }
-    return out;
-  }
   size_t depth = r.deepest;
   if (depth == 0) {
-    out += "  The deepest point reached: the start, before any action.\n";
+    out += indent + (more ? "The deepest point reached: its start, before any action of its own.\n"
+                          : "The deepest point reached: the start, before any action.\n");
   } else {
-    out += "  The deepest point reached: after " + plural(depth, "action", "actions") + ",";
-    std::string acts;
-    if (r.path.size() < depth) acts += " ...";
-    for (Value a : r.path.vec()) acts += " " + shown(I, a, PrintStyle::Write);
-    out += acts + ".\n";
+    out += indent + "The deepest point reached: after " + plural(depth, more ? "more action" : "action",
+                                                               more ? "more actions" : "actions") + ",";
+    if (r.path.size() < depth) out += " ...";
+    for (Value a : r.path.vec()) out += " " + shown(I, a, PrintStyle::Write);
+    out += ".\n";
   }
-  if (r.nstates > 0) out += "  (with " + std::to_string(r.nstates) + " possible states)\n";
-  out += "  What failed there:\n";
+  if (r.nstates > 0) out += indent + "(with " + std::to_string(r.nstates) + " possible states)\n";
+  out += indent + "What failed there:\n";
+  const std::string in = indent + "  ", in2 = indent + "    ";
   for (const auto& e : r.entries) {
     std::string times = e.count > 1 ? " (" + std::to_string(e.count) + " times)" : "";
     SrcLoc loc = location_of(e.proc);
     std::string where = I.format_srcloc(loc);
     std::string src = source_text(I, loc);
     auto located = [&](const std::string& text) {
-      return "    " + (where.empty() ? std::string() : where + ": ") + text;
+      return in + (where.empty() ? std::string() : where + ": ") + text + "\n";
     };
+    auto or_else = [&](const char* text) { return src.empty() ? std::string(text) : src; };
     switch (e.cause) {
       case FailCause::Prereq: {
         std::string what = "the prerequisite of " + shown(I, e.subject, PrintStyle::Write) + " is false" + times;
-        out += where.empty() ? "    " + what + "\n" : located(src + ": " + what) + "\n";
+        out += where.empty() ? in + what + "\n" : located(src + ": " + what);
         Value def = ergo_state(I).action_definition(e.subject);
         SrcLoc ploc = def.is_false() ? SrcLoc{} : location_of(as_generic(def)->vals[kActPrereq]);
-        std::string pwhere = I.format_srcloc(ploc), psrc = source_text(I, ploc);
-        if (!pwhere.empty()) out += "      " + pwhere + ": " + psrc + "\n";
+        std::string pwhere = I.format_srcloc(ploc);
+        if (!pwhere.empty()) out += in2 + pwhere + ": " + source_text(I, ploc) + "\n";
         break;
       }
       case FailCause::Test:
-        out += located((src.empty() ? "(:test ...)" : src) + " is false" + times) + "\n";
+        out += located(or_else("(:test ...)") + " is false" + times);
         break;
       case FailCause::NoElement:
-        out += located((src.empty() ? "(:for-some ...)" : src) + " has no element to try" + times) + "\n";
+        out += located(or_else("(:for-some ...)") + " has no element to try" + times);
+        break;
+      case FailCause::SearchFailed:
+        out += located(or_else("(:search ...)") + " found nothing" + times);
+        if (e.inner) {
+          const SearchReport& inner = *e.inner;
+          out += in2 + "Inside it (" + plural(inner.steps, "step", "steps") + ", " +
+                 plural(inner.backtracks, "backtrack", "backtracks") + "):\n";
+          if (inner.entries.empty() && inner.more == 0)
+            out += in2 + "  Nothing failed: no branch of the search was tried.\n";
+          else
+            out += describe_failures(I, inner, in2 + "  ", true);
+        }
         break;
       case FailCause::FailNode:
-        out += "    :fail" + times + "\n";
+        out += in + ":fail" + times + "\n";
         break;
       case FailCause::Rejected:
-        out += "    the execution was not accepted (the answer was not y)" + times + "\n";
+        out += in + "the execution was not accepted (the answer was not y)" + times + "\n";
         break;
       case FailCause::Goal:
-        out += located("the goal " + (src.empty() ? std::string() : src + " ") + "is false" + times) + "\n";
+        out += located("the goal " + (src.empty() ? std::string() : src + " ") + "is false" + times);
         break;
       case FailCause::Pruned:
-        out += located("#:prune " + (src.empty() ? std::string() : src + " ") + "is true" + times) + "\n";
+        out += located("#:prune " + (src.empty() ? std::string() : src + " ") + "is true" + times);
         break;
       case FailCause::Loop:
-        out += "    the state repeats an earlier one on the path (#:loop?)" + times + "\n";
+        out += in + "the state repeats an earlier one on the path (#:loop?)" + times + "\n";
         break;
       case FailCause::OtherStates:
-        out += "    the plan does not work in every possible state" + times + "\n";
+        out += in + "the plan does not work in every possible state" + times + "\n";
         break;
     }
     if (e.fluent_count > 0) {
-      out += "      where ";
+      out += in2 + "where ";
       for (size_t i = 0; i < e.fluent_count; ++i) {
         if (i > 0) out += ", ";
         out += std::string(symbol_name(r.values[e.first_fluent + 2 * i])) + " = " +
@@ -347,7 +353,33 @@ std::string describe_search(Interp& I, const SearchReport& r) {
       out += "\n";
     }
   }
-  if (r.more > 0) out += "    and " + plural(r.more, "other failure", "other failures") + "\n";
+  if (r.more > 0) out += in + "and " + plural(r.more, "other failure", "other failures") + "\n";
+  return out;
+}
+
+}  // namespace
+
+std::string describe_search(Interp& I, const SearchReport& r) {
+  std::string out;
+  std::string counts = plural(r.steps, "step", "steps") + ", " + plural(r.backtracks, "backtrack", "backtracks");
+  if (r.found) return r.who + " succeeded (" + counts + ").\n";
+  if (r.online) {
+    out += r.who + (r.stopped ? ": the online run stopped" : ": the online run failed") + " after " +
+           plural(r.performed, "action", "actions") + " (" + counts + ").\n";
+  } else if (r.stopped) {
+    out += r.who + " was stopped by an error (" + counts + ").\n";
+  } else {
+    out += r.who + " found nothing (" + counts + ").\n";
+  }
+  if (!r.entries.empty() || r.more > 0) return out + describe_failures(I, r, "  ", false);
+  if (r.online && !r.path.empty()) {
+    out += "  The last actions performed:";
+    if (r.path.size() < r.performed) out += " ...";
+    for (Value a : r.path.vec()) out += " " + shown(I, a, PrintStyle::Write);
+    out += ".\n";
+  } else if (!r.stopped) {
+    out += "  Nothing failed: no branch of the search was tried.\n";
+  }
   return out;
 }
 

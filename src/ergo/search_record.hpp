@@ -23,6 +23,7 @@ enum class FailCause : uint8_t {
   Pruned,       // ergo-simplan: #:prune is true (procedure the prune thunk)
   Loop,         // ergo-simplan #:loop?: the state repeats one on the path
   OtherStates,  // ergo-simplan, several states: the plan fails in another possible state
+  SearchFailed, // (:search p): the offline search of p found nothing (procedure the thunk of p)
 };
 
 // The record of one search, kept by the engine for ,why after the search.
@@ -38,6 +39,7 @@ struct SearchReport {
     uint64_t count;
     Value subject, proc;                // in `values` as well, which keeps them
     size_t first_fluent, fluent_count;  // (symbol, value) pairs in `values`
+    std::shared_ptr<SearchReport> inner;  // SearchFailed: the report of that search
   };
 
   std::string who;           // "ergo-do", "ergo-simplan", ...
@@ -56,7 +58,9 @@ struct SearchReport {
 
 // The recorder a search calls at a few points. Cheap when nothing fails:
 // a step costs two counter updates. A search inside another one (:search,
-// the planners' own calls) records nothing.
+// the planners' own calls) is nested: its report, when it finds nothing,
+// goes to ErgoState::inner_search for the search around it, never to
+// last_search, and it prints nothing.
 class SearchRecorder {
  public:
   static constexpr size_t kPathKept = 40;
@@ -74,7 +78,7 @@ class SearchRecorder {
   void backtrack() { ++report_->backtracks; }
   // A branch failed after the `depth` actions path[0..depth).
   void failed(FailCause cause, size_t depth, const Value* path, Value subject = kFalse, Value proc = kFalse) {
-    if (active_ && depth >= report_->deepest) record(cause, depth, path, subject, proc);
+    if (depth >= report_->deepest) record(cause, depth, path, subject, proc);
   }
   // The search is an online run (its path is what was performed).
   void set_online() { report_->online = true; }
@@ -89,9 +93,10 @@ class SearchRecorder {
 
  private:
   void record(FailCause cause, size_t depth, const Value* path, Value subject, Value proc);
+  void print_explanation(const SearchReport& r);  // on standard error
 
   Interp& I;
-  bool active_;         // not inside another search
+  bool nested_;         // inside another search
   bool finished_ = false;
   int uncaught_;        // std::uncaught_exceptions() at construction
   size_t performed_ = 0;

@@ -10,29 +10,7 @@ set -u
 ergo=$1
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-failures=0 count=0
-
-check() {  # check NAME EXPECTED ACTUAL
-  count=$((count + 1))
-  if [ "$2" == "$3" ]; then
-    echo "ok   $1"
-  else
-    echo "FAIL $1"
-    echo "  expected: $(printf '%q' "$2")"
-    echo "  actual:   $(printf '%q' "$3")"
-    failures=$((failures + 1))
-  fi
-}
-
-contains() {  # contains NAME NEEDLE HAYSTACK
-  count=$((count + 1))
-  if [[ "$3" == *"$2"* ]]; then
-    echo "ok   $1"
-  else
-    echo "FAIL $1: $(printf '%q' "$2") not in $(printf '%q' "$3")"
-    failures=$((failures + 1))
-  fi
-}
+source "$(dirname "$0")/checks.sh"
 
 cd "$tmp" || exit 1
 
@@ -144,5 +122,4 @@ for form in "(known? (= x 1))" "(possible-values x)" "(belief (= x 1))" "(sample
 done
 check "known? after define-states" "#t" "$("$ergo" -e "(define-states ((v '(1 2))) x v)" -e "(known? (> x 0))")"
 
-echo "$((count - failures)) passed, $failures failed"
-[ "$failures" -eq 0 ]
+summary
