@@ -13,15 +13,9 @@ tmp=$(mktemp -d)
 tm() { tmux -S "$tmp/tmux.sock" "$@"; }
 trap 'tm kill-server 2>/dev/null; rm -rf "$tmp"' EXIT
 source "$(dirname "$0")/checks.sh"
+cp "$(dirname "$0")/walk.scm" "$tmp/walk.scm"   # (docs/guide.md shows it)
 cd "$tmp" || exit 1
 
-cat > walk.scm <<'SCM'
-(define-fluents x 0)
-(define-action inc! x (+ x 1))
-(define-action dec! x (- x 1))
-(define (walk n) (:begin (:star (:choose (:act dec!) (:act inc!))) (:test (= x n))))
-(define (plan n) (ergo-simplan (lambda () (= x n)) (list dec! inc!) #:steps n))
-SCM
 cat > known-walk.scm <<'SCM'
 (define-states ((start '(0))) x start)
 (define-action inc! x (+ x 1))
