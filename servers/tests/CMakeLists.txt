@@ -35,9 +35,12 @@ set_tests_properties(servers-elevator-tty PROPERTIES SKIP_RETURN_CODE 77)
 # ergo has what the programs need.
 add_test(NAME servers-ergo-sonar
          COMMAND bash ${SERVERS_CLI}/ergo-sonar.sh $<TARGET_FILE:ergo> $<TARGET_FILE:sonar-robot-server> ${CMAKE_SOURCE_DIR})
+add_test(NAME servers-ergo-sonar-example
+         COMMAND bash ${SERVERS_CLI}/ergo-sonar.sh $<TARGET_FILE:ergo> $<TARGET_FILE:sonar-robot-server> ${CMAKE_SOURCE_DIR}
+                 ${CMAKE_SOURCE_DIR}/examples/sonar-robot.scm)
 add_test(NAME servers-ergo-ack
          COMMAND bash ${SERVERS_CLI}/ergo-ack.sh $<TARGET_FILE:ergo> $<TARGET_FILE:generic-action-server> ${CMAKE_SOURCE_DIR})
-set_tests_properties(servers-ergo-sonar servers-ergo-ack PROPERTIES
+set_tests_properties(servers-ergo-sonar servers-ergo-sonar-example servers-ergo-ack PROPERTIES
                      TIMEOUT 400 SKIP_RETURN_CODE 77 RESOURCE_LOCK tcp-port-8123)
 
 # The Squirrel World (servers/squirrel-world): its protocol and clock over loopback,

@@ -10,10 +10,13 @@ if [ ! -x "$corpus/run.sh" ]; then
   echo "conformance corpus not found at $corpus: skipped"
   exit 0
 fi
-out=$(SKIP_SLOW=${SKIP_SLOW:-1} CASE_TIMEOUT=${CASE_TIMEOUT:-30} "$corpus/run.sh" "$ergo" 2>&1)
-# The corpus's runner removes the tmp.dot a plan-drawing case writes in cases/,
-# but not the picture that Graphviz renders beside it.
-rm -f "$corpus/cases/tmp.svg"
+# The cases run in cases/, where the plan-drawing ones write tmp.dot and
+# read it back: a private copy of the corpus (2 MB) keeps runs that happen
+# at the same time (this test and another checkout's) from clobbering it.
+copy=$(mktemp -d)
+trap 'rm -rf "$copy"' EXIT
+cp -r "$corpus/." "$copy/"
+out=$(SKIP_SLOW=${SKIP_SLOW:-1} CASE_TIMEOUT=${CASE_TIMEOUT:-30} "$copy/run.sh" "$ergo" 2>&1)
 echo "$out" | tail -1
 status=0
 while read -r name; do

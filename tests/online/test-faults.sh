@@ -68,7 +68,9 @@ timeout 20 "$ERGO" -f "$ELEVATOR" -m tcp1 "$port" > "$TMP/int.out" 2> "$TMP/int.
 ergo=$!
 wait_listening "$port"
 ( exec 3<>"/dev/tcp/127.0.0.1/$port"; sleep 4 ) &
-sleep 1
+# interrupt once the online run has started its monitors (however loaded the machine)
+for _ in $(seq 100); do grep -q "Starting monitors" "$TMP/int.err" && break; sleep 0.1; done
+sleep 0.3
 kill -INT $ergo
 wait $ergo; rc=$?
 [ $rc -eq 1 ]; check "Ctrl-C: exits" $? "(status $rc)"

@@ -1,14 +1,16 @@
 #!/bin/bash
-# ergo-sonar.sh ERGO SONAR-ROBOT-SERVER SOURCE-DIR — end to end: the book's sonar robot
-# program (Figure 11.4), unchanged, run online by ergo against sonar-robot-server on
-# port 8123, ends close to 5 units from the wall. Skipped (77) while ergo lacks what
-# the program needs (TCP ports, define-interface, online ergo-do, define-states), or
-# when the book's programs are not next to the checkout.
-ERGO=$1 SERVER=$2 SRC=$3
+# ergo-sonar.sh ERGO SONAR-ROBOT-SERVER SOURCE-DIR [PROGRAM] — end to end: the book's sonar
+# robot program (Figure 11.4), unchanged, or PROGRAM (examples/sonar-robot.scm), run online
+# by ergo against sonar-robot-server on port 8123, ends close to 5 units from the wall.
+# Skipped (77) while ergo lacks what the program needs (TCP ports, define-interface, online
+# ergo-do, define-states), or when the book's programs are not next to the checkout.
+ERGO=$1 SERVER=$2 SRC=$3 PROGRAM=${4:-}
 . "$(dirname "$0")/lib.sh"
-CORPUS=$(corpus_dir "$SRC")
-[ -n "$CORPUS" ] || skip "the book's programs (the conformance corpus) are not there"
-PROGRAM="$CORPUS/book/Examples/sonar-robot.scm"
+if [ -z "$PROGRAM" ]; then
+  CORPUS=$(corpus_dir "$SRC")
+  [ -n "$CORPUS" ] || skip "the book's programs (the conformance corpus) are not there"
+  PROGRAM="$CORPUS/book/Examples/sonar-robot.scm"
+fi
 probe=$("$ERGO" -e "(and (procedure? open-tcp-client) (procedure? tcp-listen) 'tcp)" 2>&1)
 [ "$probe" = "'tcp" ] || skip "ergo has no TCP ports yet ($probe)"
 probe=$("$ERGO" -e "(begin (define-states ((i 4)) h 2.0) (define-interface 'in (lambda () 'x)) (sample-mean h))" 2>&1)
