@@ -38,6 +38,9 @@ measure() {
   printf '%s\n' "${runs[@]}" | sort -n | sed -n "$(( (rounds + 1) / 2 ))p"
 }
 
+echo "Run of $(date -u '+%Y-%m-%d %H:%M UTC') on $(nproc) cores; load average at the start: $(cut -d' ' -f1-3 /proc/loadavg)."
+echo
+
 ratio() { awk -v a="$1" -v b="$2" 'BEGIN{ if (a == "-" || b == "-" || b + 0 == 0) print "-"; else printf "%.1fx", a / b }'; }
 mb() { awk -v k="$1" 'BEGIN{ if (k == "-") print "-"; else printf "%.0f", k / 1024 }'; }
 
@@ -102,20 +105,26 @@ for b in fib tak ack nqueens mazefun primes deriv; do
     read -r r _ <<<"$(measure racket -f "$here/classic/$b.scm" -e '(time (bench))')"
   fi
   q=$(ratio "$e" "$g")
-  within=$(awk -v q="${q%x}" 'BEGIN{ if (q == "-") print "-"; else print (q <= 1.5 ? "yes" : "no") }')
-  faster=$(awk -v q="${q%x}" 'BEGIN{ if (q == "-") print "-"; else print (q < 1 ? "yes" : "no") }')
+  # judged on the times themselves, not on the rounded ratio
+  within=$(awk -v e="$e" -v g="$g" 'BEGIN{ if (e == "-" || g == "-") print "-"; else print (e <= 1.5 * g ? "yes" : "no") }')
+  faster=$(awk -v e="$e" -v g="$g" 'BEGIN{ if (e == "-" || g == "-") print "-"; else print (e < g ? "yes" : "no") }')
   echo "| $b | $e | $e0 | $g | $r | $q | $within | $faster |"
 done
 
 # --- start-up -------------------------------------------------------------------
 echo
-startup=$(for _ in $(seq 21); do
-  /usr/bin/time -f '%e' "$ergo" -e '(void)' 2>&1 >/dev/null | tail -1; done | sort -n)
-echo "Start-up, an empty program (\`ergo -e '(void)'\`, elapsed over 21 processes):" \
-  "best $(head -1 <<<"$startup") s, median $(sed -n 11p <<<"$startup") s."
+# elapsed and cpu (user + system) ms of each of 21 processes, to the millisecond
+startup=$(TIMEFORMAT='%3R %3U %3S'; for _ in $(seq 21); do
+  { time "$ergo" -e '(void)' >/dev/null 2>&1; } 2>&1 | tail -1; done)
+el=$(awk '{ printf "%.0f\n", $1 * 1000 }' <<<"$startup" | sort -n)
+cpu=$(awk '{ printf "%.0f\n", ($2 + $3) * 1000 }' <<<"$startup" | sort -n)
+echo "Start-up, an empty program (\`ergo -e '(void)'\`, 21 processes): elapsed best $(head -1 <<<"$el") ms," \
+  "median $(sed -n 11p <<<"$el") ms; cpu (user + system) best $(head -1 <<<"$cpu") ms, median $(sed -n 11p <<<"$cpu") ms."
 
 # --- online ----------------------------------------------------------------------
 echo
 echo "## Online reaction time (tests/bench/online)"
 echo
 "$here/online/run.sh" "$ergo"
+echo
+echo "Load average at the end: $(cut -d' ' -f1-3 /proc/loadavg)."
