@@ -150,7 +150,8 @@ class Machine {
   SearchRecorder rec_;
   // A branch fails here: tell the recorder (online, the path is what was done).
   void why(FailCause c, Value subject = kFalse, Value proc = kFalse) {
-    rec_.failed(c, online_ ? rec_.performed_count() : hist_.size(), hist_.data(), subject, proc);
+    rec_.failed(c, online_ ? rec_.performed_count() : hist_.size(), [this](size_t i) { return hist_[i]; }, subject,
+                proc);
   }
 };
 

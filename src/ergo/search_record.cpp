@@ -205,7 +205,8 @@ void SearchRecorder::performed(Value action) {
   p.push_back(action);
 }
 
-void SearchRecorder::record(FailCause cause, size_t depth, const Value* path, Value subject, Value proc) {
+void SearchRecorder::record(FailCause cause, size_t depth, const std::function<Value(size_t)>& path_at,
+                            Value subject, Value proc) {
   SearchReport& r = *report_;
   ErgoState& E = ergo_state(I);
   if (depth > r.deepest || (r.entries.empty() && r.more == 0)) {
@@ -216,7 +217,7 @@ void SearchRecorder::record(FailCause cause, size_t depth, const Value* path, Va
     if (!r.online) {
       r.path.clear();
       size_t from = depth > kPathKept ? depth - kPathKept : 0;
-      for (size_t i = from; i < depth; ++i) r.path.push_back(path[i]);
+      for (size_t i = from; i < depth; ++i) r.path.push_back(path_at(i));
     }
   }
   for (auto& e : r.entries) {

@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <exception>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -76,9 +77,10 @@ class SearchRecorder {
   void step(size_t depth) { progress_.step(depth); }
   // The search went back to a choice point.
   void backtrack() { ++report_->backtracks; }
-  // A branch failed after the `depth` actions path[0..depth).
-  void failed(FailCause cause, size_t depth, const Value* path, Value subject = kFalse, Value proc = kFalse) {
-    if (depth >= report_->deepest) record(cause, depth, path, subject, proc);
+  // A branch failed after the `depth` actions path_at(0) .. path_at(depth - 1).
+  template <class PathAt>
+  void failed(FailCause cause, size_t depth, const PathAt& path_at, Value subject = kFalse, Value proc = kFalse) {
+    if (depth >= report_->deepest) record(cause, depth, std::function<Value(size_t)>(path_at), subject, proc);
   }
   // The search is an online run (its path is what was performed).
   void set_online() { report_->online = true; }
@@ -92,7 +94,7 @@ class SearchRecorder {
   void finish(bool found, bool print = false);
 
  private:
-  void record(FailCause cause, size_t depth, const Value* path, Value subject, Value proc);
+  void record(FailCause cause, size_t depth, const std::function<Value(size_t)>& path_at, Value subject, Value proc);
   void print_explanation(const SearchReport& r);  // on standard error
 
   Interp& I;

@@ -54,7 +54,7 @@ class Planner {
   RootedValues others_;  // [the set of states] when there are several (conformant planning)
   SearchRecorder rec_;
   void why(FailCause c, Value subject = kFalse, Value proc = kFalse) {
-    rec_.failed(c, path_.size(), path_.vec().data(), subject, proc);
+    rec_.failed(c, path_.size(), [this](size_t i) { return path_.vec()[i]; }, subject, proc);
   }
 };
 
