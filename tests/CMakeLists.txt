@@ -8,18 +8,39 @@ if(ERGO_UNIT_SOURCES)
   add_test(NAME unit COMMAND ergo_unit_tests)
 endif()
 
+# Collection stress (src/core/heap.hpp, Heap::set_stress) for the gc-stress
+# tests: a collection at every ERGO_GC_STRESS-th allocation that misses the
+# inline path (there is no inline path under stress), and every
+# ERGO_GC_STRESS_FULL-th of those a full one, so that both the minor and the
+# major collector run in the middle of every kind of operation.
+# They are registered with -DERGO_GC_STRESS_TESTS=ON: at these sizes the
+# Scheme tests alone take minutes more (docs/reliability.md).
+option(ERGO_GC_STRESS_TESTS "Register the gc-stress tests (the Scheme tests and the corpus under collection stress)" OFF)
+set(ERGO_GC_STRESS_ENV "ERGO_GC_STRESS=1000;ERGO_GC_STRESS_FULL=50")
+
 # Scheme-level tests: each test-*.scm prints "ok N" lines and fails with a
 # nonzero status (see tests/scheme/harness.scm). tests/scheme/ tests the
 # Scheme system: it runs on the ergo program and on the plain Scheme one
 # (ergo-scheme, without the ERGO and online layers); tests/ergo/ and the
-# Scheme tests of tests/online/ run on the ergo program.
+# Scheme tests of tests/online/ run on the ergo program. Those on the ergo
+# program run again under collection stress (prefix-gc-name, label gc-stress)
+# when ERGO_GC_STRESS_TESTS is on.
 function(ergo_scheme_tests prefix program dir)
   file(GLOB tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/test-*.scm")
+  set(variants "")
+  if(ERGO_GC_STRESS_TESTS AND program STREQUAL "ergo")
+    set(variants "gc-")
+  endif()
   foreach(t ${tests})
     get_filename_component(name ${t} NAME_WE)
-    add_test(NAME ${prefix}-${name}
-             COMMAND $<TARGET_FILE:${program}> -f ${CMAKE_CURRENT_SOURCE_DIR}/scheme/harness.scm -f ${t} -e "(test-summary)"
-             WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${dir})
+    foreach(variant "" ${variants})
+      add_test(NAME ${prefix}-${variant}${name}
+               COMMAND $<TARGET_FILE:${program}> -f ${CMAKE_CURRENT_SOURCE_DIR}/scheme/harness.scm -f ${t} -e "(test-summary)"
+               WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${dir})
+    endforeach()
+    if(variants)
+      set_tests_properties(${prefix}-gc-${name} PROPERTIES ENVIRONMENT "${ERGO_GC_STRESS_ENV}" LABELS gc-stress TIMEOUT 900)
+    endif()
   endforeach()
 endfunction()
 ergo_scheme_tests(scheme ergo scheme)
@@ -37,6 +58,14 @@ add_test(NAME conformance
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 # Some cases listen on port 8123, as do the servers' end-to-end tests.
 set_tests_properties(conformance PROPERTIES RESOURCE_LOCK tcp-port-8123)
+# The corpus again under collection stress.
+if(ERGO_GC_STRESS_TESTS)
+  add_test(NAME conformance-gc-stress
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/conformance/run-conformance.sh $<TARGET_FILE:ergo>
+           WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(conformance-gc-stress PROPERTIES ENVIRONMENT "${ERGO_GC_STRESS_ENV}"
+                       LABELS gc-stress RESOURCE_LOCK tcp-port-8123 TIMEOUT 1800)
+endif()
 
 # The command line and the piped REPL, end to end.
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/run-cli-tests.sh $<TARGET_FILE:ergo>)
@@ -62,6 +91,13 @@ endforeach()
 
 # The REPL and its keys in a real terminal (tmux).
 add_test(NAME repl-tty COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/repl-tty.sh $<TARGET_FILE:ergo>)
+
+# Why a search found nothing: #:why #t, ERGO_WHY and ,why on programs whose failure point is known.
+add_test(NAME why COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/why.sh $<TARGET_FILE:ergo>)
+
+# The progress line of ergo-do, ergo-simplan, ergo-genplan and ergo-gendo in a real terminal (tmux).
+add_test(NAME progress-tty
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/progress-tty.sh $<TARGET_FILE:ergo> ${CMAKE_SOURCE_DIR}/examples)
 
 # The EV3 robot managers (servers/ev3, Python): pytest units and ergo end to end.
 add_subdirectory(ev3)

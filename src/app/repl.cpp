@@ -69,7 +69,9 @@ const char* kReplHelp =
     ";   ,help          show this list\n"
     ";   ,exit [code]   leave the REPL (and ergo) with the status code, 0 by default\n"
     ";   ,enter FILE    load FILE (a string or a name) into the session\n"
-    ";   ,quit          the same as ,exit\n";
+    ";   ,quit          the same as ,exit\n"
+    ";   ,why           why the last ergo-do or ergo-simplan found nothing: where it failed, the\n"
+    ";                  fluents there, its steps and backtracks (as #:why #t prints it)\n";
 
 template <class Next>
 bool repl_command(Interp& I, Value d, Next next, bool* quit, int* status) {
@@ -89,6 +91,17 @@ bool repl_command(Interp& I, Value d, Next next, bool* quit, int* status) {
       report_error(I, "," + name + ": expected a file name");
     } else {
       protect(I, [&] { load_file(I, path); });
+    }
+  } else if (name == "why") {
+    // The ERGO layer's explanation of its last search (ergo/search_record.cpp).
+    Value why = I.global_value("%ergo-why-text");
+    if (why.is_undefined()) {
+      report_error(I, ",why: this program has no ERGO searches");
+    } else {
+      protect(I, [&] {
+        Value text = I.call0(why);
+        out.write(is_string(text) ? string_utf8(text) : "No search has run yet (ergo-do, ergo-simplan, ergo-gendo).\n");
+      });
     }
   } else {
     report_error(I, "unknown REPL command ," + name + " (,help lists them)");

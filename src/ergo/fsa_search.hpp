@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "ergo/fsa.hpp"
+#include "ergo/progress_line.hpp"
 
 namespace ergo {
 
@@ -47,6 +48,8 @@ class FsaSearch {
   // Search from plan state 1 with node start; the plan found is in plan().
   bool search(int32_t max_states, const Node& start);
   const PlanTrail& plan() const { return plan_; }
+  // Count the nodes visited on this progress line (a long search's, on a terminal).
+  void set_progress(ProgressLine* progress) { progress_ = progress; }
 
  private:
   struct Frame {  // the outcomes of a node still to solve
@@ -71,6 +74,7 @@ class FsaSearch {
   }
 
   Planner& p_;
+  ProgressLine* progress_ = nullptr;
   PlanTrail plan_;
   std::vector<Frame> frames_;
   std::vector<ChoicePoint> cps_;
@@ -94,6 +98,7 @@ bool FsaSearch<Planner>::search(int32_t max_states, const Node& start) {
   for (;;) {
     switch (op) {
       case Op::Visit: {
+        if (progress_) progress_->step(frames_.size());
         Visit v = p_.visit(q, node);
         if (v != Visit::Expand) {
           op = v == Visit::Succeed ? Op::Succ : Op::Fail;

@@ -7,6 +7,8 @@
 #include "ergo/fsa_search.hpp"
 #include "ergo/machine.hpp"
 #include "ergo/planners.hpp"
+#include "ergo/progress_line.hpp"
+#include "ergo/search_record.hpp"
 #include "ergo/program.hpp"
 #include "ergo/states.hpp"
 #include "data/equal.hpp"
@@ -223,7 +225,7 @@ int32_t ChainPlanner::outcome(const Outcomes& o, int32_t idx, Node* next) {
 // (ergo-gendo program #:states #:draw?)
 Value p_ergo_gendo(Interp& I, Value* a, int argc) {
   FluentsShownScope shown(ergo_state(I));
-  PlannerArgs kw(I, "ergo-gendo", a, argc, {"states", "draw?"});
+  PlannerArgs kw(I, "ergo-gendo", a, argc, {"states", "draw?", "why"});
   if (kw.positional() != 1) throw_arity(I, a[-1], a, argc);
   Value program = a[0];
   if (!is_program(program)) throw_exn(I, ExnKind::Fail, "Argument to ergo-gendo is not an ERGO program");
@@ -233,7 +235,11 @@ Value p_ergo_gendo(Interp& I, Value* a, int argc) {
 
   int64_t t0 = plan_clock_ms();
   GendoBranches branches(I);
-  Value chains = run_program(I, program, DoMode::Branching, nullptr, &branches);
+  Value chains;
+  {
+    WhyScope why(I, kw.flag("why", false));  // #:why: explain why the program was not successful
+    chains = run_program(I, program, DoMode::Branching, nullptr, &branches);
+  }
   RootedValue keep_chains(I.heap, chains);
   Port& err = error_port(I);
   if (chains.is_false()) {
@@ -247,12 +253,18 @@ Value p_ergo_gendo(Interp& I, Value* a, int argc) {
   ChainPlanner planner(I);
   planner.add_chains(chains);
   FsaSearch<ChainPlanner> search(planner);
+  ProgressLine progress(I, "ergo-gendo", true);
+  search.set_progress(&progress);
   auto action = [&](int32_t x) { return planner.action(x); };
   auto result = [&](int32_t r) { return planner.result(r); };
   if (planner.all_empty()) return report_plan(I, PlanTrail(), action, result, t0, kFalse);
-  for (int64_t maxq = 0; maxq < max_states; ++maxq)
-    if (search.search(int32_t(std::min<int64_t>(maxq, INT32_MAX)), planner.start()))
+  for (int64_t maxq = 0; maxq < max_states; ++maxq) {
+    progress.set_detail("plan size " + std::to_string(maxq));
+    if (search.search(int32_t(std::min<int64_t>(maxq, INT32_MAX)), planner.start())) {
+      progress.clear();
       return report_plan(I, search.plan(), action, result, t0, draw);
+    }
+  }
   return kFalse;
 }
 

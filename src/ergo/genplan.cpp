@@ -214,12 +214,17 @@ Value p_ergo_genplan(Interp& I, Value* a, int argc) {
   err.write("Searching for a plan of size ");
   GenPlanner planner(I, scope, sets, goal, acts, o, wt, start);
   FsaSearch<GenPlanner> search(planner);
+  ProgressLine progress(I, "ergo-genplan", true);
+  search.set_progress(&progress);
   bool found = false;
   for (int64_t st = o.deep ? 1 : o.states; st <= o.states && !found; ++st) {
+    progress.clear();
+    progress.set_detail("plan size " + std::to_string(st));
     err.write(std::to_string(st) + " ");
     err.flush();
     found = search.search(int32_t(std::min<int64_t>(st, INT32_MAX)), planner.start());
   }
+  progress.clear();
   err.write("\nConsidered " + std::to_string(planner.candidates) + " sensing outcomes from actions\n");
   if (!found) return kFalse;
   scope.restore();

@@ -6,6 +6,7 @@
 #include "ergo/machine.hpp"
 #include "ergo/planners.hpp"
 #include "ergo/program.hpp"
+#include "ergo/search_record.hpp"
 #include "ergo/simplan.hpp"
 #include "ergo/states.hpp"
 
@@ -26,6 +27,7 @@ const Installer kErgoFamilies[] = {
     {"generalized planners", register_planners, {}},     // planners.cpp
     {"games", register_games, {}},                       // game_play.cpp
     {"sampling", register_sampling, {}},                 // sampling.cpp
+    {"search records", register_search_record, {}},     // search_record.cpp: #:why, ,why
 };
 }  // namespace
 
