@@ -81,17 +81,6 @@ check "a driver that vanishes: its commands are still performed" wait_log game '
 check "... the log says it has gone" wait_log game 'driver 3 \(127.0.0.1:[0-9]+\) is gone: (the driver closed the connection|the connection failed)'
 check "... the clock runs on" more_traces game
 
-exec 7<>"/dev/tcp/127.0.0.1/$PORT"
-printf 'go!\nstraight!\n' >&7
-report=
-for _ in 1 2 3 4 5 6; do
-  IFS= read -r -t 10 -u 7 report || break
-  [[ $report =~ ^\(object-detect!\ [0-9]+\.[0-9]+\)$ ]] && break
-done
-check "a driver driving straight on gets a look-ahead report ($report)" \
-  bash -c "[[ '$report' =~ ^\(object-detect!\ [0-9]+\.[0-9]+\)\$ ]]"
-check "... as the log shows" grep -qF "look-ahead $report" "$TMP/game.log"
-
 timeout 10 "$SERVER" "$PORT" --view lines >/dev/null 2>"$TMP/taken.log"
 check "a second game on the same port: status 1" [ $? = 1 ]
 check "... saying the port is taken" grep -q "cannot listen on 127.0.0.1:$PORT: the port is already taken" "$TMP/taken.log"
@@ -101,6 +90,24 @@ wait_exit "$game"
 check "SIGTERM ends the game, status 0" [ "$STATUS" = 0 ]
 check "... with the result line on stdout" \
   grep -qE '^JoyRide survived [0-9]+\.[0-9]{2} s \([0-9]+ frames, [0-9]+ units\): the game was stopped$' "$TMP/game.out"
+
+# The look-ahead, in a game of its own: from its start the car drives straight
+# into the field, so whatever the machine's load, something (a rock, the Patrol
+# car or a wall) comes into the zone ahead of it.
+start_server ahead "$SERVER" 0 --seed 4 --patrol parked --speed 10 --trace --view lines || exit 1
+ahead=$PID
+exec 7<>"/dev/tcp/127.0.0.1/$PORT"
+printf 'go!\n' >&7
+report=
+for _ in 1 2 3 4 5 6; do
+  IFS= read -r -t 10 -u 7 report || break
+  [[ $report =~ ^\(object-detect!\ [0-9]+\.[0-9]+\)$ ]] && break
+done
+check "a driver driving straight on gets a look-ahead report ($report)" \
+  bash -c "[[ '$report' =~ ^\(object-detect!\ [0-9]+\.[0-9]+\)\$ ]]"
+check "... as the log shows" grep -qF "look-ahead $report" "$TMP/ahead.log"
+kill -TERM "$ahead"
+wait_exit "$ahead"
 exec 7<&-
 
 # The scripted chaser catches a JoyRide car that never moves; the result line says so.
