@@ -50,9 +50,8 @@ Value eval(Interp& I, Value datum) {
   return I.apply(thunk, nullptr, 0);
 }
 
-Value eval_string(Interp& I, std::string_view text, std::string_view source_name) {
-  uint32_t fid = I.file_id(std::string(source_name));
-  StringInputPort port{std::string(text), std::string(source_name)};
+// Reads and evaluates every datum of a port in order; the value of the last (void if none).
+static Value eval_port(Interp& I, Port& port, uint32_t fid) {
   Reader r(I, port, fid);
   Value result = kVoid;
   for (;;) {
@@ -61,6 +60,12 @@ Value eval_string(Interp& I, std::string_view text, std::string_view source_name
     result = eval(I, d);
   }
   return result;
+}
+
+Value eval_string(Interp& I, std::string_view text, std::string_view source_name) {
+  uint32_t fid = I.file_id(std::string(source_name));
+  StringInputPort port{std::string(text), std::string(source_name)};
+  return eval_port(I, port, fid);
 }
 
 Value load_file(Interp& I, const std::string& path) {
@@ -78,14 +83,7 @@ Value load_file(Interp& I, const std::string& path) {
   } pop{I.load_dirs};
   uint32_t fid = I.file_id(path);
   StringInputPort port{ss.str(), path};
-  Reader r(I, port, fid);
-  Value result = kVoid;
-  for (;;) {
-    Value d = r.read();
-    if (d.is_eof()) break;
-    result = eval(I, d);
-  }
-  return result;
+  return eval_port(I, port, fid);
 }
 
 Value include_forms(Interp& I, Value form) {
