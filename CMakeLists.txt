@@ -50,7 +50,7 @@ set(ERGO_LAYERS
   "data:data"           # numbers, strings, hash tables, structs, ports, regexps
   "text:read print"     # the reader and the printers
   "runtime:runtime"     # the Scheme builtins, by family
-  "front:expand compile"  # macro expansion and the compiler
+  "front:front"         # macro expansion and the compiler
   "vm:vm"               # the bytecode machine, calls, continuations
   "native:jit"          # the native tier: bytecode compiled to machine code
   "ergo:ergo"           # the ERGO engine

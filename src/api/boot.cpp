@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "compile/eval.hpp"
+#include "front/eval.hpp"
 #include "core/embedded.hpp"
 
 namespace ergo {

@@ -2,7 +2,7 @@
 #include "ergo/engine.hpp"
 
 #include "api/boot.hpp"
-#include "compile/eval.hpp"
+#include "front/eval.hpp"
 #include "core/interp.hpp"
 #include "core/interrupts.hpp"
 #include "data/port.hpp"

@@ -2,7 +2,7 @@
 #include <editline/readline.h>
 #include <unistd.h>
 
-#include "compile/eval.hpp"
+#include "front/eval.hpp"
 #include "core/interp.hpp"
 #include "ergo/engine.hpp"
 #include "print/pretty.hpp"

@@ -10,7 +10,7 @@ namespace ergo {
 // As Lua's linit.c, one table says what is installed at start, so that
 // nothing is wired by a chain of calls across files and the core knows
 // nothing of the layers above it. Each layer lists its own families in its
-// install.cpp (data/install.cpp, runtime/install.cpp, compile/install.cpp,
+// install.cpp (data/install.cpp, runtime/install.cpp, front/install.cpp,
 // vm/install.cpp, ergo/install.cpp, online/install.cpp); a program lists its
 // layers, lowest first (api/programs/*.cpp, one per executable).
 //

@@ -158,7 +158,7 @@ class Interp : public RootScanner {
 
   // --- the layers above: hooks, the compiler, extensions ---
   CoreHooks hooks;
-  // The front end's compiler (compile/compiler.hpp), set by its installer.
+  // The front end's compiler (front/compiler.hpp), set by its installer.
   Compiler& compiler() { return *compiler_; }
   void set_compiler(Compiler* c) { compiler_ = c; }
   // State a layer above keeps in the Interp: an Extension in a slot that

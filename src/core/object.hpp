@@ -45,7 +45,7 @@ enum class Type : uint8_t {
   Closure,      // vals: [code, free variables...]
   CaseLambda,   // vals: [name, clause closures...]
   Primitive,    // vals: [name]; raw: PrimitiveInfo
-  Code,         // compiled lambda body: see compile/code.hpp
+  Code,         // compiled lambda body: see core/code.hpp
   Values,       // multiple values: vals: the values (never exactly one)
   HashTable,    // see runtime/hash.hpp
   StructType,   // see runtime/structs.hpp

@@ -1,7 +1,7 @@
 // bat.cpp — fluents and actions: define-fluent(s), define-action, legal-action?, change-state.
 #include "ergo/bat.hpp"
 
-#include "compile/compiler.hpp"
+#include "front/compiler.hpp"
 #include "ergo/search_record.hpp"
 #include "print/printer.hpp"
 #include "data/port.hpp"

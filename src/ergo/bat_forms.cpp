@@ -1,7 +1,7 @@
 // bat_forms.cpp — the forms define-fluent, define-fluents, define-action, save-state-excursion.
 #include "ergo/bat.hpp"
-#include "compile/compiler.hpp"
-#include "expand/macro_util.hpp"
+#include "front/compiler.hpp"
+#include "front/macro_util.hpp"
 #include "print/printer.hpp"
 
 namespace ergo {

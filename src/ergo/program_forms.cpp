@@ -1,6 +1,6 @@
 // program_forms.cpp — the program forms (:act :test :begin :choose :conc ...) as native macros.
-#include "compile/compiler.hpp"
-#include "expand/macro_util.hpp"
+#include "front/compiler.hpp"
+#include "front/macro_util.hpp"
 #include "ergo/program.hpp"
 
 namespace ergo {

@@ -2,10 +2,10 @@
 #include <cmath>
 #include <cstring>
 
-#include "compile/compiler.hpp"
+#include "front/compiler.hpp"
 #include "ergo/bat.hpp"
 #include "ergo/states.hpp"
-#include "expand/macro_util.hpp"
+#include "front/macro_util.hpp"
 #include "print/printer.hpp"
 #include "data/numbers.hpp"
 

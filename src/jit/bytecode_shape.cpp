@@ -1,7 +1,7 @@
 // bytecode_shape.cpp — stack depths and basic blocks of a Code's bytecode, by following its control flow.
 #include "jit/bytecode_shape.hpp"
 
-#include "compile/opcodes.hpp"
+#include "front/opcodes.hpp"
 
 namespace ergo {
 

@@ -1,5 +1,5 @@
 // native_helpers.cpp — what native code calls: primitives, slow paths of inline primitives, allocation, set!.
-#include "compile/compiler.hpp"
+#include "front/compiler.hpp"
 #include "jit/native_helpers.hpp"
 
 #include <exception>

@@ -1,5 +1,5 @@
 // x64_compiler.cpp — bytecode to x86-64: a virtual operand stack per basic block, inline fast paths, native calls.
-#include "compile/compiler.hpp"
+#include "front/compiler.hpp"
 #include "jit/x64_compiler.hpp"
 
 #include <cstddef>
@@ -14,7 +14,7 @@
 #include "jit/bytecode_shape.hpp"
 #include "jit/native_helpers.hpp"
 #include "jit/x64_abi.hpp"
-#include "compile/opcodes.hpp"
+#include "front/opcodes.hpp"
 
 namespace ergo {
 
@@ -23,7 +23,7 @@ namespace {
 using namespace asmjit;
 using namespace ergo::x64;
 
-// Object layouts (core/object.hpp, compile/code.hpp).
+// Object layouts (core/object.hpp, core/code.hpp).
 constexpr int kValsOffset = 16;  // Generic: header, nvals, nraw, then vals
 constexpr int kCarOffset = 8;
 constexpr int kCdrOffset = 16;

@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "compile/compiler.hpp"
+#include "front/compiler.hpp"
 #include "core/process_exit.hpp"
 #include "vm/vm.hpp"
 

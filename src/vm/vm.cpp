@@ -1,7 +1,7 @@
 // vm.cpp — the dispatch loop: instructions, the two common calls, returns, inline primitives.
 #include "vm/vm.hpp"
 
-#include "compile/compiler.hpp"
+#include "front/compiler.hpp"
 #include "data/equal.hpp"
 #include "data/numbers.hpp"
 

@@ -6,7 +6,7 @@
 
 #include "core/code.hpp"
 #include "core/interp.hpp"
-#include "compile/opcodes.hpp"
+#include "front/opcodes.hpp"
 #include "vm/native_abi.hpp"
 
 namespace ergo {

@@ -1,6 +1,6 @@
 // ergo.cpp — the layers of the ergo program: the Scheme system with the ERGO language and online execution.
 #include "api/boot.hpp"
-#include "compile/install.hpp"
+#include "front/install.hpp"
 #include "data/install.hpp"
 #include "ergo/install.hpp"
 #include "jit/install.hpp"

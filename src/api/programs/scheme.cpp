@@ -1,6 +1,6 @@
 // scheme.cpp — the layers of the plain Scheme program: the Scheme system (with the native tier) without ERGO or online execution.
 #include "api/boot.hpp"
-#include "compile/install.hpp"
+#include "front/install.hpp"
 #include "data/install.hpp"
 #include "jit/install.hpp"
 #include "print/install.hpp"

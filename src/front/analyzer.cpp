@@ -1,10 +1,10 @@
 // analyzer.cpp — identifier resolution, bodies with internal definitions, lambda lists.
-#include "compile/analyzer.hpp"
+#include "front/analyzer.hpp"
 
 #include <unordered_set>
 
-#include "compile/eval.hpp"
-#include "expand/macros.hpp"
+#include "front/eval.hpp"
+#include "front/macros.hpp"
 #include "print/printer.hpp"
 
 namespace ergo {

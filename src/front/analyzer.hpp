@@ -5,8 +5,8 @@
 #include <unordered_set>
 #include <vector>
 
-#include "compile/ast.hpp"
-#include "compile/compiler.hpp"
+#include "front/ast.hpp"
+#include "front/compiler.hpp"
 
 namespace ergo {
 

@@ -1,8 +1,8 @@
 // forms.cpp — the core special forms: quote, lambda, define, if, let family, cond, case...
-#include "compile/analyzer.hpp"
-#include "expand/macro_util.hpp"
-#include "compile/eval.hpp"
-#include "expand/macros.hpp"
+#include "front/analyzer.hpp"
+#include "front/macro_util.hpp"
+#include "front/eval.hpp"
+#include "front/macros.hpp"
 #include "print/printer.hpp"
 #include "read/reader.hpp"
 #include "data/port.hpp"

@@ -5,7 +5,7 @@
 #include <string>
 #include <unordered_map>
 
-#include "compile/ast.hpp"
+#include "front/ast.hpp"
 #include "core/interp.hpp"
 
 namespace ergo {

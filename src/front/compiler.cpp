@@ -1,10 +1,10 @@
 // compiler.cpp — the Compiler front door: top-level forms, macro objects, special-form table.
-#include "compile/compiler.hpp"
+#include "front/compiler.hpp"
 
-#include "compile/analyzer.hpp"
+#include "front/analyzer.hpp"
 #include "core/code.hpp"
-#include "compile/codegen.hpp"
-#include "compile/opcodes.hpp"
+#include "front/codegen.hpp"
+#include "front/opcodes.hpp"
 #include "print/printer.hpp"
 
 #include <unordered_set>

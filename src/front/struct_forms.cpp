@@ -1,7 +1,7 @@
 // struct_forms.cpp — the struct-defining forms: struct, define-struct, define-record-type, struct-copy.
 #include <vector>
 
-#include "compile/compiler.hpp"
+#include "front/compiler.hpp"
 #include "data/structs.hpp"
 #include "print/printer.hpp"
 

@@ -19,12 +19,12 @@
 // Hygiene: names the expansion introduces are fresh uninterned symbols;
 // references to core forms and primitives are top-level aliases or the
 // builtin procedures themselves (FormBuilder).
-#include "expand/for_macros.hpp"
+#include "front/for_macros.hpp"
 
 #include <vector>
 
-#include "compile/compiler.hpp"
-#include "expand/macro_util.hpp"
+#include "front/compiler.hpp"
+#include "front/macro_util.hpp"
 #include "data/numbers.hpp"
 
 namespace ergo {

@@ -1,12 +1,12 @@
 // codegen.cpp — closure conversion (free variables, boxes) and bytecode emission.
-#include "compile/codegen.hpp"
-#include "compile/compiler.hpp"
+#include "front/codegen.hpp"
+#include "front/compiler.hpp"
 
 #include <unordered_map>
 
 #include "core/code.hpp"
 #include "print/printer.hpp"
-#include "compile/opcodes.hpp"
+#include "front/opcodes.hpp"
 
 namespace ergo {
 

@@ -1,10 +1,10 @@
 // eval.cpp — evaluating data, strings and files: read, compile, run; the eval and load procedures.
-#include "compile/eval.hpp"
+#include "front/eval.hpp"
 
 #include <fstream>
 #include <sstream>
 
-#include "compile/compiler.hpp"
+#include "front/compiler.hpp"
 #include "data/port.hpp"
 #include "read/reader.hpp"
 #include "runtime/format.hpp"

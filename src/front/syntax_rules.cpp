@@ -1,10 +1,10 @@
 // syntax_rules.cpp — syntax-rules: checking the rules, matching patterns with ellipses, instantiating templates.
-#include "expand/syntax_rules.hpp"
+#include "front/syntax_rules.hpp"
 
 #include <map>
 #include <vector>
 
-#include "compile/compiler.hpp"
+#include "front/compiler.hpp"
 #include "print/printer.hpp"
 #include "data/equal.hpp"
 

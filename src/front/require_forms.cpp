@@ -1,6 +1,6 @@
 // require_forms.cpp — require and provide: accepted for the libraries that are built in.
-#include "compile/analyzer.hpp"
-#include "compile/compiler.hpp"
+#include "front/analyzer.hpp"
+#include "front/compiler.hpp"
 #include "runtime/format.hpp"
 
 namespace ergo {

@@ -1,7 +1,7 @@
 // expand_prims.cpp — Scheme access to macro expansion: (%expand-once form) for tests and debugging.
-#include "expand/expand_prims.hpp"
+#include "front/expand_prims.hpp"
 
-#include "compile/compiler.hpp"
+#include "front/compiler.hpp"
 
 namespace ergo {
 

@@ -1,7 +1,7 @@
 // codegen.hpp — turn an analyzed top-level lambda into a Code object.
 #pragma once
 
-#include "compile/ast.hpp"
+#include "front/ast.hpp"
 #include "core/interp.hpp"
 
 namespace ergo {

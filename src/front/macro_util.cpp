@@ -1,7 +1,7 @@
 // macro_util.cpp — FormBuilder and the syntax errors of native macros.
-#include "expand/macro_util.hpp"
+#include "front/macro_util.hpp"
 
-#include "compile/compiler.hpp"
+#include "front/compiler.hpp"
 #include "print/printer.hpp"
 
 namespace ergo {

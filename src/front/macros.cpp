@@ -1,10 +1,10 @@
 // macros.cpp — defining macros (define-syntax, define-syntax-rule, define-macro) and expanding their uses.
-#include "expand/macros.hpp"
+#include "front/macros.hpp"
 
-#include "compile/eval.hpp"
-#include "compile/analyzer.hpp"
-#include "expand/macro_util.hpp"
-#include "expand/syntax_rules.hpp"
+#include "front/eval.hpp"
+#include "front/analyzer.hpp"
+#include "front/macro_util.hpp"
+#include "front/syntax_rules.hpp"
 
 namespace ergo {
 
