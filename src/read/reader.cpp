@@ -147,39 +147,17 @@ std::string Reader::read_token() {
   return tok;
 }
 
-// The inside of |...| (the opening bar already read): R7RS allows the
-// escapes \x<hex>; \a \b \t \n \r \| \\ there.
+// The inside of |...| (the opening bar already read), taken verbatim up to
+// the closing bar: as in Racket, a backslash there is an ordinary character
+// (|a\b| is the three characters a, \, b), so every symbol that write puts
+// in bars reads back as itself. R7RS's escapes inside bars (|H\x65;llo|)
+// are not read: Racket's meaning wins where both accept a text.
 void Reader::read_bar_symbol_part(std::string& tok) {
   for (;;) {
     int32_t d = in.read_char();
     if (d < 0) fail("end of file in `|` symbol", true);
     if (d == '|') return;
-    if (d != '\\') {
-      utf8_append(tok, char32_t(d));
-      continue;
-    }
-    int32_t e = in.read_char();
-    switch (e) {
-      case 'a': tok += '\a'; break;
-      case 'b': tok += '\b'; break;
-      case 't': tok += '\t'; break;
-      case 'n': tok += '\n'; break;
-      case 'r': tok += '\r'; break;
-      case 'x': case 'X': {
-        uint32_t v = 0;
-        int n = 0;
-        while (is_hex(in.peek_char()) && n < 8) {
-          v = v * 16 + hex_value(in.read_char());
-          ++n;
-        }
-        if (n == 0 || in.read_char() != ';' || !is_scalar_value(v)) fail("bad `\\x` escape in `|` symbol");
-        utf8_append(tok, char32_t(v));
-        break;
-      }
-      default:
-        if (e < 0) fail("end of file in `|` symbol", true);
-        utf8_append(tok, char32_t(e));
-    }
+    utf8_append(tok, char32_t(d));
   }
 }
 

@@ -26,11 +26,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     std::string written = print_to_string(I, d, PrintStyle::Write);
     print_to_string(I, d, PrintStyle::Display);
     print_to_string(I, d, PrintStyle::Print);
-    // Known divergence, not a crash: inside |bars| the reader takes R7RS's
-    // backslash escapes (|H\x65;llo| is Hello) while write prints a symbol
-    // with a backslash as Racket does (|a\b|, |a\|), which reads back
-    // without it or not at all (docs/reliability.md).
-    if (written.find('|') != std::string::npos && written.find('\\') != std::string::npos) continue;
     RootedValues again(I.heap);
     if (!ergo_fuzz::read_all(I, written, again)) mismatch("written text does not read", written, "");
     if (again.size() != 1) mismatch("written text reads as other than one datum", written, std::to_string(again.size()));

@@ -32,6 +32,14 @@
       (w (map string->symbol '("a b" "a;b" "a'b" "(" "#foo" "#" "." "" "a\\b"))))
 (test "symbols with bars" "(a\\|b \\| \\#a\\|b a\\ b\\|c #%\\|)"
       (w (map string->symbol '("a|b" "|" "#a|b" "a b|c" "#%|"))))
+;; Inside bars a backslash is an ordinary character, as in Racket, so that what
+;; write puts in bars reads back as the same symbol.
+(define (reread s) (read (open-input-string s)))
+(test "|a\\b| reads as three characters" "a\\b" (symbol->string (reread "|a\\b|")))
+(test "|a\\| reads as two characters" "a\\" (symbol->string (reread "|a\\|")))
+(test "a symbol with a backslash round-trips" '("a\\b" "a\\" "\\" "x\\|y" "a\\ b")
+      (map (lambda (s) (symbol->string (reread (w (string->symbol s))))) '("a\\b" "a\\" "\\" "x\\|y" "a\\ b")))
+(test "a backslash outside bars still escapes" "a|b" (symbol->string (reread "a\\|b")))
 (test "display symbol" "a b" (d (string->symbol "a b")))
 (test "print symbol" "'|a b|" (p (string->symbol "a b")))
 (test "keywords" "(#:k #:|a b| #:1 #:|#a| #:|.|)" (w '(#:k #:|a b| #:1 #:|#a| #:|.|)))

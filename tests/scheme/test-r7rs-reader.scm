@@ -14,7 +14,7 @@
 (test "datum label in a vector" #t (let ((v (rd "#1=#(a #1#)"))) (eq? v (vector-ref v 1))))
 (test "a quoted circular constant" 'a (let ((x '#0=(a . #0#))) (car (cddr x))))
 (test "undefined datum label" "read: no datum labelled `#3=`" (read-message "(a #3#)"))
-(test "|sym| with a hex escape" 'Hello (rd "|H\\x65;llo|"))
+(test "|sym| keeps a backslash, as Racket does" "H\\x65;llo" (symbol->string (rd "|H\\x65;llo|")))
 (test "|sym| with spaces" "a b" (symbol->string (rd "|a b|")))
 (test "string \\x3BB; escape" 955 (char->integer (string-ref (rd "\"\\x03BB;\"") 0)))
 (test "string \\x41 without ; (Racket's two digits)" "AB" (rd "\"\\x41B\""))

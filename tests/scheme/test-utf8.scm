@@ -67,5 +67,5 @@
       (read-failure "\"\\xD800;\""))
 (test "\\U00110000 in a string" "read: escape sequence \\U00110000 in string is not a character"
       (read-failure "\"\\U00110000\""))
-(test "\\x110000; in a |symbol|" "read: bad `\\x` escape in `|` symbol" (read-failure "|\\x110000;|"))
+(test "\\x110000; in a |symbol| is not an escape" "\\x110000;" (symbol->string (read (open-input-string "|\\x110000;|"))))
 (test "\\uE000 in a string is" '(57344) (codes (read (open-input-string "\"\\uE000\""))))
