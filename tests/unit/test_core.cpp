@@ -2,7 +2,7 @@
 #include <catch2/catch.hpp>
 
 #include "api/boot.hpp"
-#include "compile/eval.hpp"
+#include "front/eval.hpp"
 #include "core/interp.hpp"
 #include "core/segmented_roots.hpp"
 #include "print/printer.hpp"

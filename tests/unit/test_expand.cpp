@@ -2,12 +2,12 @@
 #include <catch2/catch.hpp>
 
 #include "api/boot.hpp"
-#include "compile/eval.hpp"
+#include "front/eval.hpp"
 #include "vm/vm.hpp"
-#include "compile/compiler.hpp"
-#include "expand/macro_util.hpp"
+#include "front/compiler.hpp"
+#include "front/macro_util.hpp"
 #include "runtime/sequences.hpp"
-#include "expand/syntax_rules.hpp"
+#include "front/syntax_rules.hpp"
 #include "print/printer.hpp"
 #include "read/reader.hpp"
 

@@ -4,7 +4,7 @@
 #include <string>
 
 #include "api/boot.hpp"
-#include "compile/eval.hpp"
+#include "front/eval.hpp"
 #include "core/interp.hpp"
 #include "ergo/bat.hpp"
 #include "ergo/game.hpp"

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "api/boot.hpp"
-#include "compile/eval.hpp"
+#include "front/eval.hpp"
 #include "core/interp.hpp"
 #include "data/equal.hpp"
 #include "data/hash.hpp"

@@ -5,7 +5,7 @@
 #include <thread>
 
 #include "api/boot.hpp"
-#include "compile/eval.hpp"
+#include "front/eval.hpp"
 #include "core/code.hpp"
 #include "core/interp.hpp"
 #include "core/interrupts.hpp"

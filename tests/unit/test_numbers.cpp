@@ -6,7 +6,7 @@
 #include <random>
 
 #include "api/boot.hpp"
-#include "compile/eval.hpp"
+#include "front/eval.hpp"
 #include "core/interp.hpp"
 #include "data/bignum.hpp"
 #include "data/numbers.hpp"

@@ -7,7 +7,7 @@
 #include <fstream>
 
 #include "api/boot.hpp"
-#include "compile/eval.hpp"
+#include "front/eval.hpp"
 #include "core/interp.hpp"
 #include "print/line_printer.hpp"
 #include "print/pretty.hpp"
