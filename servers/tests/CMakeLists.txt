@@ -30,12 +30,10 @@ set_tests_properties(servers-elevator-pipe servers-elevator-errors servers-eleva
                      servers-generic-tcp servers-sonar-tcp servers-sonar-scheme-client
                      servers-carchase-tcp servers-carchase-tty
                      PROPERTIES TIMEOUT 120)
-set_tests_properties(servers-sonar-scheme-client PROPERTIES SKIP_RETURN_CODE 77)
-set_tests_properties(servers-elevator-tty PROPERTIES SKIP_RETURN_CODE 77)
 
 # The book's online programs against these servers, through ergo. They use the
-# book's port 8123, as conformance cases do, hence the lock; they skip until
-# ergo has what the programs need.
+# book's port 8123, as conformance cases do, hence the lock; they need the
+# conformance corpus next to the checkout and fail, saying so, without it.
 add_test(NAME servers-ergo-sonar
          COMMAND bash ${SERVERS_CLI}/ergo-sonar.sh $<TARGET_FILE:ergo> $<TARGET_FILE:sonar-robot-server> ${CMAKE_SOURCE_DIR})
 add_test(NAME servers-ergo-sonar-example
@@ -44,7 +42,7 @@ add_test(NAME servers-ergo-sonar-example
 add_test(NAME servers-ergo-ack
          COMMAND bash ${SERVERS_CLI}/ergo-ack.sh $<TARGET_FILE:ergo> $<TARGET_FILE:generic-action-server> ${CMAKE_SOURCE_DIR})
 set_tests_properties(servers-ergo-sonar servers-ergo-sonar-example servers-ergo-ack PROPERTIES
-                     TIMEOUT 400 SKIP_RETURN_CODE 77 RESOURCE_LOCK tcp-port-8123)
+                     TIMEOUT 400 RESOURCE_LOCK tcp-port-8123)
 
 # The Squirrel World (servers/squirrel-world): its protocol and clock over loopback,
 # on ports the system chooses (port 0), so no lock is needed.
@@ -63,7 +61,7 @@ set_tests_properties(servers-squirrel-ergo PROPERTIES TIMEOUT 180)
 add_test(NAME servers-squirrel-book
          COMMAND bash ${SERVERS_CLI}/squirrel-world-book.sh $<TARGET_FILE:ergo> $<TARGET_FILE:squirrel-world> ${CMAKE_SOURCE_DIR})
 set_tests_properties(servers-squirrel-book PROPERTIES
-                     TIMEOUT 180 SKIP_RETURN_CODE 77 RESOURCE_LOCK tcp-port-8123)
+                     TIMEOUT 180 RESOURCE_LOCK tcp-port-8123)
 # Its browser view, in headless Chromium (tests/setup.sh installs chromium and python3).
 add_test(NAME servers-squirrel-browser
          COMMAND /usr/bin/python3 ${SERVERS_CLI}/squirrel-world-browser.py $<TARGET_FILE:squirrel-world>)

@@ -1,14 +1,14 @@
 #!/bin/bash
 # run-conformance.sh — run the book's conformance corpus (../shared/conformance)
 # with the given ergo binary. Every case named in must-pass.txt must pass; the
-# others are reported but do not fail the test. Without the corpus, skip.
+# others are reported but do not fail the test. Without the corpus, fail.
 set -u
 ergo=$1
 here=$(cd "$(dirname "$0")" && pwd)
 corpus=${ERGO_CONFORMANCE:-$here/../../../shared/conformance}
 if [ ! -x "$corpus/run.sh" ]; then
-  echo "conformance corpus not found at $corpus: skipped"
-  exit 0
+  echo "conformance corpus not found at $corpus (set ERGO_CONFORMANCE)"
+  exit 1
 fi
 # The cases run in cases/, where the plan-drawing ones write tmp.dot and
 # read it back: a private copy of the corpus (2 MB) keeps runs that happen

@@ -21,17 +21,14 @@ set_tests_properties(ev3-deliver PROPERTIES TIMEOUT 300
                      ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;ERGO=$<TARGET_FILE:ergo>")
 
 # The same with the book's own programs (delivery-main.scm, test-manager1.scm), which use
-# port 8123 as conformance cases do, hence the lock; registered when the corpus is there.
+# port 8123 as conformance cases do, hence the lock. They come from the conformance
+# corpus next to the checkout (or $ERGO_CONFORMANCE); without it the test fails.
 if(DEFINED ENV{ERGO_CONFORMANCE})
   set(EV3_CORPUS "$ENV{ERGO_CONFORMANCE}")
 else()
   set(EV3_CORPUS "${CMAKE_SOURCE_DIR}/../shared/conformance")
 endif()
-if(EXISTS "${EV3_CORPUS}/book/Projects/LEGO/delivery-main.scm")
-  get_filename_component(EV3_LEGO_BOOK "${EV3_CORPUS}/book/Projects/LEGO" ABSOLUTE)
-  add_test(NAME ev3-book COMMAND ${EV3_PYTEST} -k book ${EV3_DIR}/test_deliver.py)
-  set_tests_properties(ev3-book PROPERTIES TIMEOUT 300 RESOURCE_LOCK tcp-port-8123
-                       ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;ERGO=$<TARGET_FILE:ergo>;ERGO_LEGO_BOOK=${EV3_LEGO_BOOK}")
-else()
-  message(STATUS "The book's programs are not at ${EV3_CORPUS}: test ev3-book not registered")
-endif()
+get_filename_component(EV3_LEGO_BOOK "${EV3_CORPUS}/book/Projects/LEGO" ABSOLUTE)
+add_test(NAME ev3-book COMMAND ${EV3_PYTEST} -k book ${EV3_DIR}/test_deliver.py)
+set_tests_properties(ev3-book PROPERTIES TIMEOUT 300 RESOURCE_LOCK tcp-port-8123
+                     ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;ERGO=$<TARGET_FILE:ergo>;ERGO_LEGO_BOOK=${EV3_LEGO_BOOK}")

@@ -2,7 +2,7 @@
 #
 # ERGO: the ergo binary (ctest sets it; otherwise build/ergo of this checkout).
 # ERGO_LEGO_BOOK: the book's Projects/LEGO directory (the conformance corpus);
-# ctest sets it, and runs the tests named *book* (-k book), only when the corpus is there.
+# ctest sets it and runs the tests named *book* (-k book); without the corpus they fail.
 import os
 import re
 import subprocess
@@ -33,7 +33,9 @@ def ergo_binary():
 def book(name):
     directory = os.environ.get('ERGO_LEGO_BOOK')
     assert directory, 'ERGO_LEGO_BOOK names the book\'s Projects/LEGO directory'
-    return os.path.join(directory, name)
+    path = os.path.join(directory, name)
+    assert os.path.exists(path), 'the book\'s %s is not at %s (the conformance corpus)' % (name, directory)
+    return path
 
 
 def deliver(tmp_path, program, port, stdin=REQUESTS):

@@ -1,9 +1,9 @@
 #!/bin/bash
 # elevator-tty.sh ERGO ELEVATOR-SERVER SOURCE-DIR — the animation, in a real terminal
 # (tmux): the shaft with the floor numbers, the call buttons, the car, and q to quit.
-# Skipped (status 77) when tmux is not installed.
+# tmux comes from tests/setup.sh; without it the test fails.
 ERGO=$1 ELEV=$2 SRC=$3
-command -v tmux >/dev/null || { echo "tmux is not installed: skipped"; exit 77; }
+command -v tmux >/dev/null || { echo "FAIL - cannot run: tmux is not installed (tests/setup.sh installs it)"; exit 1; }
 . "$(dirname "$0")/lib.sh"
 . "$(dirname "$0")/tmux.sh"
 

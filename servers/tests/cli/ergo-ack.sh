@@ -3,17 +3,13 @@
 # elevator as a TCP client of an action server that answers ok (Figure 6.6), run
 # unchanged against generic-action-server on port 8123, with (turnon! 8) typed as an
 # exogenous action. The server receives the actions the book's run produces (the
-# conformance corpus's record of it). Skipped (77) while ergo lacks TCP ports or
-# online ergo-do, or when the book's programs are not next to the checkout.
+# conformance corpus's record of it). Fails, saying why, when the book's
+# programs are not next to the checkout or port 8123 is taken.
 ERGO=$1 SERVER=$2 SRC=$3
 . "$(dirname "$0")/lib.sh"
 CORPUS=$(corpus_dir "$SRC")
-[ -n "$CORPUS" ] || skip "the book's programs (the conformance corpus) are not there"
-probe=$("$ERGO" -e "(and (procedure? open-tcp-client) (procedure? tcp-listen) 'tcp)" 2>&1)
-[ "$probe" = "'tcp" ] || skip "ergo has no TCP ports yet ($probe)"
-probe=$("$ERGO" -e "(begin (define-interface 'in (lambda () 'x)) 'ok)" 2>&1)
-[ "$probe" = "'ok" ] || skip "ergo has no define-interface yet ($probe)"
-port_free 8123 || skip "port 8123, which the program uses, is taken by another process"
+[ -n "$CORPUS" ] || cannot_run "the book's programs (the conformance corpus) are not there"
+port_free 8123 || cannot_run "port 8123, which the program uses, is taken by another process"
 
 start_server ack "$SERVER" 8123 --once --print || exit 1
 server=$PID

@@ -1,11 +1,9 @@
 #!/bin/bash
 # ergo-sonar-client.sh ERGO SONAR-ROBOT-SERVER — a Scheme client run by ergo
 # (tcp-connect, displayln, read) talks to sonar-robot-server: the two sides read
-# each other's data. Skipped (77) while ergo has no TCP ports.
+# each other's data.
 ERGO=$1 SERVER=$2
 . "$(dirname "$0")/lib.sh"
-probe=$("$ERGO" -e "(and (procedure? tcp-connect) 'tcp)" 2>&1)
-[ "$probe" = "'tcp" ] || skip "ergo has no TCP ports yet ($probe)"
 start_server sonar "$SERVER" 0 --seed 5 --delay 0 --once || exit 1
 timeout 60 "$ERGO" -f "$(dirname "$0")/sonar-client.scm" -m "$PORT" >"$TMP/out" 2>"$TMP/err"
 check "the Scheme client ends normally" [ "$?" = 0 ]

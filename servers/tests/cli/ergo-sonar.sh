@@ -2,20 +2,15 @@
 # ergo-sonar.sh ERGO SONAR-ROBOT-SERVER SOURCE-DIR [PROGRAM] — end to end: the book's sonar
 # robot program (Figure 11.4), unchanged, or PROGRAM (examples/sonar-robot.scm), run online
 # by ergo against sonar-robot-server on port 8123, ends close to 5 units from the wall.
-# Skipped (77) while ergo lacks what the program needs (TCP ports, define-interface, online
-# ergo-do, define-states), or when the book's programs are not next to the checkout.
+# Fails, saying why, when the book's programs are not next to the checkout or port 8123 is taken.
 ERGO=$1 SERVER=$2 SRC=$3 PROGRAM=${4:-}
 . "$(dirname "$0")/lib.sh"
 if [ -z "$PROGRAM" ]; then
   CORPUS=$(corpus_dir "$SRC")
-  [ -n "$CORPUS" ] || skip "the book's programs (the conformance corpus) are not there"
+  [ -n "$CORPUS" ] || cannot_run "the book's programs (the conformance corpus) are not there"
   PROGRAM="$CORPUS/book/Examples/sonar-robot.scm"
 fi
-probe=$("$ERGO" -e "(and (procedure? open-tcp-client) (procedure? tcp-listen) 'tcp)" 2>&1)
-[ "$probe" = "'tcp" ] || skip "ergo has no TCP ports yet ($probe)"
-probe=$("$ERGO" -e "(begin (define-states ((i 4)) h 2.0) (define-interface 'in (lambda () 'x)) (sample-mean h))" 2>&1)
-[ "$probe" = "2.0" ] || skip "ergo lacks define-states or define-interface yet ($probe)"
-port_free 8123 || skip "port 8123, which the program uses, is taken by another process"
+port_free 8123 || cannot_run "port 8123, which the program uses, is taken by another process"
 
 start_server sonar "$SERVER" 8123 --once --delay 0.1 --seed 11 || exit 1
 server=$PID

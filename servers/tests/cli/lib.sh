@@ -101,8 +101,9 @@ corpus_dir() {
   [ -d "$c/book/Examples" ] && (cd "$c" && pwd)
 }
 
-# skip MESSAGE: ends the test as skipped (ctest SKIP_RETURN_CODE 77).
-skip() { echo "skipped: $1"; exit 77; }
+# cannot_run MESSAGE: ends the test as failed, saying why it could not run (a
+# missing corpus or a taken port is a failure: a skipped test hides a regression).
+cannot_run() { echo "FAIL - cannot run: $1"; exit 1; }
 
 # port_free PORT: nothing listens on 127.0.0.1:PORT (read from /proc/net/tcp).
 port_free() {

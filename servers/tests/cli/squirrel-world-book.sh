@@ -3,12 +3,12 @@
 # (Projects/Squirrels/systematic-main.scm of the conformance corpus, unchanged: its bridge
 # uses port 8123) against the Squirrel World: it gathers and eats acorns, and it acts as
 # projects/squirrels/systematic-main.scm does, action for action (the actions clock makes
-# both games independent of timing). Skipped (77) when the corpus is not there.
+# both games independent of timing). Fails, saying why, when the corpus is not there.
 ERGO=$(realpath "$1") SERVER=$(realpath "$2") SRC=$(realpath "$3")
 . "$(dirname "$0")/lib.sh"
 CORPUS=$(corpus_dir "$SRC")
-[ -n "$CORPUS" ] || skip "the book's programs (the conformance corpus) are not there"
-port_free 8123 || skip "port 8123, which the book's bridge uses, is taken by another process"
+[ -n "$CORPUS" ] || cannot_run "the book's programs (the conformance corpus) are not there"
+port_free 8123 || cannot_run "port 8123, which the book's bridge uses, is taken by another process"
 
 # play NAME PROGRAM: one game of seed 87 on port 8123, each action traced in $TMP/NAME.log.
 play() {
