@@ -9,6 +9,11 @@ namespace ergo {
 
 namespace {
 inline Value fix(int64_t n) { return Value::fixnum(n); }
+
+[[noreturn, gnu::noinline, gnu::cold]] void throw_used_before_initialization(Interp& I, Value name) {
+  throw_exn(I, ExnKind::Variable,
+            std::string(symbol_name(name)) + ": undefined;\n cannot use before initialization");
+}
 }  // namespace
 
 // ---------------------------------------------------------------------------
@@ -71,6 +76,22 @@ Value Vm::run(Value* entry_slot, int entry_argc) {
 #define TOP() (sp[-1])
 #define NEXT() goto* dispatch[insn_op(*pc)]
 #define A_OPERAND() insn_a(pc[-1])
+  // The *_CHECK references: push a variable's value, or raise the error of a
+  // letrec variable used before its initialization (the name is operand 2).
+#define PUSH_INITIALIZED(expr)                                  \
+  do {                                                          \
+    Value v_ = (expr);                                          \
+    if (__builtin_expect(v_.is_undefined(), 0)) {               \
+      Value name_ = K[pc[1]];                                   \
+      pc += 2;                                                  \
+      e_base = sp; e_tail = false;                              \
+      SYNC();                                                   \
+      throw_used_before_initialization(I, name_);               \
+    }                                                           \
+    PUSH(v_);                                                   \
+    pc += 2;                                                    \
+    NEXT();                                                     \
+  } while (0)
   // An error raised from here on is delivered where the call's value would go.
 #define MARK_CALL_FAILPOINT() (e_base = call_slot, e_tail = tail, e_ret_fp = ret_fp, e_ret_pc = ret_pc)
 
@@ -256,38 +277,14 @@ Value Vm::run(Value* entry_slot, int entry_argc) {
       PUSH(fp[insn_ua(*pc)]);
       ++pc;
       NEXT();
-    L_LREF_CHECK: {
-      Value v = fp[insn_ua(*pc)];
-      if (__builtin_expect(v.is_undefined(), 0)) {
-        Value name = K[pc[1]];
-        pc += 2;
-        e_base = sp; e_tail = false;
-        SYNC();
-        throw_exn(I, ExnKind::Variable,
-                  std::string(symbol_name(name)) + ": undefined;\n cannot use before initialization");
-      }
-      PUSH(v);
-      pc += 2;
-      NEXT();
-    }
+    L_LREF_CHECK:
+      PUSH_INITIALIZED(fp[insn_ua(*pc)]);
     L_LREF_UNBOX:
       PUSH(box_value(fp[insn_ua(*pc)]));
       ++pc;
       NEXT();
-    L_LREF_UNBOX_CHECK: {
-      Value v = box_value(fp[insn_ua(*pc)]);
-      if (__builtin_expect(v.is_undefined(), 0)) {
-        Value name = K[pc[1]];
-        pc += 2;
-        e_base = sp; e_tail = false;
-        SYNC();
-        throw_exn(I, ExnKind::Variable,
-                  std::string(symbol_name(name)) + ": undefined;\n cannot use before initialization");
-      }
-      PUSH(v);
-      pc += 2;
-      NEXT();
-    }
+    L_LREF_UNBOX_CHECK:
+      PUSH_INITIALIZED(box_value(fp[insn_ua(*pc)]));
     L_LSET:
       fp[insn_ua(*pc)] = POP();
       ++pc;
@@ -313,20 +310,8 @@ Value Vm::run(Value* entry_slot, int entry_argc) {
       PUSH(box_value(closure_free(fp[-1])[insn_ua(*pc)]));
       ++pc;
       NEXT();
-    L_FREF_UNBOX_CHECK: {
-      Value v = box_value(closure_free(fp[-1])[insn_ua(*pc)]);
-      if (__builtin_expect(v.is_undefined(), 0)) {
-        Value name = K[pc[1]];
-        pc += 2;
-        e_base = sp; e_tail = false;
-        SYNC();
-        throw_exn(I, ExnKind::Variable,
-                  std::string(symbol_name(name)) + ": undefined;\n cannot use before initialization");
-      }
-      PUSH(v);
-      pc += 2;
-      NEXT();
-    }
+    L_FREF_UNBOX_CHECK:
+      PUSH_INITIALIZED(box_value(closure_free(fp[-1])[insn_ua(*pc)]));
     L_FSET_BOX: {
       Value b = closure_free(fp[-1])[insn_ua(*pc)];
       I.heap.store(b.as_object(), &box_value(b), POP());
