@@ -128,3 +128,16 @@ set_tests_properties(conformance-jit-off PROPERTIES ENVIRONMENT "ERGO_JIT=0;ONLY
 
 # The CarChase project (projects/carchase): its Unity scripts and its drivers.
 add_subdirectory(carchase)
+
+# Tests the sanitizer job of tests/ci.sh leaves out (label no-sanitizer), each for a reason:
+# - install-embed builds examples/embedding against the installed libergo.a
+#   with the plain compiler flags, and a program linking instrumented objects
+#   without -fsanitize does not link (nor is a sanitized library what is installed);
+# - progress-tty watches searches of tens of millions of steps redraw their
+#   progress line in a terminal within a deadline; under the sanitizers they run
+#   four to five times slower and miss it, which says nothing about the code.
+set_tests_properties(install-embed progress-tty PROPERTIES LABELS no-sanitizer)
+# Under the sanitizers every case runs some times slower: a case's timeout grows.
+if(ERGO_SANITIZE)
+  set_property(TEST conformance conformance-jit-off APPEND PROPERTY ENVIRONMENT "CASE_TIMEOUT=150")
+endif()

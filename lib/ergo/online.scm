@@ -164,10 +164,12 @@
     (for-each kill-thread threads)
     (eprintf "Stopping all interface monitors.\n"))
   (%check-rest 'ergo-do run-rest)
-  (eprintf "Starting monitors for ~a exogenous and ~a endogenous interfaces.\n" (length exog) (length endo))
   ;; the handler is in place before the first monitor starts, so that a break
-  ;; arriving while they start still stops the ones already running
+  ;; arriving while they start still stops the ones already running; the
+  ;; message is printed inside it, so that a break arriving once it is out
+  ;; always ends with "Stopping all interface monitors."
   (with-handlers (((lambda (e) #t) (lambda (e) (stop-threads) (raise e))))
+    (eprintf "Starting monitors for ~a exogenous and ~a endogenous interfaces.\n" (length exog) (length endo))
     (for-each (lambda (entry chan) (set! threads (cons (thread (lambda () (endo-loop entry chan))) threads)))
               endo endo-chans)
     (for-each (lambda (entry) (set! threads (cons (thread (lambda () (exog-loop entry))) threads)))

@@ -1,5 +1,6 @@
 // engine.cpp — the public Engine API on top of Interp.
 #include "ergo/engine.hpp"
+#include "core/asan_stack.hpp"
 
 #include "api/boot.hpp"
 #include "front/eval.hpp"
@@ -42,6 +43,7 @@ bool Engine::guarded(const std::function<void()>& f) {
   } catch (OutOfFuel&) {
     last_error_ = "out of fuel: the evaluation used up its budget of steps";
   }
+  forget_unwound_frames();
   // The dynamic state of the failed evaluation is gone.
   vm_of(I).handlers = kNull;
   vm_of(I).winders = kNull;

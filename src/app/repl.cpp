@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include "front/eval.hpp"
+#include "core/asan_stack.hpp"
 #include "core/interp.hpp"
 #include "ergo/engine.hpp"
 #include "print/pretty.hpp"
@@ -57,6 +58,7 @@ void protect(Interp& I, F&& f) {
   } catch (OutOfMemory&) {
     report_error(I, "out of memory");
   }
+  forget_unwound_frames();
   vm_of(I).handlers = kNull;
   vm_of(I).winders = kNull;
 }
@@ -195,6 +197,7 @@ int repl_terminal(Interp& I) {
     } catch (SchemeError& e) {
       if (struct_is_a(e.payload, I.exn_type(ExnKind::ReadEof))) incomplete = true;
       else error = describe_uncaught(I, e.payload);
+      forget_unwound_frames();
     }
     if (incomplete) continue;
     buffer.clear();

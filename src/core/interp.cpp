@@ -219,7 +219,8 @@ void exit_on_signal(Interp& I, int signo) {
 
 Value Interp::make_string(std::u32string_view s) {
   Generic* g = heap.make_generic(Type::String, 0, uint32_t(s.size() * 4));
-  std::memcpy(g->raw(), s.data(), s.size() * 4);
+  // an empty view's data() may be null, which memcpy must not be given
+  if (!s.empty()) std::memcpy(g->raw(), s.data(), s.size() * 4);
   return Value::object(g);
 }
 

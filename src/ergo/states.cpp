@@ -393,7 +393,7 @@ Value ColumnBuilder::finish(bool reverse) {
       auto* d = reinterpret_cast<double*>(g->raw() + states::kColumnHeader);
       if (reverse) {
         for (size_t i = 0; i < n; ++i) d[i] = doubles_[n - 1 - i];
-      } else {
+      } else if (n) {  // an empty vector's data() may be null
         std::memcpy(d, doubles_.data(), n * sizeof(double));
       }
       out = Value::object(g);
@@ -406,7 +406,7 @@ Value ColumnBuilder::finish(bool reverse) {
       uint8_t* c = g->raw() + states::kColumnHeader;
       if (reverse) {
         for (size_t i = 0; i < n; ++i) c[i] = codes_[n - 1 - i];
-      } else {
+      } else if (n) {
         std::memcpy(c, codes_.data(), n);
       }
       out = Value::object(g);

@@ -1,5 +1,6 @@
 // native_helpers.cpp — what native code calls: primitives, slow paths of inline primitives, allocation, set!.
 #include "front/compiler.hpp"
+#include "core/asan_stack.hpp"
 #include "jit/native_helpers.hpp"
 
 #include <exception>
@@ -27,6 +28,7 @@ uint64_t guarded(NativeContext* ctx, F&& f) {
   try {
     return f();
   } catch (...) {
+    forget_unwound_frames();
     *ctx->error = std::current_exception();
     return kHelperThrew;
   }

@@ -1,5 +1,6 @@
 // vm.cpp — the dispatch loop: instructions, the two common calls, returns, inline primitives.
 #include "vm/vm.hpp"
+#include "core/asan_stack.hpp"
 
 #include "front/compiler.hpp"
 #include "data/equal.hpp"
@@ -702,14 +703,17 @@ Value Vm::run(Value* entry_slot, int entry_argc) {
       goto do_call;
     }
     } catch (SchemeError& e) {
+      forget_unwound_frames();
       pending_raise = e.payload;
       pending_continuable = e.continuable;
     } catch (OutOfMemory&) {
+      forget_unwound_frames();
       pending_raise = I.make_exn(ExnKind::OutOfMemory, "out of memory");
       pending_continuable = false;
     } catch (ContinuationJump& j) {
       // a continuation invoked in an inner run, captured in this one
       if (!captured_in_this_run(j.continuation)) throw;
+      forget_unwound_frames();
       Call c{};
       reinstate(j.continuation, c);
       sp = sp_;

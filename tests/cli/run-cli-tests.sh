@@ -90,17 +90,29 @@ check "trailing arguments after -e" "$(printf '#(a b)\n3')" "$("$ergo" -f args.s
 check "ergo FILE ARG ..." "#(p q)" "$("$ergo" args.scm p q)"
 check "no arguments" "#()" "$("$ergo" -f args.scm)"
 
-# what a program printed before SIGTERM or SIGHUP ended it is on its standard output
+# what a program printed before SIGTERM or SIGHUP ended it is on its standard
+# output. The signal is sent once the program has made the file `ready` (its
+# output is still unflushed then), however long a loaded machine takes to start it.
 cat > loop.scm <<'SCM'
 (displayln "started")
+(with-output-to-file "ready" void)
 (let loop ((i 0)) (loop (+ i 1)))
 SCM
-timeout -s TERM 1 "$ergo" -f loop.scm > term.out; rc=$?
+signal_when_ready() {  # SIGNAL OUTFILE ARG...: status in $rc
+  local sig=$1 out=$2
+  shift 2
+  rm -f ready
+  "$ergo" "$@" > "$out" & local pid=$!
+  for _ in $(seq 600); do [ -e ready ] && break; sleep 0.1; done
+  kill -"$sig" $pid
+  wait $pid; rc=$?
+}
+signal_when_ready TERM term.out -f loop.scm
 check "output flushed on SIGTERM" "started" "$(cat term.out)"
-check "status after SIGTERM" "124" "$rc"
-timeout -s HUP 1 "$ergo" -f loop.scm > hup.out
+check "status after SIGTERM" "143" "$rc"
+signal_when_ready HUP hup.out -f loop.scm
 check "output flushed on SIGHUP" "started" "$(cat hup.out)"
-timeout -s TERM 1 "$ergo" -e '(displayln "waiting")' -e '(sleep 30)' > sleep.out
+signal_when_ready TERM sleep.out -e '(displayln "waiting")' -e '(with-output-to-file "ready" void)' -e '(sleep 30)'
 check "output flushed on SIGTERM during a wait" "waiting" "$(cat sleep.out)"
 "$ergo" -f loop.scm > direct.out & pid=$!; sleep 0.5; kill -TERM $pid; wait $pid; rc=$?
 check "exit status 128+15 on SIGTERM" "143" "$rc"
