@@ -13,10 +13,14 @@ endif()
 # inline path (there is no inline path under stress), and every
 # ERGO_GC_STRESS_FULL-th of those a full one, so that both the minor and the
 # major collector run in the middle of every kind of operation.
-# They are registered with -DERGO_GC_STRESS_TESTS=ON: at these sizes the
-# Scheme tests alone take minutes more (docs/reliability.md).
+# They are registered with -DERGO_GC_STRESS_TESTS=ON (tests/ci.sh's gc-stress
+# job runs them, label gc-stress). The sizes make the job fit in CI's time
+# (docs/reliability.md has the times): the Scheme test files at 100/10, but
+# the three that allocate the most, and the corpus, at 1000/50.
 option(ERGO_GC_STRESS_TESTS "Register the gc-stress tests (the Scheme tests and the corpus under collection stress)" OFF)
-set(ERGO_GC_STRESS_ENV "ERGO_GC_STRESS=1000;ERGO_GC_STRESS_FULL=50")
+set(ERGO_GC_STRESS_ENV "ERGO_GC_STRESS=100;ERGO_GC_STRESS_FULL=10")
+set(ERGO_GC_STRESS_LIGHT_ENV "ERGO_GC_STRESS=1000;ERGO_GC_STRESS_FULL=50")
+set(ERGO_GC_STRESS_LIGHT_TESTS test-limits test-lists-big test-for)
 
 # Scheme-level tests: each test-*.scm prints "ok N" lines and fails with a
 # nonzero status (see tests/scheme/harness.scm). tests/scheme/ tests the
@@ -39,7 +43,11 @@ function(ergo_scheme_tests prefix program dir)
                WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${dir})
     endforeach()
     if(variants)
-      set_tests_properties(${prefix}-gc-${name} PROPERTIES ENVIRONMENT "${ERGO_GC_STRESS_ENV}" LABELS gc-stress TIMEOUT 900)
+      set(env "${ERGO_GC_STRESS_ENV}")
+      if(name IN_LIST ERGO_GC_STRESS_LIGHT_TESTS)
+        set(env "${ERGO_GC_STRESS_LIGHT_ENV}")
+      endif()
+      set_tests_properties(${prefix}-gc-${name} PROPERTIES ENVIRONMENT "${env}" LABELS gc-stress TIMEOUT 900)
     endif()
   endforeach()
 endfunction()
@@ -63,7 +71,7 @@ if(ERGO_GC_STRESS_TESTS)
   add_test(NAME conformance-gc-stress
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/conformance/run-conformance.sh $<TARGET_FILE:ergo>
            WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-  set_tests_properties(conformance-gc-stress PROPERTIES ENVIRONMENT "${ERGO_GC_STRESS_ENV}"
+  set_tests_properties(conformance-gc-stress PROPERTIES ENVIRONMENT "${ERGO_GC_STRESS_LIGHT_ENV};CASE_TIMEOUT=90"
                        LABELS gc-stress RESOURCE_LOCK tcp-port-8123 TIMEOUT 1800)
 endif()
 

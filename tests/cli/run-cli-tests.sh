@@ -114,6 +114,7 @@ signal_when_ready HUP hup.out -f loop.scm
 check "output flushed on SIGHUP" "started" "$(cat hup.out)"
 signal_when_ready TERM sleep.out -e '(displayln "waiting")' -e '(with-output-to-file "ready" void)' -e '(sleep 30)'
 check "output flushed on SIGTERM during a wait" "waiting" "$(cat sleep.out)"
+rm -f ready
 "$ergo" -f loop.scm > direct.out & pid=$!; sleep 0.5; kill -TERM $pid; wait $pid; rc=$?
 check "exit status 128+15 on SIGTERM" "143" "$rc"
 

@@ -16,6 +16,7 @@
 #include "core/error.hpp"
 #include "data/port.hpp"
 #include "fuzz_support.hpp"
+#include "vm/vm.hpp"
 
 using namespace ergo;
 
@@ -54,7 +55,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   try {
     I.call1(take, in);  // read errors are exn:fail too, caught in Scheme
   } catch (SchemeError& e) {
-    std::fprintf(stderr, "fuzz_online_action: raised past the handler: %s\n", I.describe_uncaught(e.payload).c_str());
+    std::fprintf(stderr, "fuzz_online_action: raised past the handler: %s\n", describe_uncaught(I, e.payload).c_str());
     std::abort();
   }
   return 0;
