@@ -86,7 +86,7 @@ Value m_define_action(Interp& I, Value* a, int) {
         // sequential effects
         sequential = true;
       } else {
-        I.compiler().syntax_error(form, "bad syntax (unknown keyword " + std::string(k) + ")");
+        I.compiler().syntax_error(form, "bad syntax (unknown keyword #:" + std::string(k) + ")");
       }
       continue;
     }

@@ -226,7 +226,7 @@ int32_t ChainPlanner::outcome(const Outcomes& o, int32_t idx, Node* next) {
 Value p_ergo_gendo(Interp& I, Value* a, int argc) {
   FluentsShownScope shown(ergo_state(I));
   PlannerArgs kw(I, "ergo-gendo", a, argc, {"states", "draw?", "why"});
-  if (kw.positional() != 1) throw_arity(I, a[-1], a, argc);
+  if (kw.positional() != 1) throw_arity(I, a[-1], a, kw.positional());
   Value program = a[0];
   if (!is_program(program)) throw_exn(I, ExnKind::Fail, "Argument to ergo-gendo is not an ERGO program");
   int64_t max_states = kw.count("states", 40, 0);

@@ -188,7 +188,7 @@ void GenPlanner::actions(int32_t q, const Node& x, int32_t fixed, std::vector<in
 Value p_ergo_genplan(Interp& I, Value* a, int argc) {
   FluentsShownScope shown(ergo_state(I));
   PlannerArgs kw(I, "ergo-genplan", a, argc, {"states", "deep?", "steps", "prune", "loop?", "draw?", "loose?"});
-  if (kw.positional() != 2) throw_arity(I, a[-1], a, argc);
+  if (kw.positional() != 2) throw_arity(I, a[-1], a, kw.positional());
   Value goal = a[0], acts = a[1];
   GenPlanner::Options o;
   o.states = kw.count("states", 10, 1);

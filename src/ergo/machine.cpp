@@ -6,6 +6,7 @@
 #include "ergo/search_record.hpp"
 #include "print/printer.hpp"
 #include "read/reader.hpp"
+#include "runtime/keyword_args.hpp"
 #include "data/port.hpp"
 #include "data/procs.hpp"
 #include "vm/vm.hpp"
@@ -632,21 +633,12 @@ Value Machine::run(Value program) {
 // (ergo-do [#:mode m] [#:rest seconds] program): #:rest is the pause of the
 // 'out interfaces of an online run after each action (lib/ergo/online.scm).
 Value p_ergo_do(Interp& I, Value* a, int n) {
-  Value mode = I.intern("first");
-  Value rest = kFalse;
-  Value program = kUndefined;
-  bool why = false;
-  for (int i = 0; i < n; ++i) {
-    if (is_keyword(a[i]) && i + 1 < n) {
-      std::string_view k = keyword_name(a[i]);
-      if (k == "mode") mode = a[++i];
-      else if (k == "rest") rest = a[++i];
-      else if (k == "why") why = a[++i].is_true();
-      else throw_contract(I, "ergo-do", "unknown keyword #:" + std::string(k));
-    } else {
-      program = a[i];
-    }
-  }
+  KeywordArgs kw(I, "ergo-do", a, n, {"mode", "rest", "why"});
+  if (kw.positional() != 1) throw_arity(I, a[-1], a, kw.positional());
+  Value program = a[0];
+  Value mode = kw.has("mode") ? kw.get("mode") : I.intern("first");
+  Value rest = kw.has("rest") ? kw.get("rest") : kFalse;
+  bool why = kw.flag("why", false);
   if (!is_program(program)) throw_exn(I, ExnKind::Fail, "Argument to ergo-do is not an ERGO program");
   DoMode m;
   if (mode == I.intern("first")) m = DoMode::First;

@@ -7,6 +7,7 @@
 #include "ergo/states.hpp"
 #include "data/equal.hpp"
 #include "data/port.hpp"
+#include "runtime/keyword_args.hpp"
 #include "vm/vm.hpp"
 
 namespace ergo {
@@ -196,35 +197,18 @@ Value Planner::plan() {
 // (ergo-simplan goal actions [#:steps n] [#:loop? b] [#:prune thunk] [#:why b])
 Value p_ergo_simplan(Interp& I, Value* a, int n) {
   FluentsShownScope shown(ergo_state(I));
-  Value pos[2];
-  int npos = 0;
+  KeywordArgs kw(I, "ergo-simplan", a, n, {"steps", "loop?", "prune", "why"});
+  if (kw.positional() != 2) throw_arity(I, a[-1], a, kw.positional());
+  Value* pos = a;
   int64_t steps = 30;
-  bool loop = false;
-  Value prune = kFalse;
-  bool why = false;
-  for (int i = 0; i < n; ++i) {
-    if (is_keyword(a[i]) && i + 1 < n) {
-      std::string_view k = keyword_name(a[i]);
-      Value v = a[++i];
-      if (k == "steps") {
-        if (!v.is_fixnum() || v.as_fixnum() < 0) throw_wrong_type(I, "ergo-simplan", "exact-nonnegative-integer?", v);
-        steps = v.as_fixnum();
-      } else if (k == "loop?") {
-        loop = v.is_true();
-      } else if (k == "prune") {
-        prune = v;
-      } else if (k == "why") {
-        why = v.is_true();
-      } else {
-        throw_contract(I, "ergo-simplan", "unknown keyword #:" + std::string(k));
-      }
-    } else if (npos < 2) {
-      pos[npos++] = a[i];
-    } else {
-      throw_arity(I, a[-1], a, n);
-    }
+  if (kw.has("steps")) {
+    Value v = kw.get("steps");
+    if (!v.is_fixnum() || v.as_fixnum() < 0) throw_wrong_type(I, "ergo-simplan", "exact-nonnegative-integer?", v);
+    steps = v.as_fixnum();
   }
-  if (npos < 2) throw_arity(I, a[-1], a, n);
+  bool loop = kw.flag("loop?", false);
+  Value prune = kw.has("prune") ? kw.get("prune") : kFalse;
+  bool why = kw.flag("why", false);
   if (!is_nullary_procedure(pos[0])) throw_exn(I, ExnKind::Fail, "Argument 1 to ergo-simplan must be a function of no arguments");
   bool list = pos[1].is_null() || is_pair(pos[1]);
   if (!list && !is_nullary_procedure(pos[1]))

@@ -13,8 +13,11 @@ struct LambdaNode;
 
 // A lexical variable. Its storage is decided after analysis:
 //  * slot in the frame of its owner lambda;
-//  * boxed when it is captured by a closure and may change after capture
-//    (assigned by set!, or bound by letrec/internal define);
+//  * boxed when it is assigned by set! (a re-entered continuation copies
+//    the frames of the stack back, so a variable that changes must live
+//    outside them: then the continuation sees its current value, as in
+//    Racket), or when it is captured by a closure and bound by
+//    letrec/internal define (it may change after capture);
 //  * a letrec variable bound directly to a lambda and never assigned is read
 //    inside that lambda as the running procedure itself (SELF), without
 //    capture.
@@ -26,7 +29,7 @@ struct Var {
   bool assigned = false;   // by set!
   bool letrec = false;     // may be read before initialisation
   LambdaNode* self_lambda = nullptr;
-  bool boxed() const { return captured && (assigned || letrec); }
+  bool boxed() const { return assigned || (captured && letrec); }
   bool self_valid() const { return self_lambda && !assigned; }
 };
 

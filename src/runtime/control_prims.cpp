@@ -89,11 +89,12 @@ Value p_raise_user_error(Interp& I, Value* a, int n) {
   throw_exn(I, ExnKind::User, print_to_string(I, a[0], PrintStyle::Display));
 }
 
-// (make-parameter v [guard])
+// (make-parameter v [guard]): as in Racket, the guard converts the values
+// given later (by a call or parameterize), not v itself (R7RS converts v
+// too; Racket's meaning wins).
 Value p_make_parameter(Interp& I, Value* a, int n) {
   Value v = a[0];
   Value guard = n > 1 ? a[1] : kFalse;
-  if (!guard.is_false()) v = I.call1(guard, v);
   Generic* g = I.heap.make_generic(Type::Parameter, 2, 0);
   g->vals[0] = v;
   g->vals[1] = guard;

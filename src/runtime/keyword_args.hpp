@@ -1,7 +1,11 @@
 // keyword_args.hpp — splitting a primitive's arguments into positional ones and #:keyword options.
 #pragma once
 
+#include <algorithm>
 #include <initializer_list>
+#include <string>
+#include <utility>
+#include <vector>
 #include <string_view>
 
 #include "core/interp.hpp"
@@ -26,18 +30,44 @@ class KeywordArgs {
       names_[nkeys_] = k;
       values_[nkeys_++] = kUnsupplied;
     }
+    // Checked before anything moves, so that the message lists the
+    // arguments as given.
+    for (int i = 0; i < argc; ++i) {
+      if (!is_keyword(args[i])) continue;
+      int k = index_of(keyword_name(args[i]));
+      if (k < 0 || i + 1 >= argc) fail(I, who, args, argc, args[i], k >= 0);
+      ++i;
+    }
     int w = 0;
     for (int i = 0; i < argc; ++i) {
       if (is_keyword(args[i])) {
-        std::string_view name = keyword_name(args[i]);
-        int k = index_of(name);
-        if (k < 0 || i + 1 >= argc) fail(I, who, args, argc, args[i], k >= 0);
-        values_[k] = args[++i];
+        values_[index_of(keyword_name(args[i]))] = args[i + 1];
+        ++i;
       } else {
         args[w++] = args[i];
       }
     }
     positional_ = w;
+  }
+
+  // Racket's "\n  arguments...:" part of an application error: the
+  // positional arguments in order, then each keyword with its value, by
+  // keyword name.
+  static std::string arguments_listing(Interp& I, const Value* args, int argc) {
+    std::string msg = "\n  arguments...:";
+    std::vector<std::pair<std::string, std::string>> keyed;
+    for (int i = 0; i < argc; ++i) {
+      if (is_keyword(args[i]) && i + 1 < argc) {
+        keyed.emplace_back(print_to_string(I, args[i], PrintStyle::Write),
+                           print_to_string(I, args[i + 1], PrintStyle::Print));
+        ++i;
+      } else {
+        msg += "\n   " + print_to_string(I, args[i], PrintStyle::Print);
+      }
+    }
+    std::stable_sort(keyed.begin(), keyed.end(), [](auto& x, auto& y) { return x.first < y.first; });
+    for (auto& [k, v] : keyed) msg += "\n   " + k + " " + v;
+    return msg;
   }
 
   // Number of positional arguments (now at args[0..positional()) ).
@@ -67,16 +97,7 @@ class KeywordArgs {
     msg += who;
     msg += missing_value ? "\n  keyword: " : "\n  given keyword: ";
     msg += print_to_string(I, kw, PrintStyle::Write);
-    msg += "\n  arguments...:";
-    for (int i = 0; i < argc; ++i) {
-      msg += "\n   ";
-      if (is_keyword(args[i]) && i + 1 < argc) {
-        msg += print_to_string(I, args[i], PrintStyle::Write) + " " + print_to_string(I, args[i + 1], PrintStyle::Print);
-        ++i;
-      } else {
-        msg += print_to_string(I, args[i], PrintStyle::Print);
-      }
-    }
+    msg += arguments_listing(I, args, argc);
     throw_exn(I, ExnKind::Contract, msg);
   }
 

@@ -10,6 +10,7 @@
 
 #include "data/procs.hpp"
 #include "print/printer.hpp"
+#include "runtime/keyword_args.hpp"
 #include "vm/vm.hpp"
 
 namespace ergo {
@@ -31,6 +32,14 @@ struct ContInfo {
 };
 
 inline ContInfo* cont_info(Value k) { return reinterpret_cast<ContInfo*>(as_generic(k)->raw()); }
+
+// A procedure as Racket's application errors name it: its object name, the
+// inside of #<procedure:...>.
+std::string procedure_label(Interp& I, Value f) {
+  std::string s = print_to_string(I, f, PrintStyle::Print);
+  if (s.rfind("#<procedure:", 0) == 0 && s.back() == '>') return s.substr(12, s.size() - 13);
+  return s;
+}
 
 }  // namespace
 
@@ -124,36 +133,52 @@ void Vm::adapt_arguments(Value callee, Value code, Value* a, int argc) {
   int npos = argc;
   if (nkeys) {
     Value kwnames = as_generic(code)->vals[kCodeKeywords];
+    auto slot_of = [&](Value key) {
+      int k = 0;
+      while (k < nkeys && vector_data(kwnames)[k] != key) ++k;
+      return k;
+    };
+    // Checked before anything moves, so that the message lists the
+    // arguments as given.
+    for (int i = 0; i < argc; ++i) {
+      if (!is_keyword(a[i]) || i + 1 >= argc) continue;
+      if (slot_of(a[i]) == nkeys) {
+        std::string msg = "application: procedure does not expect an argument with given keyword\n  procedure: ";
+        msg += procedure_label(I, callee);
+        msg += "\n  given keyword: ";
+        msg += print_to_string(I, a[i], PrintStyle::Write);
+        msg += KeywordArgs::arguments_listing(I, a, argc);
+        throw_exn(I, ExnKind::Contract, msg);
+      }
+      ++i;
+    }
+    Value req = as_generic(code)->vals[kCodeKeyRequired];
+    for (int k = 0; k < nkeys; ++k) {
+      if (!vector_data(req)[k].is_true()) continue;
+      bool given = false;
+      for (int i = 0; i + 1 < argc && !given; ++i) {
+        if (is_keyword(a[i])) given = a[i] == vector_data(kwnames)[k], ++i;
+      }
+      if (!given) {
+        std::string msg = "application: required keyword argument not supplied\n  procedure: ";
+        msg += procedure_label(I, callee);
+        msg += "\n  required keyword: ";
+        msg += print_to_string(I, vector_data(kwnames)[k], PrintStyle::Write);
+        msg += KeywordArgs::arguments_listing(I, a, argc);
+        throw_exn(I, ExnKind::Contract, msg);
+      }
+    }
     for (int k = 0; k < nkeys; ++k) kw[k] = kUnsupplied;
     int w = 0;
     for (int i = 0; i < argc; ++i) {
       if (is_keyword(a[i]) && i + 1 < argc) {
-        int k = 0;
-        while (k < nkeys && vector_data(kwnames)[k] != a[i]) ++k;
-        if (k == nkeys) {
-          std::string msg = "application: procedure does not expect an argument with given keyword\n  procedure: ";
-          msg += print_to_string(I, callee, PrintStyle::Print);
-          msg += "\n  given keyword: ";
-          msg += print_to_string(I, a[i], PrintStyle::Print);
-          throw_exn(I, ExnKind::Contract, msg);
-        }
-        kw[k] = a[i + 1];
+        kw[slot_of(a[i])] = a[i + 1];
         ++i;
       } else {
         a[w++] = a[i];
       }
     }
     npos = w;
-    Value req = as_generic(code)->vals[kCodeKeyRequired];
-    for (int k = 0; k < nkeys; ++k) {
-      if (kw[k].is_unsupplied() && vector_data(req)[k].is_true()) {
-        std::string msg = "application: required keyword argument not supplied\n  procedure: ";
-        msg += print_to_string(I, callee, PrintStyle::Print);
-        msg += "\n  required keyword: ";
-        msg += print_to_string(I, vector_data(kwnames)[k], PrintStyle::Print);
-        throw_exn(I, ExnKind::Contract, msg);
-      }
-    }
   }
   if (npos < nreq || (!ci->rest && npos > nreq + nopt)) throw_arity(I, callee, a, npos);
   for (int i = npos; i < nreq + nopt; ++i) a[i] = kUnsupplied;

@@ -122,4 +122,20 @@ for form in "(known? (= x 1))" "(possible-values x)" "(belief (= x 1))" "(sample
 done
 check "known? after define-states" "#t" "$("$ergo" -e "(define-states ((v '(1 2))) x v)" -e "(known? (> x 0))")"
 
+# raising a value that is not an exn: Racket's "uncaught exception: " and the value as print shows it
+out=$("$ergo" -e '(raise 42)' 2>&1); rc=$?
+check "uncaught raise of a number" "uncaught exception: 42" "$out"
+check "uncaught raise: status" "1" "$rc"
+check "uncaught raise of a list" "uncaught exception: '(1 \"a\")" "$("$ergo" -e '(raise (list 1 "a"))' 2>&1)"
+printf '(display 1)\n(raise (quote boom))\n(display 2)\n' > raise.scm
+check "uncaught raise in a file stops it" "1uncaught exception: 'boom" "$("$ergo" -f raise.scm 2>&1)"
+contains "the REPL survives an uncaught raise" "$(printf "uncaught exception: 'x\n> 3")" "$(printf "(raise 'x)\n(+ 1 2)\n" | "$ergo" -i 2>&1)"
+
+# ergo-do's arguments on the command line: an unknown option is Racket's application error
+out=$("$ergo" -e '(define-action a)' -e '(ergo-do #:moed (quote count) (:act a))' 2>&1); rc=$?
+contains "ergo-do with a misspelt keyword" "$(printf 'application: procedure does not expect an argument with given keyword\n  procedure: ergo-do\n  given keyword: #:moed')" "$out"
+check "ergo-do with a misspelt keyword: status" "1" "$rc"
+contains "ergo-do with an unknown mode" "fast is incorrect mode of execution" \
+  "$("$ergo" -e '(define-action a)' -e "(ergo-do #:mode 'fast (:act a))" 2>&1)"
+
 summary

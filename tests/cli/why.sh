@@ -94,6 +94,23 @@ check "ergo-simplan: the goal" "ergo-simplan found nothing (3 steps, 3 backtrack
 #f" "$(why "(ergo-simplan in-kitchen? (list open-door! '(go! study)) #:steps 2 #:why #t)")"
 
 # off: the output is what it always was, and nothing on standard error
+check "ergo-simplan: a #:prune that is always true" "ergo-simplan found nothing (0 steps, 0 backtracks).
+  The deepest point reached: the start, before any action.
+  What failed there:
+    robot.scm:22:0: the goal (define (in-kitchen?) (eq? here 'kitchen)) is false
+      where here = 'hall
+    #:prune is true (2 times)
+#f" "$(why "(ergo-simplan in-kitchen? (list open-door! (go! 'study)) #:prune (lambda () #t) #:why #t #:steps 2)")"
+
+check "a :fail" "ergo-do found nothing (1 step, 0 backtracks).
+  The deepest point reached: after 1 action, open-door!.
+  What failed there:
+    :fail
+#f" "$(why '(ergo-do #:why #t (:begin (:act open-door!) :fail))')"
+
+check "stopped by an error: said, then the error" "ergo-do was stopped by an error (1 step, 0 backtracks).
+car: contract violation" "$(why '(ergo-do #:why #t (:begin (:act open-door!) (:test (car 5))))' | head -2)"
+
 check "off: only the value" "#f" "$("$ergo" -f robot.scm -e '(ergo-do (check))' 2>&1)"
 check "off in ergo-simplan: only the value" "#f" \
   "$("$ergo" -f robot.scm -e "(ergo-simplan in-kitchen? (list open-door!) #:steps 2)" 2>&1)"

@@ -32,6 +32,13 @@
 (test "a non-program inside :begin is named" ":begin: contract violation\n  expected: ERGO program\n  given: '(note! 1)"
       (with-handlers ((exn? exn-message)) (ergo-do (:begin (note! 1) (:act a)))))
 
+;; a :test of a constant (the engine reads a constant thunk without calling it)
+(test ":test of true constants" '(inc!) (ergo-do (:begin (:test 7) (:test #t) (:test '()) (:test (void)) (:act inc!))))
+(test ":test #f fails" #f (ergo-do (:begin (:act inc!) (:test #f))))
+(define yes 'yes)
+(test ":test of a global's value" '(inc!) (ergo-do (:begin (:test yes) (:act inc!))))
+(test ":test of a false global" #f (ergo-do (:begin (:act inc!) (:test flag))))
+
 ;; choice and backtracking
 (test "choose in source order" '(a) (ergo-do (:choose (:act a) (:act b))))
 (test "backtracking restores fluents"

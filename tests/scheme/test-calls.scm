@@ -1,0 +1,106 @@
+;;; test-calls.scm — the VM's call protocol: keyword and arity errors, parameters,
+;;; applicable structs, apply, multiple values, continuations and raise.
+;;; Expected values and messages are Racket's.
+
+(define (message thunk) (with-handlers ((exn? exn-message)) (thunk)))
+
+;; keyword arguments
+(define (kw-opt p #:mode [m 'first]) (list p m))
+(define (kw-req p #:mode m) (list p m))
+(test "an optional keyword" '(1 count) (kw-opt 1 #:mode 'count))
+(test "an optional keyword left out" '(1 first) (kw-opt 1))
+(test "a keyword before the positional argument" '(1 count) (kw-opt #:mode 'count 1))
+(test "an unknown keyword, the arguments listed as given (positional first)"
+      "application: procedure does not expect an argument with given keyword\n  procedure: kw-opt\n  given keyword: #:foo\n  arguments...:\n   1\n   #:foo 2"
+      (message (lambda () (kw-opt #:foo 2 1))))
+(test "a required keyword left out"
+      "application: required keyword argument not supplied\n  procedure: kw-req\n  required keyword: #:mode\n  arguments...:\n   1"
+      (message (lambda () (kw-req 1))))
+(test "a required keyword given" '(1 2) (kw-req #:mode 2 1))
+(test "a keyword procedure given too many arguments raises exn:fail:contract:arity" #t
+      (with-handlers ((exn:fail:contract:arity? (lambda (e) #t))) (kw-opt 1 2)))
+
+;; case-lambda
+(define cl (case-lambda ((x) (list 'one x)) ((x y) (list 'two x y)) ((x . r) (list 'many x r))))
+(test "case-lambda picks the first clause that fits" '((one 1) (two 1 2) (many 1 (2 3)))
+      (list (cl 1) (cl 1 2) (cl 1 2 3)))
+(define cl2 (case-lambda ((x) 1) ((x y) 2)))
+(test "case-lambda with no clause that fits" #t
+      (with-handlers ((exn:fail:contract:arity? (lambda (e) #t))) (cl2 1 2 3)))
+(test "case-lambda through apply" '(two a b) (apply cl '(a b)))
+
+;; parameters
+(define par (make-parameter 1 (lambda (x) (if (number? x) (* x 10) (raise-argument-error 'par "number?" x)))))
+(test "the guard is not applied to the initial value" 1 (par))
+(test "the guard converts a new value" 20 (begin (par 2) (par)))
+(test "parameterize goes through the guard" 50 (parameterize ((par 5)) (par)))
+(test "the guard's error" "par: contract violation\n  expected: number?\n  given: 'a"
+      (message (lambda () (par 'a))))
+(test "a parameter given two arguments" #t
+      (with-handlers ((exn:fail:contract:arity? (lambda (e) #t))) (par 1 2)))
+
+;; applicable structs
+(struct by-field (f) #:property prop:procedure 0)
+(struct by-proc (v) #:property prop:procedure (lambda (self x) (+ (by-proc-v self) x)))
+(test "a struct applied through its procedure field" 42 ((by-field (lambda (x) (* x 2))) 21))
+(test "a struct applied through prop:procedure" 42 ((by-proc 1) 41))
+(test "an applicable struct through apply and map" '(2 3) (map (by-proc 1) '(1 2)))
+
+;; apply and not-a-procedure
+(test "apply spreads the last list" 10 (apply + 1 2 '(3 4)))
+(test "apply of an improper list" "apply: contract violation\n  expected: list?\n  given: '(2 . 3)"
+      (message (lambda () (apply + 1 '(2 . 3)))))
+(test "apply of a long list" 100000 (apply + (make-list 100000 1)))
+(test "not a procedure"
+      "application: not a procedure;\n expected a procedure that can be applied to arguments\n  given: 5"
+      (message (lambda () (5 1))))
+
+;; multiple values
+(test "call-with-values of several values" '(1 2 3) (call-with-values (lambda () (values 1 2 3)) list))
+(test "call-with-values of one value" '(7) (call-with-values (lambda () 7) list))
+(test "call-with-values of no values" '() (call-with-values (lambda () (values)) list))
+(test "a continuation given two values" '(1 2)
+      (call-with-values (lambda () (call-with-current-continuation (lambda (k) (k 1 2)))) list))
+
+;; continuations
+(test "escape from for-each" 11
+      (+ 1 (call/cc (lambda (k) (for-each (lambda (x) (when (= x 2) (k 10))) '(1 2 3)) 0))))
+(test "escape from a primitive's callback (sort)" 101
+      (+ 1 (call/cc (lambda (k) (sort '(3 1 2) (lambda (a b) (k 100)))))))
+(test "escape from hash-for-each" 'found
+      (call/cc (lambda (k) (hash-for-each (hash 'a 1) (lambda (key v) (k 'found))) 'none)))
+(test "re-entering a continuation" '(3 2 1 0)
+      (let ((k #f) (n 0) (seen '()))
+        (call/cc (lambda (c) (set! k c)))
+        (set! seen (cons n seen))
+        (set! n (+ n 1))
+        (when (< n 4) (k #f))
+        seen))
+(test "dynamic-wind: an escape runs the after thunk" '(out in)
+      (let ((r '()))
+        (dynamic-wind (lambda () (set! r (cons 'in r)))
+                      (lambda () (call/cc (lambda (k) (k 1))))
+                      (lambda () (set! r (cons 'out r))))
+        r))
+(test "dynamic-wind: escaping out of the body" '(after 5)
+      (let ((r '()))
+        (let ((v (call/cc (lambda (k)
+                            (dynamic-wind void (lambda () (k 5)) (lambda () (set! r (cons 'after r))))))))
+          (cons (car r) (list v)))))
+
+;; raise
+(test "raise of a non-exn value" '(caught oops)
+      (with-handlers ((symbol? (lambda (e) (list 'caught e)))) (raise 'oops)))
+(test "a handler of call-with-exception-handler returns to a continuable raise" 42
+      (call-with-exception-handler (lambda (e) 41) (lambda () (+ 1 (raise-continuable (quote c))))))
+(test "with-handlers: the first matching handler" 'second
+      (with-handlers ((string? (lambda (e) 'first)) (symbol? (lambda (e) 'second))) (raise 'x)))
+(test "a handler's raise goes to the outer handler" 'outer
+      (with-handlers ((symbol? (lambda (e) 'outer)))
+        (with-handlers ((string? (lambda (e) (raise 'again)))) (raise "x"))))
+(test "an error in a deep non-tail recursion is caught" "car: contract violation\n  expected: pair?\n  given: 5"
+      (message (lambda () (let loop ((n 10000)) (if (= n 0) (car 5) (+ 1 (loop (- n 1))))))))
+(test "an error inside a primitive's callback is caught outside" "boom"
+      (message (lambda () (sort '(3 1 2) (lambda (a b) (error "boom"))))))
+(test "raise inside a callback, caught inside" '(1 2 3)
+      (sort '(3 1 2) (lambda (a b) (with-handlers ((symbol? (lambda (e) (< a b)))) (raise 'x)))))
