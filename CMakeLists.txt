@@ -93,6 +93,27 @@ function(ergo_layer_objects out last)
   set(${out} ${objs} PARENT_SCOPE)
 endfunction()
 
+# Start-up: an executable that maps fewer shared objects starts faster (the
+# dynamic linker's work and its page faults are a sixth of an empty
+# program's time). When Debian's static archives of libedit (with the
+# terminfo, libbsd and libmd it needs), GMP and the C++ runtime are there,
+# the ergo executables link them in; libc stays shared.
+set(ERGO_STATIC_ARCHIVES)
+foreach(lib edit tinfo bsd md gmp)
+  find_library(ERGO_STATIC_${lib} NAMES lib${lib}.a)
+  if(NOT ERGO_STATIC_${lib})
+    set(ERGO_STATIC_ARCHIVES)
+    break()
+  endif()
+  list(APPEND ERGO_STATIC_ARCHIVES "${ERGO_STATIC_${lib}}")
+endforeach()
+function(ergo_static_deps exe)
+  if(ERGO_STATIC_ARCHIVES)
+    set_target_properties(${exe} PROPERTIES ERGO_STATIC_DEPS ON)
+  endif()
+  target_link_options(${exe} PRIVATE -static-libstdc++ -static-libgcc)
+endfunction()
+
 # A program: the objects of some layers, its installer table
 # (src/api/programs/<table>.cpp) and main.cpp. The interpreter library of
 # the ergo program holds every layer (the unit tests link it too).
@@ -103,8 +124,17 @@ function(ergo_program_library name table)
     PRIVATE "${CMAKE_SOURCE_DIR}/src" ${GMP_INCLUDE_DIR})
   # Boost is header-only here: a program linking the installed library needs
   # libedit, GMP and asmjit but not Boost (cmake/install.cmake exports ergo_core).
+  # A target that links the library with the property ERGO_STATIC_DEPS (the
+  # ergo and ergo-scheme executables, see ergo_static_deps) gets the static
+  # archives of libedit and GMP instead of the shared ones; any other (an
+  # embedding program) gets the shared libraries.
+  set(static_deps "$<BOOL:$<TARGET_PROPERTY:ERGO_STATIC_DEPS>>")
   target_link_libraries(${name} PUBLIC Threads::Threads
-                        PRIVATE PkgConfig::LIBEDIT PkgConfig::GMP "$<BUILD_INTERFACE:Boost::boost>" asmjit::asmjit)
+                        PRIVATE "$<$<NOT:${static_deps}>:PkgConfig::LIBEDIT>" "$<$<NOT:${static_deps}>:PkgConfig::GMP>"
+                        "$<BUILD_INTERFACE:Boost::boost>" asmjit::asmjit)
+  foreach(archive ${ERGO_STATIC_ARCHIVES})
+    target_link_libraries(${name} PRIVATE "$<BUILD_INTERFACE:$<${static_deps}:${archive}>>")
+  endforeach()
   target_compile_options(${name} PRIVATE -Wall -Wextra -Wno-unused-parameter -fno-strict-aliasing)
 endfunction()
 
@@ -112,6 +142,7 @@ ergo_layer_objects(ERGO_ALL_OBJECTS app)
 ergo_program_library(ergo_core ergo ${ERGO_ALL_OBJECTS})
 add_executable(ergo "${CMAKE_SOURCE_DIR}/src/app/main.cpp")
 target_link_libraries(ergo PRIVATE ergo_core)
+ergo_static_deps(ergo)
 target_compile_options(ergo PRIVATE -Wall -Wextra)
 
 # The plain Scheme program (with the native tier), without the ERGO and
@@ -123,6 +154,7 @@ ergo_program_library(ergo_scheme_core scheme ${ERGO_SCHEME_OBJECTS}
   $<TARGET_OBJECTS:layer_api> $<TARGET_OBJECTS:layer_app>)
 add_executable(ergo-scheme "${CMAKE_SOURCE_DIR}/src/app/main.cpp")
 target_link_libraries(ergo-scheme PRIVATE ergo_scheme_core)
+ergo_static_deps(ergo-scheme)
 target_compile_options(ergo-scheme PRIVATE -Wall -Wextra)
 
 # --- tests ------------------------------------------------------------------------

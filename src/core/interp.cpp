@@ -138,7 +138,7 @@ void Interp::define_primitives(const PrimDef* defs, size_t n) {
 }
 
 Value Interp::builtin(std::string_view name) const {
-  auto it = builtins_.find(std::string(name));
+  auto it = builtins_.find(name);
   if (it == builtins_.end()) return kFalse;
   return it->second;
 }

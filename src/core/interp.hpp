@@ -272,7 +272,7 @@ class Interp : public RootScanner {
   uint64_t fuel_left_ = 0;
   ThreadContext main_thread_;
   ThreadContext* current_ = &main_thread_;
-  std::unordered_map<std::string, Value> builtins_;  // values also rooted via roots
+  StringMap<Value> builtins_;  // values also rooted via roots
   PrintHook print_hooks_[size_t(Type::kCount)];
   Compiler* compiler_ = nullptr;  // owned as an extension
   Extension* extension_slots_[kExtensionSlots]{};

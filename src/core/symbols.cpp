@@ -34,7 +34,7 @@ Value SymbolTable::make_symbol(std::string_view name) {
 }
 
 Value SymbolTable::intern(std::string_view name) {
-  auto it = symbols_.find(std::string(name));
+  auto it = symbols_.find(name);
   if (it != symbols_.end()) return it->second;
   Value s = make_symbol(name);
   symbols_.emplace(std::string(name), s);
@@ -45,7 +45,7 @@ Value SymbolTable::intern(std::string_view name) {
 Value SymbolTable::uninterned(std::string_view name) { return make_symbol(name); }
 
 Value SymbolTable::keyword(std::string_view name) {
-  auto it = keywords_.find(std::string(name));
+  auto it = keywords_.find(name);
   if (it != keywords_.end()) return it->second;
   Generic* g = heap_.make_generic(Type::Keyword, 0, uint32_t(name.size()));
   std::memcpy(g->raw(), name.data(), name.size());

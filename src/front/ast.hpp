@@ -1,7 +1,10 @@
 // ast.hpp — the core tree that analysis produces and code generation consumes.
 #pragma once
 
+#include <cstddef>
+#include <cstdlib>
 #include <deque>
+#include <new>
 #include <memory>
 #include <vector>
 
@@ -129,12 +132,19 @@ struct LetrecNode : Node {
 // Owns every node and variable of one compilation.
 class AstArena {
  public:
+  AstArena() = default;
+  AstArena(const AstArena&) = delete;
+  AstArena& operator=(const AstArena&) = delete;
+  ~AstArena() {
+    for (size_t i = nodes_.size(); i-- > 0;) nodes_[i]->~Node();
+    for (char* c : chunks_) std::free(c);
+  }
   template <class T, class... A>
   T* make(A&&... a) {
-    auto p = std::make_unique<T>(std::forward<A>(a)...);
-    T* raw = p.get();
-    nodes_.push_back(std::move(p));
-    return raw;
+    static_assert(alignof(T) <= alignof(std::max_align_t));
+    T* p = new (allocate(sizeof(T))) T(std::forward<A>(a)...);
+    nodes_.push_back(p);
+    return p;
   }
   Var* var(Value name) {
     vars_.emplace_back();
@@ -143,7 +153,28 @@ class AstArena {
   }
 
  private:
-  std::vector<std::unique_ptr<Node>> nodes_;
+  // Nodes are carved from chunks (one malloc per kChunk bytes rather than
+  // one per node: the library's thousands of nodes are made and freed at
+  // every start); nodes_ lists them for their destructors.
+  static constexpr size_t kChunk = 16384;
+  void* allocate(size_t bytes) {
+    bytes = (bytes + alignof(std::max_align_t) - 1) & ~(alignof(std::max_align_t) - 1);
+    if (bytes > size_t(end_ - next_)) {
+      size_t n = bytes > kChunk ? bytes : kChunk;
+      char* c = static_cast<char*>(std::malloc(n));
+      if (!c) throw std::bad_alloc();
+      chunks_.push_back(c);
+      next_ = c;
+      end_ = c + n;
+    }
+    void* p = next_;
+    next_ += bytes;
+    return p;
+  }
+  std::vector<Node*> nodes_;
+  std::vector<char*> chunks_;
+  char* next_ = nullptr;
+  char* end_ = nullptr;
   std::deque<Var> vars_;
 };
 

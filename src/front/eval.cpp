@@ -22,15 +22,16 @@ std::string dirname_of(const std::string& path) {
 
 }  // namespace
 
-Value eval(Interp& I, Value datum) {
+Value eval(Interp& I, Value datum, bool may_be_cyclic) {
   Compiler& C = I.compiler();
   RootedValue keep(I.heap, datum);
-  C.reject_cyclic_code(datum);
+  if (may_be_cyclic) C.reject_cyclic_code(datum);
   for (size_t steps = 0;; ++steps) {
     bool expanded = false;
     if (steps >= I.limits.macro_expansion_depth) C.expansion_too_deep(datum);
     Value form = C.expand_once(datum, &expanded);
     if (expanded) {
+      may_be_cyclic = true;  // a transformer's output is not the reader's
       datum = form;
       keep.set(datum);
       continue;
@@ -42,7 +43,7 @@ Value eval(Interp& I, Value datum) {
     RootedValue rest(I.heap, cdr(datum));
     for (Value l = cdr(datum); is_pair(l); l = cdr(l)) {
       rest.set(l);
-      result = eval(I, car(l));
+      result = eval(I, car(l), may_be_cyclic);
     }
     return result;
   }
@@ -57,7 +58,7 @@ static Value eval_port(Interp& I, Port& port, uint32_t fid) {
   for (;;) {
     Value d = r.read();
     if (d.is_eof()) break;
-    result = eval(I, d);
+    result = eval(I, d, r.last_may_be_cyclic());
   }
   return result;
 }

@@ -9,8 +9,10 @@
 namespace ergo {
 
 // Compile and run one datum at top level (a top-level begin is spliced, so
-// macros it defines apply to its later forms).
-Value eval(Interp& I, Value datum);
+// macros it defines apply to its later forms). A datum that may contain
+// itself (one built by a program, or read with a datum label) is first
+// checked for cycles outside quote; the reader tells when one cannot.
+Value eval(Interp& I, Value datum, bool may_be_cyclic = true);
 // Read and evaluate every datum of a string; the value of the last one.
 Value eval_string(Interp& I, std::string_view text, std::string_view source_name = "string");
 // Read and evaluate every datum of a file; the value of the last one. The

@@ -555,15 +555,16 @@ struct Frame {
 };
 
 // A stack of frames in chunks of doubling size (64, 128, 256, ... frames):
-// growing it never copies frames, a shallow stack costs one small chunk, and
-// the untouched part of the last chunk is never written.
+// growing it never copies frames, a shallow stack (the first chunk, inside
+// the object) costs no allocation, and the untouched part of the last chunk
+// is never written.
 class FrameStack {
  public:
-  FrameStack() = default;
+  FrameStack() { chunks_[0] = reinterpret_cast<Frame*>(first_); }
   FrameStack(const FrameStack&) = delete;
   FrameStack& operator=(const FrameStack&) = delete;
   ~FrameStack() {
-    for (Frame* c : chunks_) std::free(c);
+    for (size_t c = 1; c < nchunks_; ++c) std::free(chunks_[c]);
   }
   bool empty() const { return size_ == 0; }
   size_t size() const { return size_; }
@@ -577,10 +578,10 @@ class FrameStack {
   void push_back(const Frame& f) {
     size_t j = size_ / kFirst + 1;
     size_t c = size_t(63 - __builtin_clzll(j));
-    if (c == chunks_.size()) {
+    if (c == nchunks_) {
       void* mem = std::malloc((kFirst << c) * sizeof(Frame));
       if (!mem) throw std::bad_alloc();
-      chunks_.push_back(static_cast<Frame*>(mem));
+      chunks_[nchunks_++] = static_cast<Frame*>(mem);
     }
     new (&chunks_[c][size_ - kFirst * ((size_t(1) << c) - 1)]) Frame(f);
     ++size_;
@@ -589,13 +590,19 @@ class FrameStack {
 
  private:
   static constexpr size_t kFirst = 64;
-  std::vector<Frame*> chunks_;
+  // The first chunk is part of the stack object, so that the usual datum (a
+  // top-level form less than 64 levels deep) costs no allocation; chunk c
+  // holds kFirst * 2^c frames, so 58 chunks cover any size_t.
+  alignas(Frame) unsigned char first_[kFirst * sizeof(Frame)];
+  Frame* chunks_[58];
+  size_t nchunks_ = 1;
   size_t size_ = 0;
 };
 
 }  // namespace
 
 Value Reader::read() {
+  last_had_label_ref_ = false;
   FrameStack stack;
   // Each frame's Values (a List's head and last pair, a Prefix's symbol)
   // are the car and cdr of its record, a pair on the heap list `records`
@@ -751,6 +758,7 @@ Value Reader::read() {
         break;
       }
       case TokKind::LabelRef: {
+        last_had_label_ref_ = true;
         auto it = labels.find(t.label);
         if (it == labels.end()) fail("no datum labelled `#" + std::to_string(t.label) + "=`");
         datum = it->second;

@@ -29,6 +29,10 @@ class Reader {
   Reader(Interp& I, Port& port, uint32_t file_id);
   // The next datum, or kEof when only whitespace and comments remain.
   Value read();
+  // Whether the last datum read() returned may contain itself: only a datum
+  // label referred to (#n#) can make a datum cyclic, so without one it is a
+  // tree (or a DAG) and the compiler need not look for cycles.
+  bool last_may_be_cyclic() const { return last_had_label_ref_; }
 
   // What an opening parenthesis starts.
   enum class Compound { List, Vector, Bytevector, Hash };
@@ -65,6 +69,7 @@ class Reader {
   Port& in;
   uint32_t file_;
   bool fold_case_ = false;  // after #!fold-case: symbols and character names are case-folded
+  bool last_had_label_ref_ = false;  // the datum being read, or the last one, holds a #n#
 };
 
 // Read every datum of a string (for -e and tests).

@@ -50,13 +50,22 @@ dev=$(ls "$tmp"/pkg/ergo-dev_*.deb 2>/dev/null) || fail "no ergo-dev_*.deb"
 dpkg-deb -c "$deb" >"$tmp/deb.list" && dpkg-deb -c "$dev" >"$tmp/dev.list" || fail "dpkg-deb -c"
 grep -q '\./usr/bin/ergo$' "$tmp/deb.list" || fail "the ergo package has no /usr/bin/ergo"
 grep -q '\./usr/bin/squirrel-world$' "$tmp/deb.list" || fail "the ergo package has no robot managers"
-dpkg-deb -f "$deb" Depends | grep -q 'libedit2' || fail "the ergo package does not depend on libedit2"
 grep -q '\./usr/include/ergo/engine.hpp$' "$tmp/dev.list" || fail "ergo-dev has no engine.hpp"
 grep -q '\./usr/lib/cmake/ergo/ergoConfig.cmake$' "$tmp/dev.list" || fail "ergo-dev has no CMake package"
 dpkg-deb -f "$dev" Depends | grep -q '^ergo (= ' || fail "ergo-dev does not depend on ergo"
 # What the packages unpack to works: ergo runs, and the CMake package is found there.
 mkdir "$tmp/root"
 dpkg-deb -x "$deb" "$tmp/root" && dpkg-deb -x "$dev" "$tmp/root" || fail "dpkg-deb -x"
+# The package depends on the shared libraries ergo needs (dpkg-shlibdeps):
+# libc always; libedit and GMP only when they are not linked in statically.
+depends=$(dpkg-deb -f "$deb" Depends)
+needed=$(objdump -p "$tmp/root/usr/bin/ergo" | awk '/NEEDED/ { print $2 }')
+case $depends in *libc6*) ;; *) fail "the ergo package does not depend on libc6: $depends" ;; esac
+for pair in libedit.so:libedit2 libgmp.so:libgmp10; do
+  if grep -q "^${pair%%:*}" <<<"$needed"; then
+    case $depends in *"${pair#*:}"*) ;; *) fail "ergo needs ${pair%%:*} but its package does not depend on ${pair#*:}" ;; esac
+  fi
+done
 out=$("$tmp/root/usr/bin/ergo" -e '(ergo-simplan (lambda () #t) (list))' 2>&1)
 [ "$out" = "Plan found after 0 ms.
 '()" ] || fail "the packaged ergo printed: $out"
