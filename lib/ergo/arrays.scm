@@ -40,6 +40,23 @@
 (define (array-ref a indices)
   (let loop ((a a) (l indices))
     (if (null? l) a (loop (vector-ref a (car l)) (cdr l)))))
+;; The compiler turns (array-ref a (list i ...)) into (%array-ref/k a i ...)
+;; (src/front/analyzer.cpp), which builds no index list; while array-ref
+;; and list are still these procedures it is their composition.
+(define %array-ref-of-library array-ref)
+(define %list-of-library list)
+(define (%array-ref/1 a i)
+  (if (and (eq? array-ref %array-ref-of-library) (eq? list %list-of-library))
+      (vector-ref a i)
+      (array-ref a (list i))))
+(define (%array-ref/2 a i j)
+  (if (and (eq? array-ref %array-ref-of-library) (eq? list %list-of-library))
+      (vector-ref (vector-ref a i) j)
+      (array-ref a (list i j))))
+(define (%array-ref/3 a i j k)
+  (if (and (eq? array-ref %array-ref-of-library) (eq? list %list-of-library))
+      (vector-ref (vector-ref (vector-ref a i) j) k)
+      (array-ref a (list i j k))))
 
 (define (array-set! a indices x)
   (let loop ((a a) (l indices))

@@ -96,6 +96,36 @@ uint64_t atom_code(Value v) {
   return mix64(v.bits()) & kHashMask;
 }
 
+// A stack of value pairs whose first 32 entries live in the object itself:
+// the usual comparison (a short list, a small vector, a board of a few
+// rows) then costs no allocation.
+class PairStack {
+ public:
+  bool empty() const { return n_ == 0; }
+  void push(Value a, Value b) {
+    if (n_ < kInline) {
+      inline_[2 * n_] = a.bits();
+      inline_[2 * n_ + 1] = b.bits();
+    } else {
+      more_.emplace_back(a, b);
+    }
+    ++n_;
+  }
+  std::pair<Value, Value> pop() {
+    --n_;
+    if (n_ < kInline) return {Value::from_bits(inline_[2 * n_]), Value::from_bits(inline_[2 * n_ + 1])};
+    auto p = more_.back();
+    more_.pop_back();
+    return p;
+  }
+
+ private:
+  static constexpr size_t kInline = 32;
+  uint64_t inline_[2 * kInline];  // left uninitialised: only the first n_ pairs are read
+  std::vector<std::pair<Value, Value>> more_;
+  size_t n_ = 0;
+};
+
 }  // namespace
 
 bool eqv(Value a, Value b) {
@@ -105,13 +135,13 @@ bool eqv(Value a, Value b) {
 }
 
 bool equal(Interp& I, Value a, Value b) {
+  if (eqv(a, b)) return true;
   // Pairs still to compare. The Values are reachable from a and b, and
-  // nothing here allocates, so the vector needs no rooting.
-  std::vector<std::pair<Value, Value>> todo;
-  todo.emplace_back(a, b);
+  // nothing here allocates on the heap, so the stack needs no rooting.
+  PairStack todo;
+  todo.push(a, b);
   while (!todo.empty()) {
-    Value x = todo.back().first, y = todo.back().second;
-    todo.pop_back();
+    auto [x, y] = todo.pop();
     for (;;) {
       if (eqv(x, y)) break;
       if (!x.is_object() || !y.is_object()) return false;
@@ -119,7 +149,7 @@ bool equal(Interp& I, Value a, Value b) {
       if (tx != ty) return false;
       if (tx == Type::Pair) {
         // walk the spine here, the cars later
-        todo.emplace_back(car(x), car(y));
+        todo.push(car(x), car(y));
         x = cdr(x);
         y = cdr(y);
         continue;
@@ -140,14 +170,14 @@ bool equal(Interp& I, Value a, Value b) {
         case Type::Box: {
           auto gx = as_generic(x), gy = as_generic(y);
           if (gx->nvals != gy->nvals) return false;
-          for (uint32_t i = 0; i < gx->nvals; ++i) todo.emplace_back(gx->vals[i], gy->vals[i]);
+          for (uint32_t i = 0; i < gx->nvals; ++i) todo.push(gx->vals[i], gy->vals[i]);
           break;
         }
         case Type::Struct: {
           Value st = struct_type_of(x);
           if (st != struct_type_of(y) || !struct_type_info(st)->transparent) return false;
           size_t n = struct_nfields(x);
-          for (size_t i = 0; i < n; ++i) todo.emplace_back(struct_fields(x)[i], struct_fields(y)[i]);
+          for (size_t i = 0; i < n; ++i) todo.push(struct_fields(x)[i], struct_fields(y)[i]);
           break;
         }
         case Type::HashTable: {
@@ -163,7 +193,7 @@ bool equal(Interp& I, Value a, Value b) {
               ok = false;
               return false;
             }
-            todo.emplace_back(v, w);
+            todo.push(v, w);
             return true;
           });
           if (!ok) return false;

@@ -349,7 +349,32 @@ Node* Analyzer::analyze_application(Value form, Scope* s) {
   Value l = cdr(form);
   for (; is_pair(l); l = cdr(l)) n->args.push_back(analyze(car(l), s));
   if (!l.is_null()) bad_syntax(form, "bad syntax (illegal use of `.`)");
+  if (Node* r = array_ref_by_indices(n)) return r;
   return n;
+}
+
+// (array-ref a (list i ...)) with one to three indices, both names global:
+// a call of (%array-ref/k a i ...) from lib/ergo/arrays.scm, which takes the
+// indices as arguments, so that no index list is built (a board game reads
+// its board so at every step). The arguments are evaluated in the same
+// order; %array-ref/k makes the original call when array-ref or list no
+// longer holds the library's procedure, so redefining either still works.
+Node* Analyzer::array_ref_by_indices(CallNode* n) {
+  if (n->fn->kind != NodeKind::GlobalRef || n->args.size() != 2 || n->args[1]->kind != NodeKind::Call) return nullptr;
+  auto indices = static_cast<CallNode*>(n->args[1]);
+  size_t k = indices->args.size();
+  if (indices->fn->kind != NodeKind::GlobalRef || k < 1 || k > 3) return nullptr;
+  if (static_cast<GlobalRefNode*>(n->fn)->cell != I.global_cell("array-ref") ||
+      static_cast<GlobalRefNode*>(indices->fn)->cell != I.global_cell("list"))
+    return nullptr;
+  static const char* const kHelpers[] = {"%array-ref/1", "%array-ref/2", "%array-ref/3"};
+  Value helper = I.global_cell(kHelpers[k - 1]);
+  if (cell_value(helper).is_undefined()) return nullptr;  // arrays.scm not loaded (yet)
+  std::vector<Node*> args{n->args[0]};
+  args.insert(args.end(), indices->args.begin(), indices->args.end());
+  auto r = call(arena.make<GlobalRefNode>(helper), std::move(args), Value());
+  r->loc = n->loc;
+  return r;
 }
 
 Node* Analyzer::analyze_seq(Value forms, Scope* s, Value whole) {

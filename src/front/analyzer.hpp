@@ -120,6 +120,7 @@ class Analyzer {
 
  private:
   Node* analyze_application(Value form, Scope* s);
+  Node* array_ref_by_indices(CallNode* n);
   // Macro expansions on the way from the top-level form to the form being
   // analyzed (restored as analyze returns). A chain of expansions at one
   // place counts each step.
