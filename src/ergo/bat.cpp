@@ -48,7 +48,7 @@ ErgoState& ergo_state(Interp& I) { return *static_cast<ErgoState*>(I.extension(k
 
 void ErgoState::scan_roots(Heap& heap) {
   for (Value c : fluents) heap.mark_value(c);
-  for (auto& [k, v] : actions) heap.mark_value(v);
+  for (auto& [k, v] : actions_) heap.mark_value(v);
   heap.mark_value(states);
   for (auto& c : action_context) heap.mark_value(c.first);
 }
@@ -121,11 +121,22 @@ void ErgoState::undo_to(size_t mark) {
 // Actions
 // ---------------------------------------------------------------------------
 
-Value ErgoState::action_definition(Value action) {
-  Value name = is_pair(action) ? car(action) : action;
-  if (!is_symbol(name)) return kFalse;
-  auto it = actions.find(name.bits());
-  return it == actions.end() ? kFalse : it->second;
+Value ErgoState::action_definition_slow(Value name) {
+  Value def = kFalse;
+  if (is_symbol(name)) {
+    auto it = actions_.find(name.bits());
+    if (it != actions_.end()) def = it->second;
+    // only symbols are cached: they never move (their bits name them)
+    ActionCacheEntry& e = action_cache_[(name.bits() >> 3) % kActionCacheSize];
+    e.key = name.bits();
+    e.def = def;
+  }
+  return def;
+}
+
+void ErgoState::define_action(Value symbol, Value def) {
+  actions_[symbol.bits()] = def;
+  for (ActionCacheEntry& e : action_cache_) e = ActionCacheEntry{};
 }
 
 Value ErgoState::call_with_args(Value proc, Value action, std::initializer_list<Value> before) {
@@ -322,7 +333,7 @@ Value p_define_action(Interp& I, Value* a, int) {
   g->vals[kActMultiSensing] = a[6];
   g->vals[kActMultiEffects] = a[7];
   reinterpret_cast<ActionInfo*>(g->raw())->sequential = a[3].is_true();
-  E.actions[a[0].bits()] = Value::object(g);
+  E.define_action(a[0], Value::object(g));
   return kVoid;
 }
 

@@ -88,8 +88,17 @@ class ErgoState : public Interp::Extension, public RootScanner {
   void restore_snapshot(const RootedValues& s);
 
   // --- actions ---
-  std::unordered_map<uint64_t, Value> actions;  // symbol bits -> Action object
-  Value action_definition(Value action);        // #f when no define-action made it
+  // The Action object of an action (a symbol or a list headed by one), #f
+  // when no define-action made it. A step looks its action up two or three
+  // times, so lookups go through a small direct-mapped cache in front of the
+  // table (hits and misses alike); defining an action empties the cache.
+  Value action_definition(Value action) {
+    Value name = is_pair(action) ? car(action) : action;
+    ActionCacheEntry& e = action_cache_[(name.bits() >> 3) % kActionCacheSize];
+    if (e.key == name.bits() && e.key != 0) return e.def;
+    return action_definition_slow(name);
+  }
+  void define_action(Value symbol, Value def);
   // legal-action?: the value of the prerequisite, #t when there is none.
   // With several states: known in every state (the value in the last
   // state, or #f).
@@ -170,6 +179,21 @@ class ErgoState : public Interp::Extension, public RootScanner {
   // :begin builds atomic sequences until a :conc or :monitor starts running,
   // and ergo-do resets it (the book's ergo-begin-atomic!).
   bool begin_atomic = true;
+  // The body of a :when, :unless or :while with several parts is built by
+  // %p-then (program.cpp) inside the node's chooser. While the machine calls
+  // a chooser, then_slot points at a place of the machine's: %p-then leaves
+  // the rest of the body there (the parts after the first, as one program)
+  // and returns the first part, so that no sequence node is built for a
+  // body the machine takes apart at once. At any other time then_slot is
+  // null and %p-then builds the sequence as :begin does. The slot is used
+  // once (%p-then empties then_slot) and the machine takes the rest only
+  // from the call that gave it the first part.
+  struct ThenSlot {
+    Value first = kFalse;  // what %p-then returned
+    Value rest = kFalse;   // the rest of the body, #f until %p-then fills it
+    bool atomic = true;    // begin_atomic when it was filled
+  };
+  ThenSlot* then_slot = nullptr;
 
   // The possible states (define-states): #f while there is one state.
   Value states = kFalse;
@@ -193,6 +217,15 @@ class ErgoState : public Interp::Extension, public RootScanner {
 
  private:
   SegmentedRoots trail_;
+  std::unordered_map<uint64_t, Value> actions_;  // symbol bits -> Action object (a root)
+  struct ActionCacheEntry {
+    uint64_t key = 0;  // symbol bits; 0 is empty. Symbols never move, and
+                       // an action's symbol stays alive in its Action object
+    Value def;         // the entry of actions_, or #f; rooted by actions_
+  };
+  static constexpr size_t kActionCacheSize = 64;
+  ActionCacheEntry action_cache_[kActionCacheSize];
+  Value action_definition_slow(Value name);
   std::unordered_map<uint64_t, size_t> fluent_index_;  // cell bits -> index in fluents
   void apply_effects(Value action);
   // apply a definition's procedure to the action's arguments

@@ -119,6 +119,22 @@ class Machine {
     return p;
   }
   Value program_from(Value thunk, const char* who) { return program_of(call0(thunk), who); }
+  // Run the sequence (p1 p2), as a Seq node of them would run, without the node.
+  void run_seq(Value p1, Value p2, bool atomic) {
+    succ_ = atomic ? frame(kSuccAtomic, false, {p2, succ_}) : frame(kSuccPlus, false, {p2, succ_}, kComposeSeq);
+    prog_ = p1;
+  }
+  // Call the chooser of a :when, :unless or :while node, lending it slot
+  // (ErgoState::then_slot) for a body of several parts.
+  Value call_chooser(Value chooser, ErgoState::ThenSlot& slot) {
+    struct Lend {
+      ErgoState& E;
+      ErgoState::ThenSlot* saved;
+      ~Lend() { E.then_slot = saved; }
+    } lend{E, E.then_slot};
+    E.then_slot = &slot;
+    return I.call0(chooser);
+  }
   Value as_element_list(Value v, const char* who);
   // The entries of r as a list, oldest first; with release, r is emptied as
   // the list grows (its chunks freed), so the two are never both whole.
@@ -349,10 +365,13 @@ Value Machine::run(Value program) {
           case ProgKind::When:
           case ProgKind::Unless: {
             // the chooser gives the body, or #f when it is not taken
-            Value body = I.call0(prog_op(p, 0));
+            ErgoState::ThenSlot slot;
+            Value body = call_chooser(prog_op(p, 0), slot);
             if (body.is_false()) {
               c_ = kFalse;
               next = Next::Succ;
+            } else if (!slot.rest.is_false() && body == slot.first) {
+              run_seq(body, slot.rest, slot.atomic);  // the parts were checked
             } else {
               prog_ = program_of(body, prog_kind(p) == ProgKind::When ? ":when" : ":unless");
             }
@@ -435,7 +454,7 @@ Value Machine::run(Value program) {
             Value body = I.call1(prog_op(p, 1), car(l));
             check_program(I, ":for-all", body);
             Value rest = make_program(I, ProgKind::ForAllRest, prog_name(p), {cdr(l), prog_op(p, 1)});
-            prog_ = make_seq(I, body, rest, E.begin_atomic);
+            run_seq(body, rest, E.begin_atomic);
             break;
           }
           case ProgKind::ForSome: {
@@ -455,14 +474,22 @@ Value Machine::run(Value program) {
           }
           case ProgKind::While: {
             // the chooser gives the body of the next round, or #f at the end
-            Value v = I.call0(prog_op(p, 0));
+            ErgoState::ThenSlot slot;
+            Value v = call_chooser(prog_op(p, 0), slot);
             if (v.is_false()) {
               c_ = kFalse;
               next = Next::Succ;
               break;
             }
+            bool atomic = E.begin_atomic;
+            if (!slot.rest.is_false() && v == slot.first) {
+              // (body-first body-rest p) as ((body-first body-rest) p) runs
+              run_seq(slot.rest, p, atomic);
+              run_seq(v, prog_, slot.atomic);
+              break;
+            }
             Value body = program_of(v, prog_op(p, 1).is_true() ? ":until" : ":while");
-            prog_ = make_seq(I, body, p, E.begin_atomic);
+            run_seq(body, p, atomic);
             break;
           }
           case ProgKind::Star:
@@ -485,7 +512,7 @@ Value Machine::run(Value program) {
             }
             Value body = program_from(prog_op(p, 0), ":star");
             Value rest = make_program(I, ProgKind::Repeat, prog_name(p), {prog_op(p, 0), Value::fixnum(i - 1)});
-            prog_ = make_seq(I, body, rest, E.begin_atomic);
+            run_seq(body, rest, E.begin_atomic);
             break;
           }
           case ProgKind::Wait: {
@@ -542,8 +569,14 @@ Value Machine::run(Value program) {
             }
             break;
           case kSuccAtomic:
-            prog_ = c_.is_false() ? fop(f, 0) : make_seq(I, c_, fop(f, 0), true);
-            succ_ = fop(f, 1);
+            // the remaining program c_, if any, then p2: (c_ p2) atomic
+            // would push this very frame again
+            if (c_.is_false()) {
+              prog_ = fop(f, 0);
+              succ_ = fop(f, 1);
+            } else {
+              prog_ = c_;
+            }
             next = Next::Run;
             break;
           case kSuccPlus:

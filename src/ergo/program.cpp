@@ -97,6 +97,19 @@ Value build_sequence(Interp& I, const char* who, Value name, Value* ps, int n, b
 Value p_begin(Interp& I, Value* a, int n) {
   return build_sequence(I, ":begin", a[0], a + 1, n - 1, ergo_state(I).begin_atomic, false);
 }
+// (%p-then name p1 p2 ...): the body of a chooser (see ErgoState::then_slot):
+// p1 with the rest left in the machine's slot, or the :begin of the parts.
+Value p_then(Interp& I, Value* a, int n) {
+  ErgoState& E = ergo_state(I);
+  ErgoState::ThenSlot* slot = E.then_slot;
+  if (!slot || n < 3) return p_begin(I, a, n);
+  for (int i = 1; i < n; ++i) check_program(I, ":begin", a[i]);
+  E.then_slot = nullptr;
+  slot->atomic = E.begin_atomic;
+  slot->rest = build_sequence(I, ":begin", a[0], a + 2, n - 2, E.begin_atomic, false);
+  slot->first = a[1];
+  return a[1];
+}
 Value p_atomic(Interp& I, Value* a, int n) { return build_sequence(I, ":atomic", a[0], a + 1, n - 1, true, true); }
 
 Value thunk_vector(Interp& I, Value* a, int n) {
@@ -138,7 +151,7 @@ const PrimDef kProgramPrims[] = {
     {"%p-search", p_search, 2, 2, F},     {"%p-if", p_if, 2, 2, F},             {"%p-when", p_when, 2, 2, F},
     {"%p-unless", p_unless, 2, 2, F},     {"%p-for-all", p_for_all, 3, 3, F},   {"%p-for-some", p_for_some, 3, 3, F},
     {"%p-while", p_while, 3, 3, F},       {"%p-wait", p_wait, 2, 2, F},         {"%p-begin", p_begin, 1, -1},
-    {"%p-atomic", p_atomic, 1, -1},       {"%p-choose", p_choose, 1, -1, F},    {"%p-conc", p_conc, 1, -1, F},
+    {"%p-atomic", p_atomic, 1, -1},       {"%p-then", p_then, 1, -1},       {"%p-choose", p_choose, 1, -1, F},    {"%p-conc", p_conc, 1, -1, F},
     {"%p-monitor", p_monitor, 1, -1, F},  {"ergo-program?", p_program_p, 1, 1},
     {"%p-check-program", p_check_program, 1, 1, F},
     {"ergo-begin-atomic!", p_begin_atomic, 1, 1},

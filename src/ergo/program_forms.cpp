@@ -75,12 +75,21 @@ Value m_if(Interp& I, Value* a, int) {
   return B.located(B.list({B.kw("%p-if"), chooser(B, name, ps[0], ps[1], ps[2]), name_arg(B, name)}));
 }
 
+// The body of a chooser: (:begin p ...), or for several parts (%p-then
+// name p ...), which the machine takes apart without a sequence node
+// (ErgoState::then_slot).
+Value chooser_body(FormBuilder& B, Value body_list) {
+  if (!is_pair(body_list) || !is_pair(cdr(body_list))) return begin_of(B, body_list);
+  Value name = location_name(B, B.located(B.cons(B.kw(":begin"), body_list)));
+  return B.located(B.cons(B.kw("%p-then"), B.cons(name_arg(B, name), body_list)));
+}
+
 // (:when c p ...) (:unless c p ...): the chooser gives the body, or #f
 Value when_unless(Interp& I, Value form, const char* ctor, bool when) {
   FormBuilder B(I, form);
   auto ps = parts(I, form);
   need(I, form, ps.size() >= 1);
-  Value body = begin_of(B, cdr(cdr(form)));
+  Value body = chooser_body(B, cdr(cdr(form)));
   Value name = location_name(B, form);
   Value sel = when ? chooser(B, name, ps[0], body, kFalse) : chooser(B, name, ps[0], kFalse, body);
   return B.located(B.list({B.kw(ctor), sel, name_arg(B, name)}));
@@ -152,7 +161,7 @@ Value loop_form(Interp& I, Value form, bool until) {
   FormBuilder B(I, form);
   auto ps = parts(I, form);
   need(I, form, ps.size() >= 1);
-  Value body = begin_of(B, cdr(cdr(form)));
+  Value body = chooser_body(B, cdr(cdr(form)));
   Value name = location_name(B, form);
   Value sel = until ? chooser(B, kFalse, ps[0], kFalse, body) : chooser(B, kFalse, ps[0], body, kFalse);
   return B.located(B.list({B.kw("%p-while"), sel, Value::boolean(until), name_arg(B, name)}));

@@ -90,3 +90,33 @@
       '(exception ":act: expected an action, given a procedure: #<procedure:act-mistake-go!>\n  (an action with parameters is written (:act (name arg ...)))")
       (ergo-do (:act act-mistake-go!)))
 (test ":act with the parameters" '((act-mistake-go! 2)) (ergo-do (:act (act-mistake-go! 2))))
+
+;; bodies of several parts in :when, :unless, :while and :until (the machine
+;; runs them without building their sequence): the same executions, order,
+;; errors and names as (:begin p ...)
+(define-fluents parts-w 0)
+(define-action parts-w+ parts-w (+ parts-w 1))
+(test "when, three parts" '(a b c) (ergo-do (:when #t (:act a) (:act b) (:act c))))
+(test "unless, every combination" 4
+      (ergo-do #:mode 'count (:unless #f (:choose (:act a) (:act b)) (:choose (:act c) (:act d)))))
+(test "while, two parts" '(parts-w+ a parts-w+ a parts-w+ a) (ergo-do (:while (< parts-w 3) (:act parts-w+) (:act a))))
+(test "until, three parts with a choice" '(parts-w+ b parts-w+ b)
+      (ergo-do (:until (= parts-w 2) (:choose (:act parts-w+) (:act a)) (:act b) (:test (> parts-w 0)))))
+(test "when inside conc" '(a b c) (ergo-do (:conc (:when #t (:act a) (:act b)) (:act c))))
+(test "when inside conc, interleavings" 3 (ergo-do #:mode 'count (:conc (:when #t (:act a) (:act b)) (:act c))))
+(test "a search inside a when's body" '((c d) a b)
+      (let* ((inner #f)
+             (outer (ergo-do (:when #t (:act a) (begin (set! inner (ergo-do (:when #t (:act c) (:act d)))) (:act b))))))
+        (cons inner outer)))
+(test "when, a later part not a program"
+      '(exception ":begin: contract violation\n  expected: ERGO program\n  given: 'oops")
+      (ergo-do (:when #t (:act a) 'oops)))
+(test "when, the first part not a program"
+      '(exception ":begin: contract violation\n  expected: ERGO program\n  given: 'oops")
+      (ergo-do (:when #t 'oops (:act a))))
+(test "while, a part not a program"
+      '(exception ":begin: contract violation\n  expected: ERGO program\n  given: 'oops")
+      (ergo-do (:while #t (:act a) 'oops)))
+(define parts-p (:when (< parts-w 2) (:act parts-w+) (:choose (:act a) (:act b))))
+(test "one when program run three times" 4 (ergo-do #:mode 'count (:begin parts-p parts-p parts-p)))
+(test "one when program, backtracking" '(parts-w+ a parts-w+ a) (ergo-do (:begin parts-p parts-p (:test (= parts-w 2)))))
