@@ -45,9 +45,12 @@
   (%call/cc
    (lambda (k)
      (let ((saved-winders (%winders)) (saved-handlers (%handlers)))
+       ;; A continuation that cannot be reached (a barrier) raises its
+       ;; error here, under the handlers and winders of the caller.
        (f (lambda vals
-            (%travel-to saved-winders)
-            (%set-handlers! saved-handlers)
+            (when (%continuation-reachable? k)
+              (%travel-to saved-winders)
+              (%set-handlers! saved-handlers))
             (apply k vals)))))))
 (define call/cc call-with-current-continuation)
 (define call-with-escape-continuation call-with-current-continuation)

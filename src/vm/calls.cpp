@@ -29,6 +29,7 @@ struct ContInfo {
   int64_t level_base_off;  // offset of the run's base in the stack
   int64_t ret_fp;          // fixnum payloads of the return info
   int64_t ret_pc;
+  uint64_t run_id;         // which run it was (Vm::run_ids_)
 };
 
 inline ContInfo* cont_info(Value k) { return reinterpret_cast<ContInfo*>(as_generic(k)->raw()); }
@@ -83,6 +84,8 @@ Value Vm::apply(Value proc, const Value* args, int argc) {
 
   ++level_;
   level_base_ = base;
+  if (run_ids_.size() <= size_t(level_)) run_ids_.resize(size_t(level_) + 1);
+  run_ids_[size_t(level_)] = ++runs_started_;
   if (I.native_tier && is_closure(proc)) {
     // A compiled procedure (the common case of the ERGO machine's thunks):
     // straight into its machine code; the dispatch loop only if it exits
@@ -252,6 +255,7 @@ Vm::Then Vm::call_other(Call& c, Value& r) {
         auto* kinfo = reinterpret_cast<ContInfo*>(k->raw());
         kinfo->level = level_;
         kinfo->level_base_off = level_base_ - stack_base_;
+        kinfo->run_id = size_t(level_) < run_ids_.size() ? run_ids_[size_t(level_)] : 0;
         kinfo->ret_fp = c.ret_fp.as_fixnum();
         kinfo->ret_pc = c.ret_pc.as_fixnum();
         slot[0] = g;
@@ -280,11 +284,14 @@ Vm::Then Vm::call_other(Call& c, Value& r) {
   if (is_type(f, Type::Continuation)) {
     r = argc == 1 ? slot[1] : I.make_values(slot + 1, size_t(argc));
     ContInfo* kinfo = cont_info(f);
-    if (kinfo->level < level_) {
-      // captured in an outer run: unwind the C++ frames of the inner runs
+    if (kinfo->level < level_ && continuation_reachable(f)) {
+      // captured in an outer run that is still running: unwind the C++
+      // frames of the inner runs
       I.inflight.set(r);
       throw ContinuationJump{f, r};
     }
+    // Otherwise the run that captured it has returned: an error raised
+    // here, where the handlers of this run see it.
     if (!captured_in_this_run(f))
       throw_exn(I, ExnKind::Contract, "continuation application: attempt to cross a continuation barrier");
     reinstate(f, c);
@@ -369,6 +376,12 @@ Value Vm::thunk_global_cell(Value thunk) {
 // ---------------------------------------------------------------------------
 // Continuations
 // ---------------------------------------------------------------------------
+
+bool Vm::continuation_reachable(Value k) const {
+  const ContInfo* kinfo = cont_info(k);
+  if (kinfo->level < level_) return run_ids_[size_t(kinfo->level)] == kinfo->run_id;
+  return captured_in_this_run(k);
+}
 
 bool Vm::captured_in_this_run(Value k) const {
   const ContInfo* kinfo = cont_info(k);

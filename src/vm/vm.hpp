@@ -74,6 +74,10 @@ class Vm final : public Evaluator, public RootScanner {
 
   size_t depth_slots() const { return size_t(sp_ - stack_base_); }
   int level() const { return level_; }
+  // Whether calling the continuation k would reach the run that captured
+  // it (this run, or an outer one still active); calling it otherwise is
+  // a continuation barrier error.
+  bool continuation_reachable(Value k) const;
 
 
  private:
@@ -150,6 +154,12 @@ class Vm final : public Evaluator, public RootScanner {
   const uint32_t* pc_ = nullptr;
   int level_ = 0;
   Value* level_base_ = nullptr;  // sp at the start of the innermost run
+  // run_ids_[l] numbers the active run at level l, for l from 1 to level_
+  // (the entries above level_ are stale; every run gets a new number): a
+  // continuation captured in an outer run is jumped to only while that very
+  // run is active.
+  std::vector<uint64_t> run_ids_;
+  uint64_t runs_started_ = 0;
   // While a primitive (or anything but a closure) called in tail position
   // runs, the call site in the frame it replaced, and that frame's return
   // (tail_site_code_ is null otherwise): current_location and backtrace

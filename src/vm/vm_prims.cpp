@@ -31,6 +31,13 @@ Value p_set_raise(Interp& I, Value* a, int) {
   return kVoid;
 }
 
+// (%continuation-reachable? k): see Vm::continuation_reachable; call/cc's
+// wrapper asks before it leaves the current dynamic extent.
+Value p_continuation_reachable(Interp& I, Value* a, int) {
+  if (!is_type(a[0], Type::Continuation)) throw_wrong_type(I, "%continuation-reachable?", "continuation?", a[0]);
+  return Value::boolean(vm_of(I).continuation_reachable(a[0]));
+}
+
 [[noreturn]] Value p_uncaught(Interp& I, Value* a, int) {
   I.inflight.set(a[0]);
   throw UncaughtException{a[0]};
@@ -44,6 +51,7 @@ const PrimDef kVmPrims[] = {
     {"%set-winders!", p_set_winders, 1, 1},
     {"%set-raise-procedure!", p_set_raise, 1, 1},
     {"%uncaught", p_uncaught, 1, 1},
+    {"%continuation-reachable?", p_continuation_reachable, 1, 1},
 };
 
 }  // namespace

@@ -104,3 +104,19 @@
       (message (lambda () (sort '(3 1 2) (lambda (a b) (error "boom"))))))
 (test "raise inside a callback, caught inside" '(1 2 3)
       (sort '(3 1 2) (lambda (a b) (with-handlers ((symbol? (lambda (e) (< a b)))) (raise 'x)))))
+
+;; a continuation captured in a primitive's callback (here sort's) can be
+;; called only while that call runs; after it, calling it is a continuation
+;; barrier error that the handlers around the call see (Racket's message)
+(define saved-k #f)
+(sort '(2 1) (lambda (a b) (call/cc (lambda (k) (set! saved-k k))) (< a b)))
+(test "a continuation of a finished callback, called in a handler's body"
+      "continuation application: attempt to cross a continuation barrier"
+      (message (lambda () (saved-k #t))))
+(test "... and not in tail position"
+      "continuation application: attempt to cross a continuation barrier"
+      (message (lambda () (+ 1 (saved-k #t)))))
+(test "... and from a callback of another primitive"
+      '(caught "continuation application: attempt to cross a continuation barrier")
+      (with-handlers ((exn? (lambda (e) (list 'caught (exn-message e)))))
+        (map (lambda (x) (hash-ref (hash) x (lambda () (saved-k x)))) '(1))))
