@@ -27,6 +27,7 @@ struct Heap::BlockHeader {
   uint16_t live_lines;
   bool allocated_since_gc;
   bool in_use;
+  bool never_used;  // fresh from the reserve: its lines are still the kernel's zero pages
 };
 
 namespace {
@@ -139,6 +140,7 @@ Heap::BlockHeader* Heap::acquire_block() {
   auto b = reinterpret_cast<BlockHeader*>(reserve_base_ + blocks_used_ * kBlockBytes);
   ++blocks_used_;
   b->in_use = true;  // fresh pages are zero: bitmaps and line marks are clear
+  b->never_used = true;
   all_blocks_.push_back(b);
   stats_.heap_bytes += kBlockBytes;
   return b;
@@ -159,8 +161,11 @@ bool Heap::next_hole(size_t bytes) {
           char* lo = reinterpret_cast<char*>(b) + start * kLineBytes;
           char* hi = reinterpret_cast<char*>(b) + line * kLineBytes;
           // Dead objects were removed from the start bitmap by the sweep;
-          // their bytes are still there, so zero the hole before reuse.
-          std::memset(lo, 0, size_t(hi - lo));
+          // their bytes are still there, so zero the hole before reuse. A
+          // block never used is one hole of zero pages: writing zeros would
+          // only make the kernel supply the pages early.
+          if (!b->never_used) std::memset(lo, 0, size_t(hi - lo));
+          b->never_used = false;
           // No start bit can be set here: every object that began in a free
           // line was dead and the sweep removed its bit.
           bytes_since_gc_ += size_t(hi - lo);

@@ -2,6 +2,8 @@
 #pragma once
 
 #include <algorithm>
+#include <cstdlib>
+#include <new>
 #include <memory>
 #include <vector>
 
@@ -31,7 +33,10 @@ class SegmentedRoots : public RootScanner {
   SegmentedRoots& operator=(const SegmentedRoots&) = delete;
 
   void push_back(Value v) {
-    if (size_ == chunks_.size() * kChunk) chunks_.push_back(std::make_unique<Value[]>(kChunk));
+    if (__builtin_expect(size_ == capacity_, 0)) {
+      chunks_.push_back(new_chunk());
+      capacity_ += kChunk;
+    }
     chunks_[size_ / kChunk][size_ % kChunk] = v;
     ++size_;
   }
@@ -40,7 +45,10 @@ class SegmentedRoots : public RootScanner {
     size_ = n;
     if (scanned_ > n) scanned_ = n;
     size_t keep = (n + kChunk - 1) / kChunk + 1;  // the chunks in use and one spare
-    if (chunks_.size() > keep) chunks_.resize(keep);
+    if (chunks_.size() > keep) {
+      chunks_.resize(keep);
+      capacity_ = keep * kChunk;
+    }
   }
   size_t size() const { return size_; }
   bool empty() const { return size_ == 0; }
@@ -58,9 +66,21 @@ class SegmentedRoots : public RootScanner {
   }
 
  private:
+  // A chunk's entries are not initialised: only those below size_ are read.
+  struct FreeChunk {
+    void operator()(Value* p) const { std::free(p); }
+  };
+  using Chunk = std::unique_ptr<Value[], FreeChunk>;
+  static Chunk new_chunk() {
+    void* p = std::malloc(kChunk * sizeof(Value));
+    if (!p) throw std::bad_alloc();
+    return Chunk(static_cast<Value*>(p));
+  }
+
   Heap& heap_;
-  std::vector<std::unique_ptr<Value[]>> chunks_;
+  std::vector<Chunk> chunks_;
   size_t size_ = 0;
+  size_t capacity_ = 0;  // chunks_.size() * kChunk
   size_t scanned_ = 0;  // entries below were reported to the last collection
 };
 

@@ -221,9 +221,15 @@ Value complex_expt(Interp& I, Value base, Value e) {
 Value expt(Interp& I, Value base, Value e) {
   // fast path: a fixnum to a small non-negative fixnum power that fits
   if (base.is_fixnum() && e.is_fixnum() && e.as_fixnum() >= 0 && e.as_fixnum() < 64) {
+    // by squaring (the square is taken only while bits remain); any
+    // overflow leaves the result to the general path
     int64_t b = base.as_fixnum(), r = 1;
     bool fits = true;
-    for (int64_t k = e.as_fixnum(); k > 0 && fits; --k) fits = !__builtin_mul_overflow(r, b, &r);
+    for (int64_t k = e.as_fixnum(); k > 0 && fits;) {
+      if (k & 1) fits = !__builtin_mul_overflow(r, b, &r);
+      k >>= 1;
+      if (k > 0 && fits) fits = !__builtin_mul_overflow(b, b, &b);
+    }
     if (fits && Value::fits_fixnum(r)) return Value::fixnum(r);
   }
   check_number(I, "expt", base);

@@ -119,6 +119,12 @@ class Machine {
     return p;
   }
   Value program_from(Value thunk, const char* who) { return program_of(call0(thunk), who); }
+  // Part i of a :choose, :conc or :monitor: a thunk, or the constant program
+  // it would return (thunk_vector in program.cpp).
+  Value part_program(Value parts, size_t i, const char* who) {
+    Value t = vector_data(parts)[i];
+    return is_program(t) ? t : program_from(t, who);
+  }
   // Run the sequence (p1 p2), as a Seq node of them would run, without the node.
   void run_seq(Value p1, Value p2, bool atomic) {
     succ_ = atomic ? frame(kSuccAtomic, false, {p2, succ_}) : frame(kSuccPlus, false, {p2, succ_}, kComposeSeq);
@@ -398,7 +404,7 @@ Value Machine::run(Value program) {
             if (n > 1) {
               set_fail(frame(kFailChoose, true, {thunks, succ_, fail_, mark(), hist_len()}, 1));
             }
-            prog_ = program_from(vector_data(thunks)[0], ":choose");
+            prog_ = part_program(thunks, 0, ":choose");
             break;
           }
           case ProgKind::Conc:
@@ -408,7 +414,7 @@ Value Machine::run(Value program) {
             Value thunks = prog_op(p, 0);
             size_t n = vector_length(thunks);
             RootedValues ps(I.heap);
-            for (size_t i = 0; i < n; ++i) ps.push_back(program_from(vector_data(thunks)[i], conc ? ":conc" : ":monitor"));
+            for (size_t i = 0; i < n; ++i) ps.push_back(part_program(thunks, i, conc ? ":conc" : ":monitor"));
             if (n == 0) {
               c_ = kFalse;
               next = Next::Succ;
@@ -614,7 +620,7 @@ Value Machine::run(Value program) {
             } else {
               set_fail(fop(f, 2));
             }
-            prog_ = program_from(vector_data(thunks)[i], ":choose");
+            prog_ = part_program(thunks, i, ":choose");
             next = Next::Run;
             break;
           }

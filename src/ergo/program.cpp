@@ -6,6 +6,7 @@
 #include "ergo/bat.hpp"
 #include "print/printer.hpp"
 #include "data/port.hpp"
+#include "vm/vm.hpp"
 
 namespace ergo {
 
@@ -112,9 +113,17 @@ Value p_then(Interp& I, Value* a, int n) {
 }
 Value p_atomic(Interp& I, Value* a, int n) { return build_sequence(I, ":atomic", a[0], a + 1, n - 1, true, true); }
 
+// The parts of :choose, :conc and :monitor: a vector of thunks, except that
+// a thunk returning a constant program (a part built from constant parts)
+// is that program (see Machine::part_program); the thunks the forms
+// make are never programs themselves.
 Value thunk_vector(Interp& I, Value* a, int n) {
   Value v = I.make_vector(size_t(n), kFalse);
-  for (int i = 0; i < n; ++i) vector_data(v)[i] = a[i];
+  for (int i = 0; i < n; ++i) {
+    Value c;
+    bool constant = Vm::trivial_thunk_value(a[i], &c) && Vm::thunk_global_cell(a[i]).is_empty_slot() && is_program(c);
+    vector_data(v)[i] = constant ? c : a[i];
+  }
   return v;
 }
 Value p_choose(Interp& I, Value* a, int n) {

@@ -120,3 +120,13 @@
 (define parts-p (:when (< parts-w 2) (:act parts-w+) (:choose (:act a) (:act b))))
 (test "one when program run three times" 4 (ergo-do #:mode 'count (:begin parts-p parts-p parts-p)))
 (test "one when program, backtracking" '(parts-w+ a parts-w+ a) (ergo-do (:begin parts-p parts-p (:test (= parts-w 2)))))
+;; a :choose part naming a global program follows the global
+(define choose-part (:act a))
+(define choose-of-global (:choose choose-part (:act b)))
+(set! choose-part (:act c))
+(test "choose of a global program" '(c) (ergo-do choose-of-global))
+(test "choose of constant parts, backtracking" '(parts-w+ b)
+      (ergo-do (:begin (:choose (:act a) (:act parts-w+)) (:choose (:act b) (:act a)) (:test (= parts-w 1))
+                       (:test (eq? (car (ergo-do (:choose (:act c) (:act d)))) 'c)) (:choose :fail :nil))))
+(test "choose of constant parts, count" 6
+      (ergo-do #:mode 'count (:begin (:choose (:act a) (:act b) (:act c)) (:choose (:act a) (:act b)))))
