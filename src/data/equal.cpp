@@ -170,7 +170,14 @@ bool equal(Interp& I, Value a, Value b) {
         case Type::Box: {
           auto gx = as_generic(x), gy = as_generic(y);
           if (gx->nvals != gy->nvals) return false;
-          for (uint32_t i = 0; i < gx->nvals; ++i) todo.push(gx->vals[i], gy->vals[i]);
+          for (uint32_t i = 0; i < gx->nvals; ++i) {
+            // elements that are the same value, or not both on the heap,
+            // are decided here rather than pushed
+            Value p = gx->vals[i], q = gy->vals[i];
+            if (p == q) continue;
+            if (!p.is_object() || !q.is_object()) return false;
+            todo.push(p, q);
+          }
           break;
         }
         case Type::Struct: {

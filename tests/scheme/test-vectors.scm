@@ -134,3 +134,11 @@
 (test "vector-map sizes" #(2 4) (vector-map add #(1 2) #(1 2 3)))
 (test-error "vector-map not procedure" (vector-map 5 #(1)))
 (test "(vector-set*! (vector 1 2) 0)" (quote (exception "vector-set*!: expected an even number of association elements, but received an odd number: '(0)")) (vector-set*! (vector 1 2) 0))
+
+;; equal? on vectors decides identical and immediate elements in place
+(test "equal? vectors of mixed elements" #t (equal? (vector 1 "a" 'b #\c 2.5 (vector 'x)) (vector 1 "a" 'b #\c 2.5 (vector 'x))))
+(test "equal? vectors, differing fixnums" #f (equal? (vector 1 2) (vector 1 3)))
+(test "equal? vectors, a fixnum and a flonum" #f (equal? (vector 1) (vector 1.0)))
+(test "equal? vectors, a fixnum and a bignum" #t (equal? (vector (expt 2 70)) (vector (expt 2 70))))
+(test "equal? vectors, differing in a nested row" #f (equal? (vector (vector 'x #f) (vector 'o #f)) (vector (vector 'x #f) (vector 'o 'x))))
+(test "equal? vectors of a long list" #t (equal? (vector (iota 100)) (vector (iota 100))))
