@@ -6,6 +6,7 @@
 #include "ergo/search_record.hpp"
 #include "print/printer.hpp"
 #include "read/reader.hpp"
+#include "runtime/keyword_args.hpp"
 #include "data/port.hpp"
 #include "data/procs.hpp"
 #include "vm/vm.hpp"
@@ -119,6 +120,28 @@ class Machine {
     return p;
   }
   Value program_from(Value thunk, const char* who) { return program_of(call0(thunk), who); }
+  // Part i of a :choose, :conc or :monitor: a thunk, or the constant program
+  // it would return (thunk_vector in program.cpp).
+  Value part_program(Value parts, size_t i, const char* who) {
+    Value t = vector_data(parts)[i];
+    return is_program(t) ? t : program_from(t, who);
+  }
+  // Run the sequence (p1 p2), as a Seq node of them would run, without the node.
+  void run_seq(Value p1, Value p2, bool atomic) {
+    succ_ = atomic ? frame(kSuccAtomic, false, {p2, succ_}) : frame(kSuccPlus, false, {p2, succ_}, kComposeSeq);
+    prog_ = p1;
+  }
+  // Call the chooser of a :when, :unless or :while node, lending it slot
+  // (ErgoState::then_slot) for a body of several parts.
+  Value call_chooser(Value chooser, ErgoState::ThenSlot& slot) {
+    struct Lend {
+      ErgoState& E;
+      ErgoState::ThenSlot* saved;
+      ~Lend() { E.then_slot = saved; }
+    } lend{E, E.then_slot};
+    E.then_slot = &slot;
+    return I.call0(chooser);
+  }
   Value as_element_list(Value v, const char* who);
   // The entries of r as a list, oldest first; with release, r is emptied as
   // the list grows (its chunks freed), so the two are never both whole.
@@ -349,10 +372,13 @@ Value Machine::run(Value program) {
           case ProgKind::When:
           case ProgKind::Unless: {
             // the chooser gives the body, or #f when it is not taken
-            Value body = I.call0(prog_op(p, 0));
+            ErgoState::ThenSlot slot;
+            Value body = call_chooser(prog_op(p, 0), slot);
             if (body.is_false()) {
               c_ = kFalse;
               next = Next::Succ;
+            } else if (!slot.rest.is_false() && body == slot.first) {
+              run_seq(body, slot.rest, slot.atomic);  // the parts were checked
             } else {
               prog_ = program_of(body, prog_kind(p) == ProgKind::When ? ":when" : ":unless");
             }
@@ -379,7 +405,7 @@ Value Machine::run(Value program) {
             if (n > 1) {
               set_fail(frame(kFailChoose, true, {thunks, succ_, fail_, mark(), hist_len()}, 1));
             }
-            prog_ = program_from(vector_data(thunks)[0], ":choose");
+            prog_ = part_program(thunks, 0, ":choose");
             break;
           }
           case ProgKind::Conc:
@@ -389,7 +415,7 @@ Value Machine::run(Value program) {
             Value thunks = prog_op(p, 0);
             size_t n = vector_length(thunks);
             RootedValues ps(I.heap);
-            for (size_t i = 0; i < n; ++i) ps.push_back(program_from(vector_data(thunks)[i], conc ? ":conc" : ":monitor"));
+            for (size_t i = 0; i < n; ++i) ps.push_back(part_program(thunks, i, conc ? ":conc" : ":monitor"));
             if (n == 0) {
               c_ = kFalse;
               next = Next::Succ;
@@ -435,7 +461,7 @@ Value Machine::run(Value program) {
             Value body = I.call1(prog_op(p, 1), car(l));
             check_program(I, ":for-all", body);
             Value rest = make_program(I, ProgKind::ForAllRest, prog_name(p), {cdr(l), prog_op(p, 1)});
-            prog_ = make_seq(I, body, rest, E.begin_atomic);
+            run_seq(body, rest, E.begin_atomic);
             break;
           }
           case ProgKind::ForSome: {
@@ -455,14 +481,22 @@ Value Machine::run(Value program) {
           }
           case ProgKind::While: {
             // the chooser gives the body of the next round, or #f at the end
-            Value v = I.call0(prog_op(p, 0));
+            ErgoState::ThenSlot slot;
+            Value v = call_chooser(prog_op(p, 0), slot);
             if (v.is_false()) {
               c_ = kFalse;
               next = Next::Succ;
               break;
             }
+            bool atomic = E.begin_atomic;
+            if (!slot.rest.is_false() && v == slot.first) {
+              // (body-first body-rest p) as ((body-first body-rest) p) runs
+              run_seq(slot.rest, p, atomic);
+              run_seq(v, prog_, slot.atomic);
+              break;
+            }
             Value body = program_of(v, prog_op(p, 1).is_true() ? ":until" : ":while");
-            prog_ = make_seq(I, body, p, E.begin_atomic);
+            run_seq(body, p, atomic);
             break;
           }
           case ProgKind::Star:
@@ -485,7 +519,7 @@ Value Machine::run(Value program) {
             }
             Value body = program_from(prog_op(p, 0), ":star");
             Value rest = make_program(I, ProgKind::Repeat, prog_name(p), {prog_op(p, 0), Value::fixnum(i - 1)});
-            prog_ = make_seq(I, body, rest, E.begin_atomic);
+            run_seq(body, rest, E.begin_atomic);
             break;
           }
           case ProgKind::Wait: {
@@ -542,8 +576,14 @@ Value Machine::run(Value program) {
             }
             break;
           case kSuccAtomic:
-            prog_ = c_.is_false() ? fop(f, 0) : make_seq(I, c_, fop(f, 0), true);
-            succ_ = fop(f, 1);
+            // the remaining program c_, if any, then p2: (c_ p2) atomic
+            // would push this very frame again
+            if (c_.is_false()) {
+              prog_ = fop(f, 0);
+              succ_ = fop(f, 1);
+            } else {
+              prog_ = c_;
+            }
             next = Next::Run;
             break;
           case kSuccPlus:
@@ -581,7 +621,7 @@ Value Machine::run(Value program) {
             } else {
               set_fail(fop(f, 2));
             }
-            prog_ = program_from(vector_data(thunks)[i], ":choose");
+            prog_ = part_program(thunks, i, ":choose");
             next = Next::Run;
             break;
           }
@@ -632,21 +672,12 @@ Value Machine::run(Value program) {
 // (ergo-do [#:mode m] [#:rest seconds] program): #:rest is the pause of the
 // 'out interfaces of an online run after each action (lib/ergo/online.scm).
 Value p_ergo_do(Interp& I, Value* a, int n) {
-  Value mode = I.intern("first");
-  Value rest = kFalse;
-  Value program = kUndefined;
-  bool why = false;
-  for (int i = 0; i < n; ++i) {
-    if (is_keyword(a[i]) && i + 1 < n) {
-      std::string_view k = keyword_name(a[i]);
-      if (k == "mode") mode = a[++i];
-      else if (k == "rest") rest = a[++i];
-      else if (k == "why") why = a[++i].is_true();
-      else throw_contract(I, "ergo-do", "unknown keyword #:" + std::string(k));
-    } else {
-      program = a[i];
-    }
-  }
+  KeywordArgs kw(I, "ergo-do", a, n, {"mode", "rest", "why"});
+  if (kw.positional() != 1) throw_arity(I, a[-1], a, kw.positional());
+  Value program = a[0];
+  Value mode = kw.has("mode") ? kw.get("mode") : I.intern("first");
+  Value rest = kw.has("rest") ? kw.get("rest") : kFalse;
+  bool why = kw.flag("why", false);
   if (!is_program(program)) throw_exn(I, ExnKind::Fail, "Argument to ergo-do is not an ERGO program");
   DoMode m;
   if (mode == I.intern("first")) m = DoMode::First;

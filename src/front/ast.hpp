@@ -1,7 +1,10 @@
 // ast.hpp — the core tree that analysis produces and code generation consumes.
 #pragma once
 
+#include <cstddef>
+#include <cstdlib>
 #include <deque>
+#include <new>
 #include <memory>
 #include <vector>
 
@@ -13,8 +16,11 @@ struct LambdaNode;
 
 // A lexical variable. Its storage is decided after analysis:
 //  * slot in the frame of its owner lambda;
-//  * boxed when it is captured by a closure and may change after capture
-//    (assigned by set!, or bound by letrec/internal define);
+//  * boxed when it is assigned by set! (a re-entered continuation copies
+//    the frames of the stack back, so a variable that changes must live
+//    outside them: then the continuation sees its current value, as in
+//    Racket), or when it is captured by a closure and bound by
+//    letrec/internal define (it may change after capture);
 //  * a letrec variable bound directly to a lambda and never assigned is read
 //    inside that lambda as the running procedure itself (SELF), without
 //    capture.
@@ -26,7 +32,7 @@ struct Var {
   bool assigned = false;   // by set!
   bool letrec = false;     // may be read before initialisation
   LambdaNode* self_lambda = nullptr;
-  bool boxed() const { return captured && (assigned || letrec); }
+  bool boxed() const { return assigned || (captured && letrec); }
   bool self_valid() const { return self_lambda && !assigned; }
 };
 
@@ -129,12 +135,19 @@ struct LetrecNode : Node {
 // Owns every node and variable of one compilation.
 class AstArena {
  public:
+  AstArena() = default;
+  AstArena(const AstArena&) = delete;
+  AstArena& operator=(const AstArena&) = delete;
+  ~AstArena() {
+    for (size_t i = nodes_.size(); i-- > 0;) nodes_[i]->~Node();
+    for (char* c : chunks_) std::free(c);
+  }
   template <class T, class... A>
   T* make(A&&... a) {
-    auto p = std::make_unique<T>(std::forward<A>(a)...);
-    T* raw = p.get();
-    nodes_.push_back(std::move(p));
-    return raw;
+    static_assert(alignof(T) <= alignof(std::max_align_t));
+    T* p = new (allocate(sizeof(T))) T(std::forward<A>(a)...);
+    nodes_.push_back(p);
+    return p;
   }
   Var* var(Value name) {
     vars_.emplace_back();
@@ -143,7 +156,28 @@ class AstArena {
   }
 
  private:
-  std::vector<std::unique_ptr<Node>> nodes_;
+  // Nodes are carved from chunks (one malloc per kChunk bytes rather than
+  // one per node: the library's thousands of nodes are made and freed at
+  // every start); nodes_ lists them for their destructors.
+  static constexpr size_t kChunk = 16384;
+  void* allocate(size_t bytes) {
+    bytes = (bytes + alignof(std::max_align_t) - 1) & ~(alignof(std::max_align_t) - 1);
+    if (bytes > size_t(end_ - next_)) {
+      size_t n = bytes > kChunk ? bytes : kChunk;
+      char* c = static_cast<char*>(std::malloc(n));
+      if (!c) throw std::bad_alloc();
+      chunks_.push_back(c);
+      next_ = c;
+      end_ = c + n;
+    }
+    void* p = next_;
+    next_ += bytes;
+    return p;
+  }
+  std::vector<Node*> nodes_;
+  std::vector<char*> chunks_;
+  char* next_ = nullptr;
+  char* end_ = nullptr;
   std::deque<Var> vars_;
 };
 

@@ -10,6 +10,7 @@
 
 #include "data/procs.hpp"
 #include "print/printer.hpp"
+#include "runtime/keyword_args.hpp"
 #include "vm/vm.hpp"
 
 namespace ergo {
@@ -28,9 +29,18 @@ struct ContInfo {
   int64_t level_base_off;  // offset of the run's base in the stack
   int64_t ret_fp;          // fixnum payloads of the return info
   int64_t ret_pc;
+  uint64_t run_id;         // which run it was (Vm::run_ids_)
 };
 
 inline ContInfo* cont_info(Value k) { return reinterpret_cast<ContInfo*>(as_generic(k)->raw()); }
+
+// A procedure as Racket's application errors name it: its object name, the
+// inside of #<procedure:...>.
+std::string procedure_label(Interp& I, Value f) {
+  std::string s = print_to_string(I, f, PrintStyle::Print);
+  if (s.rfind("#<procedure:", 0) == 0 && s.back() == '>') return s.substr(12, s.size() - 13);
+  return s;
+}
 
 }  // namespace
 
@@ -74,6 +84,8 @@ Value Vm::apply(Value proc, const Value* args, int argc) {
 
   ++level_;
   level_base_ = base;
+  if (run_ids_.size() <= size_t(level_)) run_ids_.resize(size_t(level_) + 1);
+  run_ids_[size_t(level_)] = ++runs_started_;
   if (I.native_tier && is_closure(proc)) {
     // A compiled procedure (the common case of the ERGO machine's thunks):
     // straight into its machine code; the dispatch loop only if it exits
@@ -124,36 +136,52 @@ void Vm::adapt_arguments(Value callee, Value code, Value* a, int argc) {
   int npos = argc;
   if (nkeys) {
     Value kwnames = as_generic(code)->vals[kCodeKeywords];
+    auto slot_of = [&](Value key) {
+      int k = 0;
+      while (k < nkeys && vector_data(kwnames)[k] != key) ++k;
+      return k;
+    };
+    // Checked before anything moves, so that the message lists the
+    // arguments as given.
+    for (int i = 0; i < argc; ++i) {
+      if (!is_keyword(a[i]) || i + 1 >= argc) continue;
+      if (slot_of(a[i]) == nkeys) {
+        std::string msg = "application: procedure does not expect an argument with given keyword\n  procedure: ";
+        msg += procedure_label(I, callee);
+        msg += "\n  given keyword: ";
+        msg += print_to_string(I, a[i], PrintStyle::Write);
+        msg += KeywordArgs::arguments_listing(I, a, argc);
+        throw_exn(I, ExnKind::Contract, msg);
+      }
+      ++i;
+    }
+    Value req = as_generic(code)->vals[kCodeKeyRequired];
+    for (int k = 0; k < nkeys; ++k) {
+      if (!vector_data(req)[k].is_true()) continue;
+      bool given = false;
+      for (int i = 0; i + 1 < argc && !given; ++i) {
+        if (is_keyword(a[i])) given = a[i] == vector_data(kwnames)[k], ++i;
+      }
+      if (!given) {
+        std::string msg = "application: required keyword argument not supplied\n  procedure: ";
+        msg += procedure_label(I, callee);
+        msg += "\n  required keyword: ";
+        msg += print_to_string(I, vector_data(kwnames)[k], PrintStyle::Write);
+        msg += KeywordArgs::arguments_listing(I, a, argc);
+        throw_exn(I, ExnKind::Contract, msg);
+      }
+    }
     for (int k = 0; k < nkeys; ++k) kw[k] = kUnsupplied;
     int w = 0;
     for (int i = 0; i < argc; ++i) {
       if (is_keyword(a[i]) && i + 1 < argc) {
-        int k = 0;
-        while (k < nkeys && vector_data(kwnames)[k] != a[i]) ++k;
-        if (k == nkeys) {
-          std::string msg = "application: procedure does not expect an argument with given keyword\n  procedure: ";
-          msg += print_to_string(I, callee, PrintStyle::Print);
-          msg += "\n  given keyword: ";
-          msg += print_to_string(I, a[i], PrintStyle::Print);
-          throw_exn(I, ExnKind::Contract, msg);
-        }
-        kw[k] = a[i + 1];
+        kw[slot_of(a[i])] = a[i + 1];
         ++i;
       } else {
         a[w++] = a[i];
       }
     }
     npos = w;
-    Value req = as_generic(code)->vals[kCodeKeyRequired];
-    for (int k = 0; k < nkeys; ++k) {
-      if (kw[k].is_unsupplied() && vector_data(req)[k].is_true()) {
-        std::string msg = "application: required keyword argument not supplied\n  procedure: ";
-        msg += print_to_string(I, callee, PrintStyle::Print);
-        msg += "\n  required keyword: ";
-        msg += print_to_string(I, vector_data(kwnames)[k], PrintStyle::Print);
-        throw_exn(I, ExnKind::Contract, msg);
-      }
-    }
   }
   if (npos < nreq || (!ci->rest && npos > nreq + nopt)) throw_arity(I, callee, a, npos);
   for (int i = npos; i < nreq + nopt; ++i) a[i] = kUnsupplied;
@@ -227,6 +255,7 @@ Vm::Then Vm::call_other(Call& c, Value& r) {
         auto* kinfo = reinterpret_cast<ContInfo*>(k->raw());
         kinfo->level = level_;
         kinfo->level_base_off = level_base_ - stack_base_;
+        kinfo->run_id = size_t(level_) < run_ids_.size() ? run_ids_[size_t(level_)] : 0;
         kinfo->ret_fp = c.ret_fp.as_fixnum();
         kinfo->ret_pc = c.ret_pc.as_fixnum();
         slot[0] = g;
@@ -255,11 +284,14 @@ Vm::Then Vm::call_other(Call& c, Value& r) {
   if (is_type(f, Type::Continuation)) {
     r = argc == 1 ? slot[1] : I.make_values(slot + 1, size_t(argc));
     ContInfo* kinfo = cont_info(f);
-    if (kinfo->level < level_) {
-      // captured in an outer run: unwind the C++ frames of the inner runs
+    if (kinfo->level < level_ && continuation_reachable(f)) {
+      // captured in an outer run that is still running: unwind the C++
+      // frames of the inner runs
       I.inflight.set(r);
       throw ContinuationJump{f, r};
     }
+    // Otherwise the run that captured it has returned: an error raised
+    // here, where the handlers of this run see it.
     if (!captured_in_this_run(f))
       throw_exn(I, ExnKind::Contract, "continuation application: attempt to cross a continuation barrier");
     reinstate(f, c);
@@ -344,6 +376,12 @@ Value Vm::thunk_global_cell(Value thunk) {
 // ---------------------------------------------------------------------------
 // Continuations
 // ---------------------------------------------------------------------------
+
+bool Vm::continuation_reachable(Value k) const {
+  const ContInfo* kinfo = cont_info(k);
+  if (kinfo->level < level_) return run_ids_[size_t(kinfo->level)] == kinfo->run_id;
+  return captured_in_this_run(k);
+}
 
 bool Vm::captured_in_this_run(Value k) const {
   const ContInfo* kinfo = cont_info(k);

@@ -32,6 +32,13 @@
 (test "a non-program inside :begin is named" ":begin: contract violation\n  expected: ERGO program\n  given: '(note! 1)"
       (with-handlers ((exn? exn-message)) (ergo-do (:begin (note! 1) (:act a)))))
 
+;; a :test of a constant (the engine reads a constant thunk without calling it)
+(test ":test of true constants" '(inc!) (ergo-do (:begin (:test 7) (:test #t) (:test '()) (:test (void)) (:act inc!))))
+(test ":test #f fails" #f (ergo-do (:begin (:act inc!) (:test #f))))
+(define yes 'yes)
+(test ":test of a global's value" '(inc!) (ergo-do (:begin (:test yes) (:act inc!))))
+(test ":test of a false global" #f (ergo-do (:begin (:act inc!) (:test flag))))
+
 ;; choice and backtracking
 (test "choose in source order" '(a) (ergo-do (:choose (:act a) (:act b))))
 (test "backtracking restores fluents"
@@ -90,3 +97,43 @@
       '(exception ":act: expected an action, given a procedure: #<procedure:act-mistake-go!>\n  (an action with parameters is written (:act (name arg ...)))")
       (ergo-do (:act act-mistake-go!)))
 (test ":act with the parameters" '((act-mistake-go! 2)) (ergo-do (:act (act-mistake-go! 2))))
+
+;; bodies of several parts in :when, :unless, :while and :until (the machine
+;; runs them without building their sequence): the same executions, order,
+;; errors and names as (:begin p ...)
+(define-fluents parts-w 0)
+(define-action parts-w+ parts-w (+ parts-w 1))
+(test "when, three parts" '(a b c) (ergo-do (:when #t (:act a) (:act b) (:act c))))
+(test "unless, every combination" 4
+      (ergo-do #:mode 'count (:unless #f (:choose (:act a) (:act b)) (:choose (:act c) (:act d)))))
+(test "while, two parts" '(parts-w+ a parts-w+ a parts-w+ a) (ergo-do (:while (< parts-w 3) (:act parts-w+) (:act a))))
+(test "until, three parts with a choice" '(parts-w+ b parts-w+ b)
+      (ergo-do (:until (= parts-w 2) (:choose (:act parts-w+) (:act a)) (:act b) (:test (> parts-w 0)))))
+(test "when inside conc" '(a b c) (ergo-do (:conc (:when #t (:act a) (:act b)) (:act c))))
+(test "when inside conc, interleavings" 3 (ergo-do #:mode 'count (:conc (:when #t (:act a) (:act b)) (:act c))))
+(test "a search inside a when's body" '((c d) a b)
+      (let* ((inner #f)
+             (outer (ergo-do (:when #t (:act a) (begin (set! inner (ergo-do (:when #t (:act c) (:act d)))) (:act b))))))
+        (cons inner outer)))
+(test "when, a later part not a program"
+      '(exception ":begin: contract violation\n  expected: ERGO program\n  given: 'oops")
+      (ergo-do (:when #t (:act a) 'oops)))
+(test "when, the first part not a program"
+      '(exception ":begin: contract violation\n  expected: ERGO program\n  given: 'oops")
+      (ergo-do (:when #t 'oops (:act a))))
+(test "while, a part not a program"
+      '(exception ":begin: contract violation\n  expected: ERGO program\n  given: 'oops")
+      (ergo-do (:while #t (:act a) 'oops)))
+(define parts-p (:when (< parts-w 2) (:act parts-w+) (:choose (:act a) (:act b))))
+(test "one when program run three times" 4 (ergo-do #:mode 'count (:begin parts-p parts-p parts-p)))
+(test "one when program, backtracking" '(parts-w+ a parts-w+ a) (ergo-do (:begin parts-p parts-p (:test (= parts-w 2)))))
+;; a :choose part naming a global program follows the global
+(define choose-part (:act a))
+(define choose-of-global (:choose choose-part (:act b)))
+(set! choose-part (:act c))
+(test "choose of a global program" '(c) (ergo-do choose-of-global))
+(test "choose of constant parts, backtracking" '(parts-w+ b)
+      (ergo-do (:begin (:choose (:act a) (:act parts-w+)) (:choose (:act b) (:act a)) (:test (= parts-w 1))
+                       (:test (eq? (car (ergo-do (:choose (:act c) (:act d)))) 'c)) (:choose :fail :nil))))
+(test "choose of constant parts, count" 6
+      (ergo-do #:mode 'count (:begin (:choose (:act a) (:act b) (:act c)) (:choose (:act a) (:act b)))))
