@@ -194,8 +194,9 @@ bool equal(Interp& I, Value a, Value b) {
               hx->weak != hy->weak)
             return false;
           bool ok = true;
+          Value other = y;  // a structured binding cannot be captured (C++20 as clang 14 has it)
           hash_each_in(x, HashOrder::Table, [&](Value k, Value v) {
-            Value w = hash_lookup(I, y, k);
+            Value w = hash_lookup(I, other, k);
             if (w.is_undefined()) {
               ok = false;
               return false;
