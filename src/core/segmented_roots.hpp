@@ -33,10 +33,7 @@ class SegmentedRoots : public RootScanner {
   SegmentedRoots& operator=(const SegmentedRoots&) = delete;
 
   void push_back(Value v) {
-    if (__builtin_expect(size_ == capacity_, 0)) {
-      chunks_.push_back(new_chunk());
-      capacity_ += kChunk;
-    }
+    if (__builtin_expect(size_ == capacity_, 0)) grow();
     chunks_[size_ / kChunk][size_ % kChunk] = v;
     ++size_;
   }
@@ -75,6 +72,11 @@ class SegmentedRoots : public RootScanner {
     void* p = std::malloc(kChunk * sizeof(Value));
     if (!p) throw std::bad_alloc();
     return Chunk(static_cast<Value*>(p));
+  }
+
+  [[gnu::noinline]] void grow() {
+    chunks_.push_back(new_chunk());
+    capacity_ += kChunk;
   }
 
   Heap& heap_;

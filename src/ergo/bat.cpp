@@ -143,10 +143,13 @@ Value ErgoState::call_with_args(Value proc, Value action, std::initializer_list<
   Value args[10];
   int n = 0;
   for (Value b : before) args[n++] = b;
-  if (!is_pair(action)) return I.apply(proc, args, n);
-  Value l = cdr(action);
+  Value l = is_pair(action) ? cdr(action) : kNull;
   for (; is_pair(l) && n < 10; l = cdr(l)) args[n++] = car(l);
-  if (!is_pair(l)) return I.apply(proc, args, n);
+  if (!is_pair(l)) {
+    Value v;
+    if (vm_of(I).leaf_value(proc, args, n, &v)) return v;
+    return I.apply(proc, args, n);
+  }
   // many arguments (rare)
   RootedValues many(I.heap);
   for (Value b : before) many.push_back(b);
@@ -204,8 +207,32 @@ void ErgoState::change_state(Value action) {
     if (next != states) set_states(next);
     return;
   }
+  if (apply_leaf_effects(action)) return;
   ActionScope scope(*this, action, "its effects");
   apply_effects(action);
+}
+
+bool ErgoState::apply_leaf_effects(Value action) {
+  Value def = action_definition(action);
+  if (def.is_false()) return true;
+  Value effects = as_generic(def)->vals[kActEffects];
+  size_t n = vector_length(effects) / 2;
+  if (n == 0) return true;
+  constexpr size_t kMost = 8;
+  // sequential effects see the stores before them: only one of them here
+  if (n > kMost || (n > 1 && reinterpret_cast<ActionInfo*>(as_generic(def)->raw())->sequential)) return false;
+  Value args[kMost];
+  int argc = 0;
+  for (Value l = is_pair(action) ? cdr(action) : kNull; is_pair(l); l = cdr(l)) {
+    if (argc == int(kMost)) return false;
+    args[argc++] = car(l);
+  }
+  Vm& vm = vm_of(I);
+  Value values[kMost];
+  for (size_t i = 0; i < n; ++i)
+    if (!vm.leaf_value(vector_data(effects)[2 * i + 1], args, argc, &values[i])) return false;
+  for (size_t i = 0; i < n; ++i) set_fluent(vector_data(effects)[2 * i], values[i]);
+  return true;
 }
 
 // ---------------------------------------------------------------------------

@@ -228,6 +228,10 @@ class ErgoState : public Interp::Extension, public RootScanner {
   Value action_definition_slow(Value name);
   std::unordered_map<uint64_t, size_t> fluent_index_;  // cell bits -> index in fluents
   void apply_effects(Value action);
+  // The effects of action when every one is a leaf of its arguments
+  // (Vm::leaf_value): computed without a call, and so without an error to
+  // name the action in. False, with nothing changed, when one is not.
+  bool apply_leaf_effects(Value action);
   // apply a definition's procedure to the action's arguments
   Value call_with_args(Value proc, Value action, std::initializer_list<Value> before = {});
 };

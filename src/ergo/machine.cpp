@@ -20,11 +20,20 @@ namespace ergo {
 // continuation (where to backtrack), and the history of actions.
 //
 // Both continuations are immutable linked frames (ErgoFrame objects), so a
-// choice point captures them by reference. A choice point also records the
-// trail mark and the history length; backtracking to it undoes the fluent
-// changes above the mark. No C++ recursion happens per step: Scheme code
-// (conditions, action expressions, procedures returning programs) is called
-// through Interp::apply and returns before the next step.
+// choice point captures them by reference. (One exception: backtracking to
+// a :choose's choice point with alternatives left moves it to the next one
+// in place, since then nothing but fail_ leads to it; not in a branching
+// run, whose splits keep failure continuations.) A choice point also
+// records the trail mark and the history length; backtracking to it undoes
+// the fluent changes above the mark. No C++ recursion happens per step:
+// Scheme code (conditions, action expressions, procedures returning
+// programs) is called through Interp::apply and returns before the next
+// step, or, when it is a leaf (one fixnum operation of constants, fluents
+// and variables: Vm::leaf_value), is evaluated without a call.
+//
+// A step (:act, :test) that starts an atomic sequence is made at once, and
+// the rest of the sequence runs after it with the same continuations: no
+// success frame is pushed only to be popped by the step (run_seq_now).
 //
 // Sequences are atomic (the continuation runs the rest at once) until a :conc
 // or :monitor starts; then they are divisible: after each part the remaining
@@ -72,7 +81,7 @@ inline uint32_t frame_small(Value f) { return uint32_t(as_generic(f)->payload() 
 class Machine {
  public:
   Machine(Interp& I, DoMode mode, OnlineHooks* online, BranchHooks* branch, size_t trail_base)
-      : I(I), E(ergo_state(I)), mode_(mode), online_(online), branch_(branch), trail_base_(trail_base), hist_(I.heap),
+      : I(I), E(ergo_state(I)), vm_(vm_of(I)), mode_(mode), online_(online), branch_(branch), trail_base_(trail_base), hist_(I.heap),
         splits_(I.heap), chains_(I.heap),
         rec_(I, branch ? "ergo-gendo" : "ergo-do", mode == DoMode::First || mode == DoMode::Count || branch) {
     if (online) rec_.set_online();
@@ -83,6 +92,10 @@ class Machine {
   void finish(Value result) { rec_.finish(mode_ == DoMode::Count ? result.as_fixnum() > 0 : !result.is_false()); }
 
  private:
+  // What the loop of run does next: run prog_, hand c_ to succ_, backtrack
+  // to fail_, or return.
+  enum class Next { Run, Succ, Fail, Done };
+
   Value frame(FrameKind k, bool choice, std::initializer_list<Value> ops, uint32_t small = 0) {
     Generic* g = I.heap.make_generic(kTypeErgoFrame, uint32_t(ops.size()), 0);
     g->set_payload(uint64_t(k) | uint64_t(choice) << 8 | uint64_t(small) << 16);
@@ -110,9 +123,11 @@ class Machine {
     }
   }
 
+  // A thunk's value; straight-line thunks (a constant, a fluent, a
+  // comparison) are evaluated without entering the VM (Vm::leaf_value).
   Value call0(Value thunk) {
     Value v;
-    if (Vm::trivial_thunk_value(thunk, &v)) return v;
+    if (vm_.leaf_value(thunk, nullptr, 0, &v)) return v;
     return I.call0(thunk);
   }
   Value program_of(Value p, const char* who) {
@@ -131,6 +146,26 @@ class Machine {
     succ_ = atomic ? frame(kSuccAtomic, false, {p2, succ_}) : frame(kSuccPlus, false, {p2, succ_}, kComposeSeq);
     prog_ = p1;
   }
+  // Run the sequence (p1 p2) now: what the machine does next. When p1 is a
+  // step (:act or :test) of an atomic sequence, the step is made at once
+  // and p2 runs after it with the same continuations, without the success
+  // frame that would only hand it p2 (a step succeeds with nothing left).
+  // Not in a branching run, where a step records its continuation (kSplit).
+  Next run_seq_now(Value p1, Value p2, bool atomic) {
+    if (atomic && !branch_ && is_step_node(p1)) {
+      Next n = run_step_node(p1);
+      if (n == Next::Succ) {
+        prog_ = p2;
+        return Next::Run;
+      }
+      return n;
+    }
+    run_seq(p1, p2, atomic);
+    return Next::Run;
+  }
+  static bool is_step_node(Value p) { return prog_kind(p) == ProgKind::Act || prog_kind(p) == ProgKind::Test; }
+  // An :act or :test node: its step. Succ (with nothing left) or Fail.
+  Next run_step_node(Value p);
   // Call the chooser of a :when, :unless or :while node, lending it slot
   // (ErgoState::then_slot) for a body of several parts.
   Value call_chooser(Value chooser, ErgoState::ThenSlot& slot) {
@@ -149,7 +184,6 @@ class Machine {
   Value compose(int how, Value c, Value p);
 
   // A step: the action a (or #f for a test) is performed if legal.
-  enum class Next { Run, Succ, Fail, Done };
   Next step(Value action);
   Next final();
   // Branching runs: enter group `index` of a split made at history position
@@ -159,6 +193,7 @@ class Machine {
 
   Interp& I;
   ErgoState& E;
+  Vm& vm_;  // of the thread running the machine
   DoMode mode_;
   OnlineHooks* online_;
   BranchHooks* branch_;
@@ -209,6 +244,9 @@ Value Machine::compose(int how, Value c, Value p) {
 }
 
 Machine::Next Machine::step(Value a) {
+  // A run may make millions of steps without entering the VM (its tests and
+  // effects evaluated as leaves): breaks and the step budget are seen here.
+  vm_.poll_safe_point();
   if (online_) online_->apply_exogenous();
   if (a.is_false()) {
     if (online_) {
@@ -239,6 +277,24 @@ Machine::Next Machine::step(Value a) {
   c_ = kFalse;
   rec_.step(hist_.size());
   return Next::Succ;
+}
+
+Machine::Next Machine::run_step_node(Value p) {
+  if (prog_kind(p) == ProgKind::Test) {
+    Value v = call0(prog_op(p, 0));
+    if (!v.is_false()) return step(kFalse);
+    why(FailCause::Test, kFalse, prog_op(p, 0));
+    return Next::Fail;
+  }
+  Value a = call0(prog_op(p, 0));
+  // (:act go!) where go! takes parameters gives the procedure that makes
+  // go! actions: a mistake, not an action
+  if (is_procedure_value(I, a))
+    throw_contract(I, ":act", "expected an action, given a procedure: " + print_to_string(I, a, PrintStyle::Print) +
+                                  "\n  (an action with parameters is written (:act (name arg ...)))");
+  Next next = step(a);
+  if (next == Next::Fail) why(FailCause::Prereq, a, prog_op(p, 0));
+  return next;
 }
 
 void Machine::enter_group(size_t pos, Value a, Value groups, int64_t index, Value succ, Value fail) {
@@ -338,24 +394,10 @@ Value Machine::run(Value program) {
             why(FailCause::FailNode);
             next = Next::Fail;
             break;
-          case ProgKind::Test: {
-            Value v = call0(prog_op(p, 0));
-            if (v.is_false()) why(FailCause::Test, kFalse, prog_op(p, 0));
-            next = v.is_false() ? Next::Fail : step(kFalse);
+          case ProgKind::Test:
+          case ProgKind::Act:
+            next = run_step_node(p);
             break;
-          }
-          case ProgKind::Act: {
-            Value a = call0(prog_op(p, 0));
-            // (:act go!) where go! takes parameters gives the procedure
-            // that makes go! actions: a mistake, not an action
-            if (is_procedure_value(I, a))
-              throw_contract(I, ":act", "expected an action, given a procedure: " +
-                                            print_to_string(I, a, PrintStyle::Print) +
-                                            "\n  (an action with parameters is written (:act (name arg ...)))");
-            next = step(a);
-            if (next == Next::Fail) why(FailCause::Prereq, a, prog_op(p, 0));
-            break;
-          }
           case ProgKind::Pre:
             call0(prog_op(p, 0));
             c_ = kFalse;
@@ -378,7 +420,7 @@ Value Machine::run(Value program) {
               c_ = kFalse;
               next = Next::Succ;
             } else if (!slot.rest.is_false() && body == slot.first) {
-              run_seq(body, slot.rest, slot.atomic);  // the parts were checked
+              next = run_seq_now(body, slot.rest, slot.atomic);  // the parts were checked
             } else {
               prog_ = program_of(body, prog_kind(p) == ProgKind::When ? ":when" : ":unless");
             }
@@ -388,12 +430,7 @@ Value Machine::run(Value program) {
             prog_ = program_from(prog_op(p, 0), ":let");
             break;
           case ProgKind::Seq:
-            if (prog_op(p, 2).is_true()) {
-              succ_ = frame(kSuccAtomic, false, {prog_op(p, 1), succ_});
-            } else {
-              succ_ = frame(kSuccPlus, false, {prog_op(p, 1), succ_}, kComposeSeq);
-            }
-            prog_ = prog_op(p, 0);
+            next = run_seq_now(prog_op(p, 0), prog_op(p, 1), prog_op(p, 2).is_true());
             break;
           case ProgKind::Choose: {
             Value thunks = prog_op(p, 0);
@@ -461,7 +498,7 @@ Value Machine::run(Value program) {
             Value body = I.call1(prog_op(p, 1), car(l));
             check_program(I, ":for-all", body);
             Value rest = make_program(I, ProgKind::ForAllRest, prog_name(p), {cdr(l), prog_op(p, 1)});
-            run_seq(body, rest, E.begin_atomic);
+            next = run_seq_now(body, rest, E.begin_atomic);
             break;
           }
           case ProgKind::ForSome: {
@@ -492,11 +529,11 @@ Value Machine::run(Value program) {
             if (!slot.rest.is_false() && v == slot.first) {
               // (body-first body-rest p) as ((body-first body-rest) p) runs
               run_seq(slot.rest, p, atomic);
-              run_seq(v, prog_, slot.atomic);
+              next = run_seq_now(v, prog_, slot.atomic);
               break;
             }
             Value body = program_of(v, prog_op(p, 1).is_true() ? ":until" : ":while");
-            run_seq(body, p, atomic);
+            next = run_seq_now(body, p, atomic);
             break;
           }
           case ProgKind::Star:
@@ -519,7 +556,7 @@ Value Machine::run(Value program) {
             }
             Value body = program_from(prog_op(p, 0), ":star");
             Value rest = make_program(I, ProgKind::Repeat, prog_name(p), {prog_op(p, 0), Value::fixnum(i - 1)});
-            run_seq(body, rest, E.begin_atomic);
+            next = run_seq_now(body, rest, E.begin_atomic);
             break;
           }
           case ProgKind::Wait: {
@@ -617,7 +654,14 @@ Value Machine::run(Value program) {
             uint32_t i = frame_small(f);
             succ_ = fop(f, 1);
             if (size_t(i + 1) < vector_length(thunks)) {
-              set_fail(frame(kFailChoose, true, {thunks, succ_, fop(f, 2), fop(f, 3), fop(f, 4)}, i + 1));
+              if (branch_) {
+                set_fail(frame(kFailChoose, true, {thunks, succ_, fop(f, 2), fop(f, 3), fop(f, 4)}, i + 1));
+              } else {
+                // Only fail_ leads to f (the frames above it are gone): it
+                // takes the next alternative in place. (A branching run's
+                // splits keep failure continuations: there a new frame.)
+                as_generic(f)->set_payload(uint64_t(kFailChoose) | uint64_t(1) << 8 | uint64_t(i + 1) << 16);
+              }
             } else {
               set_fail(fop(f, 2));
             }

@@ -9,6 +9,7 @@
 #include <cstring>
 
 #include "data/procs.hpp"
+#include "front/compiler.hpp"
 #include "print/printer.hpp"
 #include "runtime/keyword_args.hpp"
 #include "vm/vm.hpp"
@@ -362,6 +363,124 @@ bool Vm::trivial_thunk_value(Value thunk, Value* out) {
     case OP_VOID: *out = kVoid; return true;
     default: return false;
   }
+}
+
+// A leaf: at most kLeafWords instruction words without calls or backward
+// jumps, each pushing an operand (a constant, a global, a parameter, a free
+// variable), applying an inline fixnum primitive to the top, jumping
+// forward (JUMP, JUMPF), or returning the one value on the stack. So a
+// leaf always ends, within kLeafWords steps. Only fixnum arithmetic that
+// stays a fixnum and comparisons of fixnums are done here; an inline
+// primitive whose global no longer holds the builtin, an unbound global or
+// any other operand makes it no leaf (the call then does the general thing,
+// errors included). Evaluating a leaf has no effect, so giving up half-way
+// is safe.
+namespace {
+constexpr uint32_t kLeafWords = 8;
+
+// The fixnum operation of an inline primitive on x and y: false when it is
+// none of them or its result is no fixnum.
+inline bool leaf_binary(Op op, int64_t x, int64_t y, Value* r) {
+  switch (op) {
+    case OP_P_ADD:
+    case OP_P_SUB: {
+      int64_t z = op == OP_P_ADD ? x + y : x - y;
+      if (!Value::fits_fixnum(z)) return false;
+      *r = Value::fixnum(z);
+      return true;
+    }
+    case OP_P_LT: *r = Value::boolean(x < y); return true;
+    case OP_P_GT: *r = Value::boolean(x > y); return true;
+    case OP_P_LE: *r = Value::boolean(x <= y); return true;
+    case OP_P_GE: *r = Value::boolean(x >= y); return true;
+    case OP_P_NUMEQ: *r = Value::boolean(x == y); return true;
+    default: return false;
+  }
+}
+
+// The value an operand instruction pushes (a global, a fixnum, a constant,
+// a parameter, a free variable); false for any other instruction.
+inline bool leaf_operand(uint32_t w, const Value* K, Value proc, const Value* args, int argc, Value* v) {
+  switch (insn_op(w)) {
+    case OP_GREF: *v = cell_value(K[insn_ua(w)]); return !v->is_undefined();
+    case OP_FIXNUM: *v = Value::fixnum(insn_a(w)); return true;
+    case OP_CONST: *v = K[insn_ua(w)]; return true;
+    case OP_LREF:
+      if (insn_ua(w) >= uint32_t(argc)) return false;
+      *v = args[insn_ua(w)];
+      return true;
+    case OP_FREF: *v = closure_free(proc)[insn_ua(w)]; return true;
+    case OP_TRUE: *v = kTrue; return true;
+    case OP_FALSE: *v = kFalse; return true;
+    case OP_NIL: *v = kNull; return true;
+    case OP_VOID: *v = kVoid; return true;
+    default: return false;
+  }
+}
+}  // namespace
+
+bool Vm::leaf_value(Value proc, const Value* args, int argc, Value* out) const {
+  if (!is_closure(proc)) return false;
+  const CodeInfo* ci = code_info(closure_code(proc));
+  if (ci->ninsns > kLeafWords || !ci->simple || argc != int(ci->nreq)) return false;
+  const Value* K = ci->consts;
+  const uint32_t* pc = ci->insns;
+  // the commonest leaves straight: an operand, and (op a b)
+  if (ci->ninsns == 2 && insn_op(pc[1]) == OP_RETURN) return leaf_operand(pc[0], K, proc, args, argc, out);
+  if (ci->ninsns == 4 && insn_op(pc[3]) == OP_RETURN) {
+    Op op = insn_op(pc[2]);
+    Value a, b;
+    if (op >= OP_P_ADD && op <= OP_P_NUMEQ && leaf_operand(pc[0], K, proc, args, argc, &a) &&
+        leaf_operand(pc[1], K, proc, args, argc, &b) && a.is_fixnum() && b.is_fixnum() &&
+        cell_value(K[insn_ua(pc[2])]) == I.compiler().inline_originals()[op])
+      return leaf_binary(op, a.as_fixnum(), b.as_fixnum(), out);
+  }
+  const uint32_t* end = pc + ci->ninsns;
+  Value st[kLeafWords];
+  int n = 0;
+  while (pc < end) {
+    uint32_t w = *pc++;
+    Op op = insn_op(w);
+    switch (op) {
+      case OP_GREF:
+      case OP_FIXNUM:
+      case OP_CONST:
+      case OP_LREF:
+      case OP_FREF:
+      case OP_TRUE:
+      case OP_FALSE:
+      case OP_NIL:
+      case OP_VOID:
+        if (!leaf_operand(w, K, proc, args, argc, &st[n++])) return false;
+        continue;
+      case OP_JUMP:
+      case OP_JUMPF:
+        if (insn_a(w) < 0 || (op == OP_JUMPF && n < 1)) return false;
+        if (op == OP_JUMP || st[--n].is_false()) pc += insn_a(w);
+        continue;
+      case OP_RETURN:
+        if (n != 1) return false;
+        *out = st[0];
+        return true;
+      default: break;
+    }
+    // an inline primitive of fixnums
+    if (op < OP_P_CAR || op >= OP_P_HALT || cell_value(K[insn_ua(w)]) != I.compiler().inline_originals()[op])
+      return false;
+    if (op == OP_P_ADD1 || op == OP_P_SUB1 || op == OP_P_ZEROP) {
+      if (n < 1 || !st[n - 1].is_fixnum()) return false;
+      int64_t x = st[n - 1].as_fixnum();
+      if (op == OP_P_ZEROP) st[n - 1] = Value::boolean(x == 0);
+      else if (op == OP_P_ADD1 ? x >= Value::kFixMax : x <= Value::kFixMin) return false;
+      else st[n - 1] = Value::fixnum(op == OP_P_ADD1 ? x + 1 : x - 1);
+      continue;
+    }
+    if (n < 2 || !st[n - 1].is_fixnum() || !st[n - 2].is_fixnum()) return false;
+    Value r;
+    if (!leaf_binary(op, st[n - 2].as_fixnum(), st[n - 1].as_fixnum(), &r)) return false;
+    st[--n - 1] = r;
+  }
+  return false;
 }
 
 Value Vm::thunk_global_cell(Value thunk) {

@@ -61,6 +61,18 @@ class Vm final : public Evaluator, public RootScanner {
   // When calling the thunk would only read one global variable, its cell;
   // otherwise an empty Value.
   static Value thunk_global_cell(Value thunk);
+  // When calling proc with args would only run straight-line code (see
+  // calls.cpp) computing a fixnum or a boolean from constants, globals,
+  // parameters and free variables, store its value in *out and return true:
+  // callers that make millions of such calls (the ERGO machine's tests and
+  // effects) skip the VM entry. False whenever the call could do anything
+  // else (an error, a bignum, a redefined operator): then make the call.
+  bool leaf_value(Value proc, const Value* args, int argc, Value* out) const;
+  // A safe point (breaks, the step budget, other threads) for C++ loops
+  // that run Scheme code without always entering the VM.
+  void poll_safe_point() {
+    if (__builtin_expect(attention_pending(), 0)) I.safe_point();
+  }
 
   // Dynamic state of the thread.
   Value handlers = kNull;  // exception handler procedures, innermost first

@@ -137,3 +137,32 @@
                        (:test (eq? (car (ergo-do (:choose (:act c) (:act d)))) 'c)) (:choose :fail :nil))))
 (test "choose of constant parts, count" 6
       (ergo-do #:mode 'count (:begin (:choose (:act a) (:act b) (:act c)) (:choose (:act a) (:act b)))))
+
+;; Tests, effects and loop conditions that are one fixnum operation are
+;; computed without a call (Vm::leaf_value); they mean what the call means.
+(define-fluents leaf-n 0 leaf-big (- (expt 2 61) 2) leaf-x 1.5)
+(define-action leaf-inc! leaf-n (+ leaf-n 1))
+(define-action (leaf-add! k) leaf-n (+ leaf-n k))
+(define-action leaf-grow! leaf-big (+ leaf-big 1))
+(define-action leaf-half! leaf-x (+ leaf-x 1))
+(define-action leaf-bad! leaf-n (+ leaf-n 'one))
+(test "a leaf effect" '(leaf-inc! leaf-inc!) (ergo-do (:begin (:act leaf-inc!) (:act leaf-inc!) (:test (= leaf-n 2)))))
+(test "a leaf effect of a parameter" '((leaf-add! 5)) (ergo-do (:begin (:act (leaf-add! 5)) (:test (= leaf-n 5)))))
+(test "a leaf effect past the fixnums" '(leaf-grow! leaf-grow! leaf-grow!)
+      (ergo-do (:begin (:act leaf-grow!) (:act leaf-grow!) (:act leaf-grow!) (:test (= leaf-big (+ (expt 2 61) 1))))))
+(test "a leaf effect of a flonum" '(leaf-half!) (ergo-do (:begin (:act leaf-half!) (:test (= leaf-x 2.5)))))
+(test "a failing effect still names its action" #t
+      (with-handlers ((exn:fail? (lambda (e) (regexp-match? #rx"in action: leaf-bad!" (exn-message e)))))
+        (ergo-do (:act leaf-bad!))))
+(test "a leaf :while condition" 3 (length (ergo-do (:while (< leaf-n 3) (:act leaf-inc!)))))
+(test "a leaf :until condition of a free variable" 4
+      (let ((k 4)) (length (ergo-do (:until (= leaf-n k) (:act leaf-inc!))))))
+(test "a leaf test, backtracking" '((leaf-add! 2) (leaf-add! 2))
+      (ergo-do (:begin (:choose (:act (leaf-add! 2)) (:act leaf-inc!)) (:choose (:act leaf-inc!) (:act (leaf-add! 2)))
+                       (:test (> leaf-n 3)) (:test (<= leaf-n 4)))))
+;; a leaf follows a redefined operator (as the call does)
+(define leaf-saved+ +)
+(set! + (lambda (a b) (leaf-saved+ a b 10)))
+(test "a leaf effect with + redefined" '(leaf-inc!) (ergo-do (:begin (:act leaf-inc!) (:test (= leaf-n 11)))))
+(set! + leaf-saved+)
+(test "a leaf effect with + restored" '(leaf-inc!) (ergo-do (:begin (:act leaf-inc!) (:test (= leaf-n 1)))))
