@@ -16,7 +16,6 @@ namespace ergo {
 
 namespace {
 
-constexpr size_t kEntriesKept = 8;
 constexpr size_t kCodesWalked = 64;    // procedures looked into for the fluents a condition reads
 constexpr size_t kValueChars = 60;     // a fluent's value is cut there
 
@@ -214,6 +213,7 @@ void SearchRecorder::record(FailCause cause, size_t depth, const std::function<V
     r.entries.clear();
     r.more = 0;
     r.values.clear();
+    entry_procs_ = 0;
     if (!r.online) {
       r.path.clear();
       size_t from = depth > kPathKept ? depth - kPathKept : 0;
@@ -250,6 +250,7 @@ void SearchRecorder::record(FailCause cause, size_t depth, const std::function<V
     r.values.push_back(cell_value(c));
   }
   r.entries.push_back(e);
+  entry_procs_ |= proc_bit(proc);
 }
 
 void SearchRecorder::finish(bool found, bool print) {

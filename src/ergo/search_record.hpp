@@ -65,6 +65,7 @@ struct SearchReport {
 class SearchRecorder {
  public:
   static constexpr size_t kPathKept = 40;
+  static constexpr size_t kEntriesKept = 8;  // distinct failures kept at the deepest depth
 
   // who names the search in the report and the progress line; progress:
   // draw the progress line (standard error a terminal, after a second).
@@ -80,7 +81,15 @@ class SearchRecorder {
   // A branch failed after the `depth` actions path_at(0) .. path_at(depth - 1).
   template <class PathAt>
   void failed(FailCause cause, size_t depth, const PathAt& path_at, Value subject = kFalse, Value proc = kFalse) {
-    if (depth >= report_->deepest) record(cause, depth, std::function<Value(size_t)>(path_at), subject, proc);
+    if (depth < report_->deepest) return;
+    // At the deepest depth with every entry taken, a failure none of whose
+    // procedures it shares is one more (the common case of a long search:
+    // each (:act a) has a fresh thunk), counted without a call.
+    if (depth == report_->deepest && report_->entries.size() >= kEntriesKept && !(entry_procs_ & proc_bit(proc))) {
+      ++report_->more;
+      return;
+    }
+    record(cause, depth, std::function<Value(size_t)>(path_at), subject, proc);
   }
   // The search is an online run (its path is what was performed).
   void set_online() { report_->online = true; }
@@ -95,6 +104,7 @@ class SearchRecorder {
 
  private:
   void record(FailCause cause, size_t depth, const std::function<Value(size_t)>& path_at, Value subject, Value proc);
+  static uint64_t proc_bit(Value proc) { return uint64_t(1) << ((proc.bits() * 0x9e3779b97f4a7c15ULL) >> 58); }
   void print_explanation(const SearchReport& r);  // on standard error
 
   Interp& I;
@@ -104,6 +114,7 @@ class SearchRecorder {
   size_t performed_ = 0;
   std::unique_ptr<SearchReport> report_;
   ProgressLine progress_;
+  uint64_t entry_procs_ = 0;  // the proc_bit of every entry of report_
 };
 
 // The explanation of a report, as #:why prints it.

@@ -34,7 +34,8 @@ struct OneWorld {
 
 WorldTable::WorldTable(Interp& interp, Order order, bool belief_legal)
     : I(interp), E(ergo_state(interp)), order_(order), belief_legal_(belief_legal), width_(E.fluents.size()), rows_roots_(interp.heap),
-      actions_roots_(interp.heap), results_roots_(interp.heap) {
+      actions_roots_(interp.heap), results_roots_(interp.heap), seen_objects_(interp.heap) {
+  seen_objects_.vec().assign(kSeenSlots, kFalse);
   bstart_.push_back(0);
 }
 
@@ -117,29 +118,28 @@ void WorldTable::load(int32_t w) {
 
 
 int32_t WorldTable::intern_action(Value a) {
-  // the same object again (actions_roots_ keeps every object seen alive, so
-  // its address cannot be taken by another)
-  SeenSlot& slot = seen_cache_[(a.bits() >> 4) & 1023];
-  if (slot.bits == a.bits()) return slot.id;
-  if (const int32_t* seen = action_seen_.find(a.bits())) {
-    slot = SeenSlot{a.bits(), *seen};
-    return *seen;
-  }
-  uint64_t h = value_hash(a);
+  size_t seen = (a.bits() >> 4) & (kSeenSlots - 1);
+  if (seen_ids_[seen] >= 0 && seen_objects_[seen] == a) return seen_ids_[seen];
   int32_t id = -1;
-  const int32_t* head = action_index_.find(h);
-  for (int32_t i = head ? *head : -1; i >= 0 && id < 0; i = action_chain_[size_t(i)])
-    if (equal(I, actions_[size_t(i)], a)) id = i;
-  if (id < 0) {
-    id = int32_t(actions_.size());
-    actions_.push_back(a);
-    action_chain_.push_back(head ? *head : -1);
-    action_index_.slot(h, id) = id;
-    world_acts_.emplace_back();
+  if (const int32_t* rep = representative_.find(a.bits())) {
+    id = *rep;
+  } else {
+    uint64_t h = value_hash(a);
+    const int32_t* head = action_index_.find(h);
+    for (int32_t i = head ? *head : -1; i >= 0 && id < 0; i = action_chain_[size_t(i)])
+      if (equal(I, actions_[size_t(i)], a)) id = i;
+    if (id < 0) {
+      id = int32_t(actions_.size());
+      actions_.push_back(a);
+      actions_roots_.push_back(a);
+      action_chain_.push_back(head ? *head : -1);
+      action_index_.slot(h, id) = id;
+      representative_.slot(a.bits(), id);
+      world_acts_.emplace_back();
+    }
   }
-  actions_roots_.push_back(a);
-  action_seen_.slot(a.bits(), id);
-  slot = SeenSlot{a.bits(), id};
+  seen_objects_[seen] = a;
+  seen_ids_[seen] = id;
   return id;
 }
 

@@ -139,7 +139,7 @@ class WorldTable {
   std::vector<Value> rows_;
   std::unordered_multimap<uint64_t, int32_t> row_index_;
 
-  AppendOnlyRoots actions_roots_;
+  AppendOnlyRoots actions_roots_;  // keeps actions_ alive
   std::vector<Value> actions_;
   KeyMap action_index_;               // hash -> the latest action with it
   std::vector<int32_t> action_chain_;  // action -> an earlier one with its hash, or -1
@@ -158,14 +158,14 @@ class WorldTable {
   // -2 not computed, -1 not legal, -3 legal with the partition not
   // computed, else the offset in groups_ of [count, then count Groups].
   KeyMap bact_;
-  // actions by identity (each kept in actions_roots_), before equal?; a
-  // direct-mapped cache in front
-  KeyMap action_seen_;
-  struct SeenSlot {
-    uint64_t bits = 0;
-    int32_t id = -1;
-  };
-  std::vector<SeenSlot> seen_cache_ = std::vector<SeenSlot>(1024);
+  // actions by identity, before equal?: a direct-mapped cache whose slots
+  // keep their objects alive (seen_objects_), so that no other object can
+  // take a cached address; objects that leave it may be collected (a
+  // program that builds its actions afresh keeps only the first of each)
+  static constexpr size_t kSeenSlots = 1024;
+  KeyMap representative_;  // actions_ by identity (they live as long as the table)
+  RootedValues seen_objects_;
+  std::vector<int32_t> seen_ids_ = std::vector<int32_t>(kSeenSlots, -1);
   std::vector<int32_t> groups_;
 
   // scratch for partitions

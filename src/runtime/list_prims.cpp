@@ -153,16 +153,31 @@ void elements(Value l, RootedValues& out) {
   for (; is_pair(l); l = cdr(l)) out.push_back(car(l));
 }
 
+// A fresh list of the first n elements of l (which has at least n pairs),
+// ending in tail. l keeps the elements alive; short prefixes are gathered on
+// the C++ stack (scanned conservatively), longer ones in rooted storage.
+Value copy_prefix(Interp& I, Value l, size_t n, Value tail) {
+  constexpr size_t kOnStack = 64;
+  if (n <= kOnStack) {
+    alignas(Value) unsigned char room[kOnStack * sizeof(Value)];  // left uninitialized
+    Value* items = reinterpret_cast<Value*>(room);
+    for (size_t i = 0; i < n; ++i, l = cdr(l)) items[i] = car(l);
+    return I.list_from(items, n, tail);
+  }
+  RootedValues items(I.heap);
+  for (size_t i = 0; i < n; ++i, l = cdr(l)) items.push_back(car(l));
+  return I.list_from(items.vec().data(), n, tail);
+}
+
 Value p_append(Interp& I, Value* a, int n) {
   if (n == 0) return kNull;
   for (int i = 0; i < n - 1; ++i)
     if (!is_list(I, a[i])) throw_wrong_type(I, "append", "list?", a[i]);
   Value result = a[n - 1];
-  RootedValues items(I.heap);
   for (int i = n - 1; i-- > 0;) {
-    items.clear();
-    elements(a[i], items);
-    result = I.list_from(items.vec().data(), items.size(), result);
+    size_t len = 0;
+    for (Value l = a[i]; is_pair(l); l = cdr(l)) ++len;
+    result = copy_prefix(I, a[i], len, result);
   }
   return result;
 }
@@ -284,9 +299,10 @@ Value split_prefix(Interp& I, const char* who, Value l, int64_t n, RootedValues&
 
 Value p_take(Interp& I, Value* a, int argc) {
   int64_t n = count_arg(I, "take", a, argc);
-  RootedValues prefix(I.heap);
-  split_prefix(I, "take", a[0], n, prefix);
-  return I.list_from(prefix.vec().data(), prefix.size());
+  Value x = a[0];
+  for (int64_t i = 0; i < n; ++i, x = cdr(x))
+    if (!is_pair(x)) too_short(I, "take", n, a[0]);
+  return copy_prefix(I, a[0], size_t(n), kNull);
 }
 
 Value p_drop(Interp& I, Value* a, int argc) {

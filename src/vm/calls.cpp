@@ -355,6 +355,7 @@ bool Vm::trivial_thunk_value(Value thunk, Value* out) {
       return true;
     }
     case OP_CONST: *out = ci->consts[insn_ua(w)]; return true;
+    case OP_FREF: *out = closure_free(thunk)[insn_ua(w)]; return true;  // a captured variable never set!
     case OP_FIXNUM: *out = Value::fixnum(insn_a(w)); return true;
     case OP_TRUE: *out = kTrue; return true;
     case OP_FALSE: *out = kFalse; return true;

@@ -55,8 +55,8 @@ class Vm final : public Evaluator, public RootScanner {
 
   void scan_roots(Heap& heap) override;
 
-  // When calling the thunk would only read a global variable or a constant,
-  // store that value in *out and return true (callers skip the VM entry).
+  // When calling the thunk would only read a global variable, a constant or
+  // a captured variable that is never assigned (as in (:act a)), store that value in *out and return true (callers skip the VM entry).
   static bool trivial_thunk_value(Value thunk, Value* out);
   // When calling the thunk would only read one global variable, its cell;
   // otherwise an empty Value.
