@@ -1,4 +1,4 @@
-// fsa_search.hpp — the explicit-stack search for an FSA plan that ergo-genplan and ergo-gendo share, generic in the planner's node.
+// fsa_search.hpp — the explicit-stack search for an FSA plan that ergo-genplan and ergo-gendo share, generic in the planner's steps.
 #pragma once
 
 #include <algorithm>
@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "ergo/fsa.hpp"
+#include "ergo/fsa_steps.hpp"
 #include "ergo/progress_line.hpp"
 
 namespace ergo {
@@ -28,22 +29,16 @@ namespace ergo {
 // trail, the frames, the action lists and the planner's own arenas (its
 // Mark) back to their sizes at its creation. No recursion.
 //
-// A Planner supplies (Node, Outcomes and Mark are small copyable structs):
-//   Mark mark() const;                    void reset(const Mark&);
-//   Visit visit(int32_t q, const Node&);  // Succeed, Fail or Expand
-//   void actions(int32_t q, const Node&, int32_t fixed, std::vector<int32_t>& out);  // appends
-//   int32_t apply(int32_t q, const Node&, int32_t act, Outcomes* out);  // outcomes, or -1: not applicable
-//   int32_t outcome(const Outcomes&, int32_t idx, Node* next);          // the result r of outcome idx
-enum class Visit { Succeed, Fail, Expand };
-
-template <class Planner>
+// The planner's part is an FsaSteps (fsa_steps.hpp): its node types and
+// its steps as function objects, so that this search knows no planner.
+template <class Steps>
 class FsaSearch {
-  using Node = typename Planner::Node;
-  using Outcomes = typename Planner::Outcomes;
-  using Mark = typename Planner::Mark;
+  using Node = typename Steps::Node;
+  using Outcomes = typename Steps::Outcomes;
+  using Mark = typename Steps::Mark;
 
  public:
-  explicit FsaSearch(Planner& planner) : p_(planner) {}
+  explicit FsaSearch(const Steps& steps) : p_(steps) {}
 
   // Search from plan state 1 with node start; the plan found is in plan().
   bool search(int32_t max_states, const Node& start);
@@ -70,10 +65,10 @@ class FsaSearch {
   void push_cp(CpKind kind, int32_t n, int32_t q, int32_t k, const Node& node, int32_t next, int32_t last,
                int32_t act = 0, int32_t r = 0) {
     cps_.push_back(ChoicePoint{kind, int32_t(plan_.size()), int32_t(frames_.size()), int32_t(acts_.size()),
-                               p_.mark(), n, q, k, node, next, last, act, r});
+                               p_.mark_arenas(), n, q, k, node, next, last, act, r});
   }
 
-  Planner& p_;
+  Steps p_;
   ProgressLine* progress_ = nullptr;
   PlanTrail plan_;
   std::vector<Frame> frames_;
@@ -81,8 +76,8 @@ class FsaSearch {
   std::vector<int32_t> acts_;  // the actions tried at nodes, in slices
 };
 
-template <class Planner>
-bool FsaSearch<Planner>::search(int32_t max_states, const Node& start) {
+template <class Steps>
+bool FsaSearch<Steps>::search(int32_t max_states, const Node& start) {
   plan_.truncate(0);
   frames_.clear();
   cps_.clear();
@@ -99,13 +94,13 @@ bool FsaSearch<Planner>::search(int32_t max_states, const Node& start) {
     switch (op) {
       case Op::Visit: {
         if (progress_) progress_->step(frames_.size());
-        Visit v = p_.visit(q, node);
+        Visit v = p_.visit_node(q, node);
         if (v != Visit::Expand) {
           op = v == Visit::Succeed ? Op::Succ : Op::Fail;
           break;
         }
         int32_t from = int32_t(acts_.size());
-        p_.actions(q, node, plan_.act_of(q), acts_);
+        p_.list_actions(q, node, plan_.act_of(q), acts_);
         int32_t to = int32_t(acts_.size());
         if (from == to) {
           op = Op::Fail;
@@ -117,7 +112,7 @@ bool FsaSearch<Planner>::search(int32_t max_states, const Node& start) {
         break;
       }
       case Op::Apply: {
-        count = p_.apply(q, node, act, &outcomes);
+        count = p_.apply_action(q, node, act, &outcomes);
         idx = 0;
         op = count < 0 ? Op::Fail : Op::Outcomes;
         break;
@@ -129,7 +124,7 @@ bool FsaSearch<Planner>::search(int32_t max_states, const Node& start) {
         }
         frames_.push_back(Frame{k, q, act, idx + 1, count, outcomes});
         k = int32_t(frames_.size()) - 1;
-        int32_t r = p_.outcome(outcomes, idx, &node);
+        int32_t r = p_.take_outcome(outcomes, idx, &node);
         int32_t target = plan_.next_of(q, r);
         if (target < 0) {
           int32_t last = n < max_states ? n + 1 : n;
@@ -159,7 +154,7 @@ bool FsaSearch<Planner>::search(int32_t max_states, const Node& start) {
         plan_.truncate(size_t(cp.plan_len));
         frames_.resize(size_t(cp.frames));
         acts_.resize(size_t(cp.acts));
-        p_.reset(cp.mark);
+        p_.reset_arenas(cp.mark);
         int32_t pos = cp.next++;
         n = cp.n;
         q = cp.q;

@@ -5,6 +5,7 @@
 #include "ergo/bat.hpp"
 #include "ergo/fsa.hpp"
 #include "ergo/fsa_search.hpp"
+#include "ergo/fsa_steps.hpp"
 #include "ergo/machine.hpp"
 #include "ergo/planners.hpp"
 #include "ergo/progress_line.hpp"
@@ -36,9 +37,21 @@ namespace {
 class GendoBranches : public BranchHooks {
  public:
   explicit GendoBranches(Interp& I)
-      : I(I), E(ergo_state(I)), wt_(I, WorldTable::Order::Loose, false), sets_(I, wt_) {}
+      : I(I), E(ergo_state(I)), wt_(I, WorldTable::Order::Loose, false), sets_(I, wt_), legal_actions_(I.heap) {
+    legal_actions_.vec().assign(kLegalSlots, kFalse);
+  }
 
-  bool legal(Value a) override { return wt_.legal(sets_.belief_of(E.states), wt_.intern_action(a)); }
+  bool legal(Value a) override {
+    // the same action object asked again in the same set of states (a
+    // program trying the same actions in each group): one lookup
+    size_t i = size_t(((E.states.bits() >> 4) * 0x9e3779b97f4a7c15ULL ^ (a.bits() >> 4)) * 0xff51afd7ed558ccdULL >> 52);
+    LegalSlot& slot = legal_[i];
+    if (slot.set == E.states.bits() && legal_actions_[i] == a) return slot.legal;
+    bool ok = wt_.legal(sets_.belief_of(E.states), wt_.intern_action(a));
+    slot = LegalSlot{E.states.bits(), ok};
+    legal_actions_[i] = a;
+    return ok;
+  }
 
   Value split(Value a) override {
     int32_t b = sets_.belief_of(E.states);
@@ -60,6 +73,16 @@ class GendoBranches : public BranchHooks {
   ErgoState& E;
   WorldTable wt_;
   BeliefSets sets_;
+  // legal() by (set of states, action object): the sets live as long as
+  // sets_, the actions as long as their slot (legal_actions_), so no other
+  // object can take an address a slot names
+  static constexpr size_t kLegalSlots = 4096;  // the shift in legal() takes 12 bits
+  struct LegalSlot {
+    uint64_t set = 0;
+    bool legal = false;
+  };
+  std::vector<LegalSlot> legal_ = std::vector<LegalSlot>(kLegalSlots);
+  RootedValues legal_actions_;
 };
 
 // ---------------------------------------------------------------------------
@@ -104,7 +127,7 @@ class ChainPlanner {
   Value action(int32_t a) const { return actions_[size_t(a)]; }
   Value result(int32_t r) const { return results_[size_t(r)]; }
 
-  // The planner's part of FsaSearch (fsa_search.hpp).
+  // The planner's part of FsaSearch (fsa_search.hpp), as ChainSteps below.
   Mark mark() const { return Mark{int32_t(refs_.size()), int32_t(rs_.size())}; }
   void reset(const Mark& m) {
     refs_.resize(size_t(m.refs));
@@ -140,6 +163,10 @@ class ChainPlanner {
   std::vector<Ref> refs_;
   std::vector<int32_t> rs_;
 };
+
+// The planner's steps, as FsaSearch calls them.
+using ChainSteps = FsaSteps<ChainPlanner, &ChainPlanner::visit, &ChainPlanner::actions, &ChainPlanner::apply,
+                            &ChainPlanner::outcome, &ChainPlanner::mark, &ChainPlanner::reset>;
 
 int32_t ChainPlanner::intern_action(Value a) {
   for (size_t i = 0; i < actions_.size(); ++i)
@@ -252,7 +279,7 @@ Value p_ergo_gendo(Interp& I, Value* a, int argc) {
 
   ChainPlanner planner(I);
   planner.add_chains(chains);
-  FsaSearch<ChainPlanner> search(planner);
+  FsaSearch<ChainSteps> search{ChainSteps(planner)};
   ProgressLine progress(I, "ergo-gendo", true);
   search.set_progress(&progress);
   auto action = [&](int32_t x) { return planner.action(x); };

@@ -5,6 +5,7 @@
 #include "ergo/bat.hpp"
 #include "ergo/fsa.hpp"
 #include "ergo/fsa_search.hpp"
+#include "ergo/fsa_steps.hpp"
 #include "ergo/planners.hpp"
 #include "ergo/worlds.hpp"
 #include "data/port.hpp"
@@ -73,7 +74,7 @@ class GenPlanner {
 
   uint64_t candidates = 0;  // the outcomes considered, for the report
 
-  // The planner's part of FsaSearch (fsa_search.hpp).
+  // The planner's part of FsaSearch (fsa_search.hpp), as GenSteps below.
   Mark mark() const { return Mark{int32_t(hnodes_.size())}; }
   void reset(const Mark& m) { hnodes_.resize(size_t(m.hnodes)); }
   Visit visit(int32_t q, const Node& x) {
@@ -132,6 +133,10 @@ class GenPlanner {
   std::vector<int32_t> list_acts_;  // the actions, when given as a list
   bool acts_listed_ = false;
 };
+
+// The planner's steps, as FsaSearch calls them.
+using GenSteps = FsaSteps<GenPlanner, &GenPlanner::visit, &GenPlanner::actions, &GenPlanner::apply,
+                          &GenPlanner::outcome, &GenPlanner::mark, &GenPlanner::reset>;
 
 bool GenPlanner::visited(int32_t q, int32_t b, int32_t h) const {
   // with #:loop?, the belief state anywhere in the history but its latest
@@ -213,7 +218,7 @@ Value p_ergo_genplan(Interp& I, Value* a, int argc) {
   Port& err = error_port(I);
   err.write("Searching for a plan of size ");
   GenPlanner planner(I, scope, sets, goal, acts, o, wt, start);
-  FsaSearch<GenPlanner> search(planner);
+  FsaSearch<GenSteps> search{GenSteps(planner)};
   ProgressLine progress(I, "ergo-genplan", true);
   search.set_progress(&progress);
   bool found = false;
