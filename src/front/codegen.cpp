@@ -275,20 +275,18 @@ class Emitter {
       }
       case NodeKind::If: {
         auto i = static_cast<IfNode*>(n);
-        gen(i->test, Ctx::Value);
-        size_t jf = code.size();
-        emit(encode(OP_JUMPF));
-        pop();
+        std::vector<size_t> to_else;
+        branch(i->test, false, to_else);
         int d0 = depth;
         gen(i->then_, ctx);
         if (ctx == Ctx::Tail) {
-          patch(jf);
+          for (size_t j : to_else) patch(j);
           depth = d0;
           gen(i->else_, ctx);
         } else {
           size_t je = code.size();
           emit(encode(OP_JUMP));
-          patch(jf);
+          for (size_t j : to_else) patch(j);
           depth = d0;
           gen(i->else_, ctx);
           patch(je);
@@ -354,6 +352,7 @@ class Emitter {
             return;
           }
         }
+        if (c->fn->kind == NodeKind::GlobalRef && inline_call(c, ctx)) return;
         if (ctx == Ctx::Tail && c->fn->kind == NodeKind::LocalRef) {
           // a tail call of the running procedure itself: a loop
           Var* v = static_cast<LocalRefNode*>(c->fn)->var;
@@ -381,14 +380,7 @@ class Emitter {
       }
       case NodeKind::Let: {
         auto l = static_cast<LetNode*>(n);
-        // inits first (they cannot see the new variables), then store
-        for (Node* i : l->inits) gen(i, Ctx::Value);
-        for (size_t k = l->vars.size(); k-- > 0;) {
-          emit(encode(OP_LSET, l->vars[k]->slot));
-          pop();
-        }
-        for (Var* v : l->vars)
-          if (v->boxed()) emit(encode(OP_LBOX, v->slot));
+        bind_let(l);
         gen(l->body, ctx);
         return;
       }
@@ -404,6 +396,108 @@ class Emitter {
         return;
       }
     }
+  }
+
+  void bind_let(LetNode* l) {
+    // inits first (they cannot see the new variables), then store
+    for (Node* i : l->inits) gen(i, Ctx::Value);
+    for (size_t k = l->vars.size(); k-- > 0;) {
+      emit(encode(OP_LSET, l->vars[k]->slot));
+      pop();
+    }
+    for (Var* v : l->vars)
+      if (v->boxed()) emit(encode(OP_LBOX, v->slot));
+  }
+
+  // The test of an if: code that jumps when the truth of n is jump_if (the
+  // jumps, to be patched, are added to `jumps`) and falls through
+  // otherwise. and, or and nested ifs become branches, so that a
+  // comparison is followed by its jump (which the native tier fuses)
+  // rather than making a boolean to test again.
+  static bool truthy_const(Node* n, bool* truth) {
+    if (n->kind != NodeKind::Const) return false;
+    *truth = static_cast<ConstNode*>(n)->value.is_true();
+    return true;
+  }
+  // (let ((t e)) (if t t rest)), as `or` expands: e, else rest.
+  static bool or_pattern(Node* n, Node** first, Node** rest) {
+    if (n->kind != NodeKind::Let) return false;
+    auto l = static_cast<LetNode*>(n);
+    if (l->vars.size() != 1 || l->vars[0]->boxed() || l->body->kind != NodeKind::If) return false;
+    auto i = static_cast<IfNode*>(l->body);
+    auto is_t = [&](Node* x) {
+      return x->kind == NodeKind::LocalRef && static_cast<LocalRefNode*>(x)->var == l->vars[0];
+    };
+    if (!is_t(i->test) || !is_t(i->then_)) return false;
+    *first = l->inits[0];
+    *rest = i->else_;
+    return true;
+  }
+  void branch(Node* n, bool jump_if, std::vector<size_t>& jumps) {
+    bool truth;
+    Node *first, *rest;
+    if (truthy_const(n, &truth)) {
+      if (truth == jump_if) {
+        jumps.push_back(code.size());
+        emit(encode(OP_JUMP));
+      }
+      return;
+    }
+    if (or_pattern(n, &first, &rest)) {
+      if (jump_if) {
+        branch(first, true, jumps);
+        branch(rest, true, jumps);
+      } else {
+        std::vector<size_t> to_true;
+        branch(first, true, to_true);
+        branch(rest, false, jumps);
+        for (size_t j : to_true) patch(j);
+      }
+      return;
+    }
+    if (n->kind == NodeKind::If) {
+      auto i = static_cast<IfNode*>(n);
+      if (truthy_const(i->else_, &truth) && truth == jump_if && !jump_if) {
+        // (and c t)
+        branch(i->test, false, jumps);
+        branch(i->then_, false, jumps);
+        return;
+      }
+      if (truthy_const(i->then_, &truth) && truth == jump_if) {
+        branch(i->test, true, jumps);
+        branch(i->else_, jump_if, jumps);
+        return;
+      }
+      std::vector<size_t> to_else;
+      branch(i->test, false, to_else);
+      branch(i->then_, jump_if, jumps);
+      if (truthy_const(i->else_, &truth) && truth != jump_if) {
+        for (size_t j : to_else) patch(j);
+        return;
+      }
+      size_t skip = code.size();
+      emit(encode(OP_JUMP));
+      for (size_t j : to_else) patch(j);
+      branch(i->else_, jump_if, jumps);
+      patch(skip);
+      return;
+    }
+    if (n->kind == NodeKind::Let) {
+      auto l = static_cast<LetNode*>(n);
+      bind_let(l);
+      branch(l->body, jump_if, jumps);
+      return;
+    }
+    if (n->kind == NodeKind::Seq && !static_cast<SeqNode*>(n)->body.empty()) {
+      auto s = static_cast<SeqNode*>(n);
+      for (size_t k = 0; k + 1 < s->body.size(); ++k) gen(s->body[k], Ctx::Effect);
+      branch(s->body.back(), jump_if, jumps);
+      return;
+    }
+    gen(n, Ctx::Value);
+    jumps.push_back(code.size());
+    emit(encode(jump_if ? OP_JUMPT : OP_JUMPF));
+    pop();
   }
 
   // The value of a node known at compile time: a constant, or a closure
@@ -452,6 +546,9 @@ class Emitter {
     code[at] = encode(insn_op(code[at]), off);
   }
 
+  bool inline_call(CallNode* c, Ctx ctx);
+  const CodeInfo* inlinable(Value f, int argc);
+
   Value finish();
 
   Interp& I;
@@ -462,7 +559,186 @@ class Emitter {
   std::vector<uint64_t> srcmap;
   int depth = 0;
   int max_depth = 0;
+  // The frame slots that inlined bodies use (see inline_call): from
+  // lam->nslots, as many as the largest inlined frame needs.
+  int inline_slots = 0;
+  size_t inline_words = 0;
 };
+
+// --- inline expansion of calls to small global procedures ---------------------
+//
+// A call (f a ...) of a global that holds, when the caller is compiled, a
+// small closure over no variables becomes
+//
+//   GREF f; a ...; GUARD_CALLEE n K[closure] -> call
+//   LSET the arguments into the inlined frame's slots; POP
+//   the closure's own bytecode, its slots moved to the caller's inline region
+//   call: CALL n (TCALL n in tail position)
+//
+// In tail position the body keeps its RETURNs and tail calls (the caller's
+// frame is the one they return from or replace); elsewhere a RETURN jumps to
+// the end and a tail call becomes a call followed by that jump, which holds
+// no more frames than the original call did. If f is later given another
+// value the guard fails and the call is made. Bodies from the embedded
+// libraries keep the call site's location for their errors (as a library
+// frame is left out of an error's location); others keep their own.
+// Every inlined site shares one region of slots: a site's slots are live
+// from its LSETs to its end, and no other site starts in between (the
+// arguments, which may hold sites, are evaluated before the LSETs; the
+// inlined bytecode's own sites are inside its copied frame).
+
+constexpr uint32_t kInlineMaxWords = 64;     // the largest body inlined
+constexpr size_t kInlineBudgetWords = 640;   // inlined words per procedure
+constexpr uint32_t kInlineMaxSlots = 24;     // the largest frame inlined
+
+const CodeInfo* Emitter::inlinable(Value f, int argc) {
+  if (lam->toplevel || !is_closure(f) || as_generic(f)->nvals != 1) return nullptr;
+  const CodeInfo* ci = code_info(closure_code(f));
+  if (!ci->simple || int(ci->nreq) != argc || ci->ninsns > kInlineMaxWords || ci->frame_slots > kInlineMaxSlots + 2 ||
+      inline_words + ci->ninsns > kInlineBudgetWords)
+    return nullptr;
+  for (uint32_t pc = 0; pc < ci->ninsns;) {
+    Op op = insn_op(ci->insns[pc]);
+    if (op >= OP_COUNT) return nullptr;
+    switch (op) {
+      case OP_FREF: case OP_FREF_UNBOX: case OP_FREF_UNBOX_CHECK: case OP_FSET_BOX:
+      case OP_SELF_TCALL: case OP_JUMP_IF_SUPPLIED: case OP_GDEF: case OP_P_HALT:
+        return nullptr;
+      default:
+        break;
+    }
+    pc += 1 + uint32_t(op_info(op).extra);
+  }
+  return ci;
+}
+
+bool Emitter::inline_call(CallNode* c, Ctx ctx) {
+  Value f = cell_value(static_cast<GlobalRefNode*>(c->fn)->cell);
+  int argc = int(c->args.size());
+  const CodeInfo* ci = inlinable(f, argc);
+  if (!ci) return false;
+  bool tail = ctx == Ctx::Tail;
+  const uint32_t* in = ci->insns;
+  uint32_t n = ci->ninsns;
+  // where each instruction of the body goes (a non-tail TCALL takes a word more)
+  std::vector<uint32_t> at(n + 1, 0);
+  uint32_t len = 0;
+  for (uint32_t pc = 0; pc < n;) {
+    Op op = insn_op(in[pc]);
+    uint32_t w = 1 + uint32_t(op_info(op).extra);
+    for (uint32_t k = 0; k < w; ++k) at[pc + k] = len + k;
+    len += w + (op == OP_TCALL && !tail ? 1 : 0);
+    pc += w;
+  }
+  at[n] = len;
+  inline_words += n;
+  int np = int(ci->nparams);
+  int base = lam->nslots;
+  if (int(ci->frame_slots) - 2 > inline_slots) inline_slots = int(ci->frame_slots) - 2;
+  auto slot_of = [&](uint32_t s) { return int32_t(base + (int(s) < np ? int(s) : int(s) - 2)); };
+  Value closure = f;
+  konst(closure);
+
+  int d0 = depth;
+  gen(c->fn, Ctx::Value);
+  for (Node* a : c->args) gen(a, Ctx::Value);
+  mark(c->loc);
+  size_t guard = code.size();
+  emit(encode(OP_GUARD_CALLEE, argc));
+  emit(konst(closure));
+  emit(0);
+  for (int i = argc; i-- > 0;) emit(encode(OP_LSET, slot_of(uint32_t(i))));
+  emit(encode(OP_POP));
+  // the body runs on the operand stack from depth d0
+  if (d0 + int(ci->max_stack) > max_depth) max_depth = d0 + int(ci->max_stack);
+  size_t body = code.size();
+  bool own_locations = ci->nsrcmap && I.format_srcloc(ci->loc).rfind("ergo/", 0) != 0;
+  uint32_t next_mark = 0;
+  std::vector<size_t> to_end;  // JUMPs to the end of the expansion
+  for (uint32_t pc = 0; pc < n;) {
+    uint32_t word = in[pc];
+    Op op = insn_op(word);
+    uint32_t w = 1 + uint32_t(op_info(op).extra);
+    if (own_locations) {
+      for (; next_mark < ci->nsrcmap && ci->srcmap[2 * next_mark] <= pc; ++next_mark) {
+        srcmap.push_back(body + at[ci->srcmap[2 * next_mark]]);
+        srcmap.push_back(ci->srcmap[2 * next_mark + 1]);
+      }
+    }
+    auto jump_to = [&](int32_t rel) {  // a relative offset of the body, moved
+      uint32_t target = uint32_t(int32_t(pc + w) + rel);
+      return int32_t(at[target]) - int32_t(at[pc] + w);
+    };
+    int32_t a = insn_a(word);
+    uint32_t ua = insn_ua(word);
+    switch (op) {
+      case OP_LREF: case OP_LREF_UNBOX: case OP_LSET: case OP_LSET_BOX: case OP_LBOX:
+        emit(encode(op, slot_of(ua)));
+        break;
+      case OP_LREF_CHECK: case OP_LREF_UNBOX_CHECK:
+        emit(encode(op, slot_of(ua)));
+        emit(konst(ci->consts[in[pc + 1]]));
+        break;
+      case OP_CONST: case OP_GREF: case OP_GSET:
+        emit(encode(op, int32_t(konst(ci->consts[ua]))));
+        break;
+      case OP_CLOSURE:
+        emit(encode(op, int32_t(konst(ci->consts[ua]))));
+        emit(in[pc + 1]);
+        break;
+      case OP_SELF:
+        emit(encode(OP_CONST, int32_t(konst(closure))));
+        break;
+      case OP_JUMP: case OP_JUMPF: case OP_JUMPT: case OP_JUMPF_KEEP: case OP_JUMPT_KEEP:
+        emit(encode(op, jump_to(a)));
+        break;
+      case OP_GUARD_CALLEE:
+        emit(word);
+        emit(konst(ci->consts[in[pc + 1]]));
+        emit(uint32_t(jump_to(int32_t(in[pc + 2]))));
+        break;
+      case OP_RETURN:
+        if (tail) {
+          emit(word);
+        } else {
+          to_end.push_back(code.size());
+          emit(encode(OP_JUMP));
+        }
+        break;
+      case OP_TCALL:
+        if (tail) {
+          emit(word);
+        } else {
+          emit(encode(OP_CALL, a));
+          to_end.push_back(code.size());
+          emit(encode(OP_JUMP));
+        }
+        break;
+      default:
+        if (op >= OP_P_CAR && op < OP_P_HALT) {
+          emit(encode(op, int32_t(konst(ci->consts[ua]))));
+        } else {
+          for (uint32_t k = 0; k < w; ++k) emit(in[pc + k]);
+        }
+        break;
+    }
+    pc += w;
+  }
+  // the call, when the guard fails
+  code[guard + 2] = uint32_t(int32_t(code.size() - (guard + 3)));
+  depth = d0 + argc + 1;
+  mark(c->loc);
+  emit(encode(tail ? OP_TCALL : OP_CALL, argc));
+  depth = d0;
+  if (tail) return true;
+  for (size_t j : to_end) patch(j);
+  push();
+  if (ctx == Ctx::Effect) {
+    emit(encode(OP_POP));
+    pop();
+  }
+  return true;
+}
 
 Value Emitter::finish() {
   Heap& h = I.heap;
@@ -506,7 +782,7 @@ Value Emitter::finish() {
   ci->rest = lam->rest;
   ci->simple = lam->nopt == 0 && !lam->rest && lam->keywords.empty();
   ci->nparams = uint32_t(lam->params.size());
-  ci->frame_slots = uint32_t(lam->nslots);
+  ci->frame_slots = uint32_t(lam->nslots + inline_slots);
   ci->max_stack = uint32_t(max_depth + 4);
   ci->nfree = uint32_t(lam->free.size());
   ci->loc = lam->loc;

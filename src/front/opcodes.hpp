@@ -53,6 +53,10 @@ namespace ergo {
   OP(TCALL, 0, "tail call: as CALL, replacing the running frame")                 \
   OP(SELF_TCALL, 0, "tail call of the running procedure with A arguments: a loop")  \
   OP(RETURN, 0, "return the top")                                                 \
+  OP(JUMPT, 0, "if pop is true: pc += A")                                         \
+  /* an inlined call (front/codegen.cpp): the procedure A+1 below the top is */   \
+  /* the closure whose body follows, or the call is made at pc + C instead   */   \
+  OP(GUARD_CALLEE, 2, "unless the value A+1 below the top is consts[B]: pc += C")  \
   /* inline primitives: A = consts index of the global cell; if the cell no */    \
   /* longer holds the builtin, the instruction becomes an ordinary call.    */    \
   OP(P_CAR, 0, "car")                                                             \
@@ -83,6 +87,8 @@ namespace ergo {
   OP(P_VECTOR_SET, 0, "vector-set!")                                              \
   OP(P_SYMBOLP, 0, "symbol?")                                                     \
   OP(P_BOX_UNBOX, 0, "unbox")                                                     \
+  OP(P_MIN, 0, "min of two")                                                      \
+  OP(P_MAX, 0, "max of two")                                                      \
   OP(P_HALT, 0, "end of a top-level thunk (never emitted inside lambdas)")
 
 enum Op : uint8_t {
@@ -129,6 +135,7 @@ inline constexpr InlinePrim kInlinePrims[] = {
     {OP_P_CDDR, "cddr", 1},    {OP_P_CAAR, "caar", 1},       {OP_P_CDAR, "cdar", 1},
     {OP_P_VECTOR_REF, "vector-ref", 2}, {OP_P_VECTOR_SET, "vector-set!", 3},
     {OP_P_SYMBOLP, "symbol?", 1}, {OP_P_BOX_UNBOX, "unbox", 1},
+    {OP_P_MIN, "min", 2},      {OP_P_MAX, "max", 2},
 };
 
 }  // namespace ergo

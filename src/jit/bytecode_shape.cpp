@@ -46,8 +46,12 @@ InsnEffect insn_effect(const uint32_t* insns, uint32_t ninsns, uint32_t pc) {
       e.jump = after + insn_a(w);
       break;
     case OP_JUMPF:
+    case OP_JUMPT:
       e.pops = 1;
       e.jump = after + insn_a(w);
+      break;
+    case OP_GUARD_CALLEE:
+      e.jump = after + int32_t(insns[pc + 2]);
       break;
     case OP_JUMPF_KEEP:
     case OP_JUMPT_KEEP:
@@ -145,7 +149,8 @@ BytecodeShape analyze_bytecode(const uint32_t* insns, uint32_t ninsns) {
       if (s.error.empty()) s.flags[e.jump] |= BytecodeShape::kJumpTarget;
     }
     if (e.falls_through) {
-      bool leader = e.jump >= 0 || e.is_call;
+      // (the body after an inlined call's guard goes on in the same block)
+      bool leader = (e.jump >= 0 && insn_op(insns[pc]) != OP_GUARD_CALLEE) || e.is_call;
       reach(next, top, leader);
       if (e.is_call && s.error.empty()) s.flags[next] |= BytecodeShape::kAfterCall;
     }

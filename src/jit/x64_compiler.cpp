@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <functional>
+#include <unordered_map>
 #include <unordered_set>
 #include <vector>
 
@@ -272,14 +273,34 @@ class X64Compiler {
   // The global cell still holds the builtin the inline instruction stands
   // for (checked once per block and cell: nothing in a block can change it
   // but a set!, after which the checks start over).
+  // Uses kTmp (rax, which the absolute load needs).
   void guard(Op op, Value cell, Label fail) {
     if (guarded_.count(cell.bits())) return;
-    a_.mov(kTmp2, uint64_t(reinterpret_cast<uintptr_t>(&cell_value(cell))));
-    a_.mov(kTmp2, x86::qword_ptr(kTmp2));
-    a_.mov(kTmp3, I.compiler().inline_originals()[op].bits());
-    a_.cmp(kTmp2, kTmp3);
+    a_.mov(kTmp, x86::qword_ptr(uint64_t(reinterpret_cast<uintptr_t>(&cell_value(cell)))));
+    a_.cmp(kTmp, x86::qword_ptr(literal(I.compiler().inline_originals()[op].bits())));
     a_.jne(fail);
     guarded_.insert(cell.bits());
+  }
+  // A 64-bit constant in the code's literal pool (after its code).
+  Label literal(uint64_t v) {
+    auto it = literals_.find(v);
+    if (it != literals_.end()) return it->second;
+    Label l = a_.newLabel();
+    literals_.emplace(v, l);
+    return l;
+  }
+  // The guards known to hold at the start of each block (see run): the
+  // intersection over the edges into it.
+  void note_edge(uint32_t target) {
+    auto it = guarded_in_.find(target);
+    if (it == guarded_in_.end()) {
+      guarded_in_.emplace(target, guarded_);
+      return;
+    }
+    for (auto g = it->second.begin(); g != it->second.end();) {
+      if (guarded_.count(*g)) ++g;
+      else g = it->second.erase(g);
+    }
   }
   // Jump to fail unless r holds a heap object of type t.
   void check_type(const x86::Gp& r, Type t, Label fail) {
@@ -425,7 +446,7 @@ class X64Compiler {
 
   void emit_call(uint32_t pc, int argc, bool tail);
   void emit_self_tcall(uint32_t pc, int argc);
-  void emit_inline(uint32_t pc, Op op, bool fuse, uint32_t jump_target, uint32_t fall_through);
+  void emit_inline(uint32_t pc, Op op, bool fuse, uint32_t jump_target, uint32_t fall_through, bool jump_if_true);
   bool emit_insn(uint32_t pc, uint32_t* next);
   void emit_prologue();
 
@@ -445,6 +466,9 @@ class X64Compiler {
   Snapshot vs_;
   bool used_[kNumOperandRegs] = {};
   std::unordered_set<uint64_t> guarded_;
+  std::unordered_map<uint32_t, std::unordered_set<uint64_t>> guarded_in_;
+  std::vector<bool> back_target_;  // a backward jump reaches this pc
+  std::unordered_map<uint64_t, Label> literals_;
   struct Patch {
     size_t at;
     Label landing;
@@ -614,9 +638,10 @@ void X64Compiler::emit_self_tcall(uint32_t pc, int argc) {
   a_.jmp(body_);
 }
 
-// The inline primitive at pc; with fuse, it is followed by a JUMPF that the
-// comparison branches for directly.
-void X64Compiler::emit_inline(uint32_t pc, Op op, bool fuse, uint32_t jump_target, uint32_t fall_through) {
+// The inline primitive at pc; with fuse, it is followed by a JUMPF (a JUMPT
+// when jump_if_true) that the comparison branches for directly.
+void X64Compiler::emit_inline(uint32_t pc, Op op, bool fuse, uint32_t jump_target, uint32_t fall_through,
+                              bool jump_if_true) {
   uint32_t w = insns_[pc];
   Value cell = ci_->consts[insn_ua(w)];
   int n = 0;
@@ -627,11 +652,14 @@ void X64Compiler::emit_inline(uint32_t pc, Op op, bool fuse, uint32_t jump_targe
   if (fuse) flush(args_at);
   Snapshot snap = vs_;
   Label join = a_.newLabel();
-  // Fused: branch to the JUMPF's target when the value is #f.
-  Label on_false = fuse ? block_[jump_target] : Label();
-  Label on_true = fuse ? block_[fall_through] : Label();
+  // Fused: branch to the jump's target when the value is #f (JUMPF) or
+  // true (JUMPT); the other case falls through to the next block.
+  Label on_false = fuse ? block_[jump_if_true ? fall_through : jump_target] : Label();
+  Label on_true = fuse ? block_[jump_if_true ? jump_target : fall_through] : Label();
   auto finish_bool = [&](x86::CondCode true_cc) {
-    if (fuse) {
+    if (fuse && jump_if_true) {
+      a_.j(true_cc, on_true);
+    } else if (fuse) {
       a_.j(x86::negateCond(true_cc), on_false);
     } else {
       bool_from_cc(true_cc);
@@ -828,6 +856,17 @@ void X64Compiler::emit_inline(uint32_t pc, Op op, bool fuse, uint32_t jump_targe
       a_.mov(x86::eax, imm(imm_bits(kVoid)));
       break;
     }
+    case OP_P_MIN:
+    case OP_P_MAX:
+      // tagged fixnums compare as their values
+      load_a();
+      load_b();
+      check_fixnum(kTmp, slow_path);
+      check_fixnum(kTmp2, slow_path);
+      a_.cmp(kTmp, kTmp2);
+      if (op == OP_P_MIN) a_.cmovg(kTmp, kTmp2);
+      else a_.cmovl(kTmp, kTmp2);
+      break;
     case OP_P_BOX_UNBOX:
       load_a();
       check_type(kTmp, Type::Box, slow_path);
@@ -847,8 +886,7 @@ void X64Compiler::emit_inline(uint32_t pc, Op op, bool fuse, uint32_t jump_targe
       break;
   }
   if (fuse) {
-    // a comparison that did not branch to on_false continues at on_true,
-    // which is the next block
+    // a comparison that did not branch continues at the next block
     drop(n);
     return;
   }
@@ -992,19 +1030,41 @@ bool X64Compiler::emit_insn(uint32_t pc, uint32_t* next) {
       flush();
       a_.jmp(block_[uint32_t(eff.jump)]);
       return true;
-    case OP_JUMPF: {
+    case OP_JUMPF:
+    case OP_JUMPT: {
       Operand o = pop();
       int k = depth();
       flush();
+      bool when_true = op == OP_JUMPT;
       if (o.kind == Operand::kImm) {
-        if (o.imm == kFalse.bits()) a_.jmp(block_[uint32_t(eff.jump)]);
+        if ((o.imm == kFalse.bits()) != when_true) a_.jmp(block_[uint32_t(eff.jump)]);
         return true;
       }
       if (o.kind == Operand::kReg) a_.cmp(reg(o), imm(imm_bits(kFalse)));
       else if (o.kind == Operand::kLocal) a_.cmp(local(o.slot), imm(imm_bits(kFalse)));
       else a_.cmp(slot(k), imm(imm_bits(kFalse)));
       free_reg(o);
-      a_.je(block_[uint32_t(eff.jump)]);
+      if (when_true) a_.jne(block_[uint32_t(eff.jump)]);
+      else a_.je(block_[uint32_t(eff.jump)]);
+      return true;
+    }
+    case OP_GUARD_CALLEE: {
+      // the inlined body runs only while the procedure is the closure it was made from
+      // (the body continues the block: its operands stay where they are,
+      // and are written to their slots only on the way to the call)
+      int k = depth() - int(insn_ua(w)) - 1;
+      Snapshot snap = vs_;
+      Label out = a_.newLabel(), call = block_[uint32_t(eff.jump)];
+      later([this, out, call, snap] {
+        a_.bind(out);
+        flush_snapshot(snap);
+        a_.jmp(call);
+      });
+      note_edge(uint32_t(eff.jump));
+      load(kTmp, vs_[k], k);
+      a_.mov(kTmp2, K[insns_[pc + 1]].bits());
+      a_.cmp(kTmp, kTmp2);
+      a_.jne(out);
       return true;
     }
     case OP_JUMPF_KEEP:
@@ -1073,7 +1133,8 @@ bool X64Compiler::emit_insn(uint32_t pc, uint32_t* next) {
         uint32_t after = *next;
         bool fuse = false;
         uint32_t target = 0;
-        if (after < ci_->ninsns && insn_op(insns_[after]) == OP_JUMPF && !shape_.is(after, BytecodeShape::kLeader)) {
+        Op jop = after < ci_->ninsns ? insn_op(insns_[after]) : OP_NOP;
+        if ((jop == OP_JUMPF || jop == OP_JUMPT) && !shape_.is(after, BytecodeShape::kLeader)) {
           bool is_bool_op = op == OP_P_NULLP || op == OP_P_NOT || op == OP_P_PAIRP || op == OP_P_SYMBOLP ||
                             op == OP_P_EQ || op == OP_P_EQV || op == OP_P_EQUAL || op == OP_P_LT || op == OP_P_GT ||
                             op == OP_P_LE || op == OP_P_GE || op == OP_P_NUMEQ || op == OP_P_ZEROP;
@@ -1083,10 +1144,10 @@ bool X64Compiler::emit_insn(uint32_t pc, uint32_t* next) {
           }
         }
         if (fuse) {
-          emit_inline(pc, op, true, target, after + 1);
+          emit_inline(pc, op, true, target, after + 1, jop == OP_JUMPT);
           *next = after + 1;
         } else {
-          emit_inline(pc, op, false, 0, 0);
+          emit_inline(pc, op, false, 0, 0, false);
         }
         return true;
       }
@@ -1125,6 +1186,13 @@ bool X64Compiler::run(std::string* why) {
     Value name = code_name(code_);
     if (is_symbol(name) && symbol_name(name).find(d) != std::string_view::npos) {
       std::fprintf(stderr, "; native code of %s\n", std::string(symbol_name(name)).c_str());
+      for (uint32_t pc = 0; pc < ci_->ninsns;) {
+        InsnEffect e = insn_effect(insns_, ci_->ninsns, pc);
+        std::fprintf(stderr, ";   %4u %s %d", pc, op_info(insn_op(insns_[pc])).name, insn_a(insns_[pc]));
+        for (int x = 1; x < e.width; ++x) std::fprintf(stderr, " %u", insns_[pc + uint32_t(x)]);
+        std::fprintf(stderr, "\n");
+        pc += uint32_t(e.width ? e.width : 1);
+      }
       holder_.setLogger(&logger);
     }
   }
@@ -1140,6 +1208,17 @@ bool X64Compiler::run(std::string* why) {
   slow_entry_ = a_.newLabel();
   emit_prologue();
 
+  // Guards carry from a block into its successors; blocks are emitted in
+  // order and every edge but a backward one comes from an earlier block, so
+  // a block's edges are all known when it starts; the first block (the
+  // target of SELF_TCALL), the targets of backward jumps and the landings
+  // after calls (where anything may have changed) start with none.
+  back_target_.assign(ci_->ninsns + 1, false);
+  for (uint32_t pc = 0; pc < ci_->ninsns;) {
+    InsnEffect e = insn_effect(insns_, ci_->ninsns, pc);
+    if (e.jump >= 0 && uint32_t(e.jump) <= pc) back_target_[uint32_t(e.jump)] = true;
+    pc += uint32_t(e.width ? e.width : 1);
+  }
   bool falls_in = true;  // the previous instruction continues into this one
   for (uint32_t pc = 0; pc < ci_->ninsns;) {
     InsnEffect eff = insn_effect(insns_, ci_->ninsns, pc);
@@ -1152,16 +1231,24 @@ bool X64Compiler::run(std::string* why) {
       for (bool& u : used_) u = false;
       a_.bind(block_[pc]);
       vs_.assign(size_t(shape_.depth[pc]), Operand());
-      guarded_.clear();
+      auto in = guarded_in_.find(pc);
+      if (pc == 0 || back_target_[pc] || shape_.is(pc, BytecodeShape::kAfterCall) || in == guarded_in_.end())
+        guarded_.clear();
+      else
+        guarded_ = in->second;
     }
     uint32_t next;
     if (!emit_insn(pc, &next)) {
       *why = std::string("unsupported instruction ") + op_info(insn_op(insns_[pc])).name;
       return false;
     }
-    Op op = insn_op(insns_[next > pc + uint32_t(eff.width) ? next - 1 : pc]);
+    uint32_t last = next > pc + uint32_t(eff.width) ? next - 1 : pc;
+    Op op = insn_op(insns_[last]);
     falls_in = !(op == OP_JUMP || op == OP_RETURN || op == OP_TCALL || op == OP_SELF_TCALL || op == OP_GDEF ||
                  op == OP_P_HALT);
+    InsnEffect last_eff = insn_effect(insns_, ci_->ninsns, last);
+    if (last_eff.jump >= 0) note_edge(uint32_t(last_eff.jump));
+    if (falls_in && !last_eff.is_call && shape_.is(next, BytecodeShape::kLeader)) note_edge(next);
     pc = next;
   }
   // the exit of a return to an interpreted frame or to C++
@@ -1174,6 +1261,13 @@ bool X64Compiler::run(std::string* why) {
   a_.mov(x86::eax, imm(uint32_t(NativeExit::Return)));
   a_.jmp(imm(stubs_.exit));
   for (size_t i = 0; i < later_.size(); ++i) later_[i]();  // (stubs may add more)
+  if (!literals_.empty()) {
+    a_.align(AlignMode::kData, 8);
+    for (auto& [v, l] : literals_) {
+      a_.bind(l);
+      a_.embedUInt64(v);
+    }
+  }
 
   if (holder_.flatten() || holder_.resolveUnresolvedLinks() || holder_.relocateToBase(base)) {
     *why = "the assembler failed";

@@ -368,6 +368,16 @@ Value Vm::run(Value* entry_slot, int entry_argc) {
       else ++pc;
       NEXT();
     }
+    L_JUMPT: {
+      Value v = POP();
+      if (v.is_true()) pc += 1 + insn_a(*pc);
+      else ++pc;
+      NEXT();
+    }
+    L_GUARD_CALLEE:
+      if (sp[-int(insn_ua(*pc)) - 1] != K[pc[1]]) pc += 3 + int32_t(pc[2]);
+      else pc += 3;
+      NEXT();
     L_JUMPF_KEEP:
       if (TOP().is_false()) {
         pc += 1 + insn_a(*pc);
@@ -637,6 +647,21 @@ Value Vm::run(Value* entry_slot, int entry_argc) {
         TOP() = num::sub1(I, a);
       }
       NEXT();
+    }
+    L_P_MIN:
+    L_P_MAX: {
+      // two fixnums here; anything else is the builtin's (exactness, NaN, errors)
+      Op op = insn_op(*pc);
+      GUARD(op);
+      Value b = sp[-1], a = sp[-2];
+      if (__builtin_expect(a.is_fixnum() && b.is_fixnum(), 1)) {
+        bool a_wins = op == OP_P_MIN ? a.as_fixnum() <= b.as_fixnum() : a.as_fixnum() >= b.as_fixnum();
+        --sp;
+        TOP() = a_wins ? a : b;
+        NEXT();
+      }
+      fb_word = w_;
+      goto inline_fallback;
     }
     L_P_VECTOR_REF: {
       GUARD(OP_P_VECTOR_REF);
