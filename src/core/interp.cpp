@@ -4,6 +4,7 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -291,12 +292,42 @@ void Interp::annotate_exn(Value exn) {
   for (auto annotate : hooks.exn_annotators) annotate(*this, exn);
 }
 
+namespace {
+
+// " plus an argument with keyword #:k", " plus optional arguments with
+// keywords #:a, #:b, and #:c": Racket's wording for one group of keywords
+// (names sorted), or "" when the group is empty.
+std::string keyword_group(std::vector<std::string_view> names, bool optional) {
+  if (names.empty()) return "";
+  std::sort(names.begin(), names.end());
+  std::string s = " plus ";
+  s += names.size() == 1 ? (optional ? "an optional argument with keyword " : "an argument with keyword ")
+                         : (optional ? "optional arguments with keywords " : "arguments with keywords ");
+  for (size_t i = 0; i < names.size(); ++i) {
+    if (i > 0) s += names.size() == 2 ? " and " : (i + 1 == names.size() ? ", and " : ", ");
+    s += "#:";
+    s += names[i];
+  }
+  return s;
+}
+
+}  // namespace
+
 std::string Interp::arity_description(Value proc) {
   if (is_closure(proc)) {
-    const CodeInfo* ci = code_info(closure_code(proc));
-    if (ci->rest) return "at least " + std::to_string(ci->nreq);
-    if (ci->nopt) return "";
-    return std::to_string(ci->nreq);
+    Value code = closure_code(proc);
+    const CodeInfo* ci = code_info(code);
+    std::string positional = ci->rest ? "at least " + std::to_string(ci->nreq)
+                             : ci->nopt ? std::string(ci->nkeys ? "a different number" : "")
+                                        : std::to_string(ci->nreq);
+    if (ci->nkeys == 0) return positional;
+    // A procedure with keywords: Racket names the keywords it takes.
+    Value names = as_generic(code)->vals[kCodeKeywords];
+    Value required = as_generic(code)->vals[kCodeKeyRequired];
+    std::vector<std::string_view> req, opt;
+    for (int k = 0; k < ci->nkeys; ++k)
+      (vector_data(required)[k].is_true() ? req : opt).push_back(keyword_name(vector_data(names)[k]));
+    return positional + keyword_group(req, false) + keyword_group(opt, true);
   }
   if (is_primitive(proc)) {
     auto* info = reinterpret_cast<const PrimitiveInfo*>(as_generic(proc)->raw());

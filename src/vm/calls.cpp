@@ -155,6 +155,30 @@ void Vm::adapt_arguments(Value callee, Value code, Value* a, int argc) {
       }
       ++i;
     }
+    // Then the number of positional arguments, as Racket checks it before
+    // the required keywords.
+    int given = 0;
+    bool keyed = false;
+    for (int i = 0; i < argc; ++i) {
+      if (is_keyword(a[i]) && i + 1 < argc) keyed = true, ++i;
+      else ++given;
+    }
+    if (given < nreq || (!ci->rest && given > nreq + nopt)) {
+      std::string msg;
+      if (keyed) {
+        msg = "application: no case matching " + std::to_string(given) + " non-keyword argument";
+        if (given != 1) msg += "s";
+        msg += "\n  procedure: " + procedure_label(I, callee);
+      } else {
+        std::string name = procedure_name(callee);
+        msg = (name.empty() ? "" : name + ": ") + "arity mismatch;";
+        msg += "\n the expected number of arguments does not match the given number";
+        msg += "\n  expected: " + I.arity_description(callee);
+        msg += "\n  given: " + std::to_string(given);
+      }
+      if (argc > 0) msg += KeywordArgs::arguments_listing(I, a, argc);
+      throw_exn(I, ExnKind::Arity, msg);
+    }
     Value req = as_generic(code)->vals[kCodeKeyRequired];
     for (int k = 0; k < nkeys; ++k) {
       if (!vector_data(req)[k].is_true()) continue;

@@ -20,6 +20,26 @@
 (test "a keyword procedure given too many arguments raises exn:fail:contract:arity" #t
       (with-handlers ((exn:fail:contract:arity? (lambda (e) #t))) (kw-opt 1 2)))
 
+;; arity errors of keyword procedures name the keywords (sorted), as Racket's do
+(define (kw-two a #:b b #:a [x 1] #:c [z 1] #:d [w 1]) a)
+(define (kw-rest a #:k [k 1] . r) a)
+(define (kw-optpos a [b 1] #:k [k 1]) a)
+(test "a keyword procedure given too few arguments"
+      "kw-two: arity mismatch;\n the expected number of arguments does not match the given number\n  expected: 1 plus an argument with keyword #:b plus optional arguments with keywords #:a, #:c, and #:d\n  given: 0"
+      (message (lambda () (kw-two))))
+(test "with a rest argument"
+      "kw-rest: arity mismatch;\n the expected number of arguments does not match the given number\n  expected: at least 1 plus an optional argument with keyword #:k\n  given: 0"
+      (message (lambda () (kw-rest))))
+(test "with optional positional arguments, the arguments listed"
+      "kw-optpos: arity mismatch;\n the expected number of arguments does not match the given number\n  expected: a different number plus an optional argument with keyword #:k\n  given: 3\n  arguments...:\n   1\n   2\n   3"
+      (message (lambda () (kw-optpos 1 2 3))))
+(test "the positional count is checked before the required keywords"
+      "kw-req: arity mismatch;\n the expected number of arguments does not match the given number\n  expected: 1 plus an argument with keyword #:mode\n  given: 2\n  arguments...:\n   1\n   2"
+      (message (lambda () (kw-req 1 2))))
+(test "a wrong positional count beside a keyword"
+      "application: no case matching 2 non-keyword arguments\n  procedure: kw-opt\n  arguments...:\n   1\n   2\n   #:mode 3"
+      (message (lambda () (kw-opt 1 2 #:mode 3))))
+
 ;; case-lambda
 (define cl (case-lambda ((x) (list 'one x)) ((x y) (list 'two x y)) ((x . r) (list 'many x r))))
 (test "case-lambda picks the first clause that fits" '((one 1) (two 1 2) (many 1 (2 3)))
