@@ -20,6 +20,26 @@
 (test "a keyword procedure given too many arguments raises exn:fail:contract:arity" #t
       (with-handlers ((exn:fail:contract:arity? (lambda (e) #t))) (kw-opt 1 2)))
 
+;; arity errors of keyword procedures name the keywords (sorted), as Racket's do
+(define (kw-two a #:b b #:a [x 1] #:c [z 1] #:d [w 1]) a)
+(define (kw-rest a #:k [k 1] . r) a)
+(define (kw-optpos a [b 1] #:k [k 1]) a)
+(test "a keyword procedure given too few arguments"
+      "kw-two: arity mismatch;\n the expected number of arguments does not match the given number\n  expected: 1 plus an argument with keyword #:b plus optional arguments with keywords #:a, #:c, and #:d\n  given: 0"
+      (message (lambda () (kw-two))))
+(test "with a rest argument"
+      "kw-rest: arity mismatch;\n the expected number of arguments does not match the given number\n  expected: at least 1 plus an optional argument with keyword #:k\n  given: 0"
+      (message (lambda () (kw-rest))))
+(test "with optional positional arguments, the arguments listed"
+      "kw-optpos: arity mismatch;\n the expected number of arguments does not match the given number\n  expected: a different number plus an optional argument with keyword #:k\n  given: 3\n  arguments...:\n   1\n   2\n   3"
+      (message (lambda () (kw-optpos 1 2 3))))
+(test "the positional count is checked before the required keywords"
+      "kw-req: arity mismatch;\n the expected number of arguments does not match the given number\n  expected: 1 plus an argument with keyword #:mode\n  given: 2\n  arguments...:\n   1\n   2"
+      (message (lambda () (kw-req 1 2))))
+(test "a wrong positional count beside a keyword"
+      "application: no case matching 2 non-keyword arguments\n  procedure: kw-opt\n  arguments...:\n   1\n   2\n   #:mode 3"
+      (message (lambda () (kw-opt 1 2 #:mode 3))))
+
 ;; case-lambda
 (define cl (case-lambda ((x) (list 'one x)) ((x y) (list 'two x y)) ((x . r) (list 'many x r))))
 (test "case-lambda picks the first clause that fits" '((one 1) (two 1 2) (many 1 (2 3)))
@@ -120,3 +140,32 @@
       '(caught "continuation application: attempt to cross a continuation barrier")
       (with-handlers ((exn? (lambda (e) (list 'caught (exn-message e)))))
         (map (lambda (x) (hash-ref (hash) x (lambda () (saved-k x)))) '(1))))
+
+;; calls of small global procedures are expanded in line (front/codegen.cpp),
+;; guarded by the procedure the global held when the caller was compiled
+(define (inl-small x) (+ x 1))
+(define (inl-user y) (* 2 (inl-small y)))
+(test "an inlined call" 8 (inl-user 3))
+(set! inl-small (lambda (x) (- x 1)))
+(test "... after set! of the callee, the new procedure is called" 4 (inl-user 3))
+(define (inl-small x) (* x 10))
+(test "... and after it is defined again" 60 (inl-user 3))
+(define (inl-even? n) (if (= n 0) #t (inl-odd? (- n 1))))
+(define (inl-odd? n) (if (= n 0) #f (inl-even? (- n 1))))
+(test "mutual tail calls through an inlined body stay tail calls" #t (inl-odd? 10000001))
+(define (inl-sum l) (let loop ((l l) (s 0)) (if (null? l) s (loop (cdr l) (+ s (car l))))))
+(define (inl-sum+1 l) (+ 1 (inl-sum l)))
+(test "an inlined body that makes a closure and loops" 7 (inl-sum+1 '(1 2 3)))
+(define (inl-first l) (car l))
+(define (inl-first-or-none l) (if (pair? l) (inl-first l) 'none))
+(test "an inlined body in one branch" '(a none) (list (inl-first-or-none '(a)) (inl-first-or-none '())))
+(test "an error inside an inlined body" "car: contract violation\n  expected: pair?\n  given: 5"
+      (message (lambda () (+ 1 (inl-first 5)))))
+(define (inl-escape k v) (k v))
+(define (inl-escaper) (+ 1 (call/cc (lambda (k) (* 2 (inl-escape k 20))))))
+(test "a continuation called from an inlined body" 21 (inl-escaper))
+(define (inl-args a b c) (list c b a))
+(define (inl-nested x) (inl-args (inl-small x) (inl-args x x x) (inl-small (inl-small x))))
+(test "inlined calls in the arguments of an inlined call" '(200 (2 2 2) 20) (inl-nested 2))
+(test "... in conditions" '(yes no)
+      (map (lambda (l) (if (and (pair? l) (or (eq? (inl-first l) 'x) (eq? (inl-first l) 'y))) 'yes 'no)) '((y) (z))))
