@@ -10,6 +10,18 @@
 
 namespace ergo {
 
+// The raw part of an Action object. When the action has at most
+// kPlannedEffects effects and each is a leaf of a kind a LeafPlan holds
+// (vm.hpp), their plans, made by define-action: a step then computes the
+// new values without reading the effect procedures' code. The plans' Values
+// are constants and cells of those procedures, which the Action object keeps.
+constexpr size_t kPlannedEffects = 4;
+struct ActionInfo {
+  bool sequential;
+  bool planned;  // plans[i] is the plan of effect i, for every effect
+  LeafPlan plans[kPlannedEffects];
+};
+
 ErgoState::ErgoState(Interp& interp) : I(interp), trail_(interp.heap) { I.heap.add_root_scanner(this); }
 
 FluentsShownScope::FluentsShownScope(ErgoState& e) : E(e) { ++E.planners_running; }
@@ -220,7 +232,7 @@ bool ErgoState::apply_leaf_effects(Value action) {
   if (n == 0) return true;
   constexpr size_t kMost = 8;
   // sequential effects see the stores before them: only one of them here
-  if (n > kMost || (n > 1 && reinterpret_cast<ActionInfo*>(as_generic(def)->raw())->sequential)) return false;
+  if (n > kMost || (n > 1 && reinterpret_cast<const ActionInfo*>(as_generic(def)->raw())->sequential)) return false;
   Value args[kMost];
   int argc = 0;
   for (Value l = is_pair(action) ? cdr(action) : kNull; is_pair(l); l = cdr(l)) {
@@ -229,8 +241,12 @@ bool ErgoState::apply_leaf_effects(Value action) {
   }
   Vm& vm = vm_of(I);
   Value values[kMost];
-  for (size_t i = 0; i < n; ++i)
-    if (!vm.leaf_value(vector_data(effects)[2 * i + 1], args, argc, &values[i])) return false;
+  const ActionInfo* info = reinterpret_cast<const ActionInfo*>(as_generic(def)->raw());
+  for (size_t i = 0; i < n; ++i) {
+    bool leaf = info->planned ? vm.run_leaf_plan(info->plans[i], args, argc, &values[i])
+                              : vm.leaf_value(vector_data(effects)[2 * i + 1], args, argc, &values[i]);
+    if (!leaf) return false;
+  }
   for (size_t i = 0; i < n; ++i) set_fluent(vector_data(effects)[2 * i], values[i]);
   return true;
 }
@@ -359,7 +375,12 @@ Value p_define_action(Interp& I, Value* a, int) {
   g->vals[kActMultiPrereq] = a[5];
   g->vals[kActMultiSensing] = a[6];
   g->vals[kActMultiEffects] = a[7];
-  reinterpret_cast<ActionInfo*>(g->raw())->sequential = a[3].is_true();
+  auto* info = reinterpret_cast<ActionInfo*>(g->raw());
+  info->sequential = a[3].is_true();
+  size_t n = is_vector(a[4]) ? vector_length(a[4]) / 2 : 0;
+  info->planned = n <= kPlannedEffects;
+  for (size_t i = 0; i < n && info->planned; ++i)
+    info->planned = Vm::make_leaf_plan(vector_data(a[4])[2 * i + 1], &info->plans[i]);
   E.define_action(a[0], Value::object(g));
   return kVoid;
 }

@@ -19,7 +19,7 @@ struct SearchReport;  // search_record.hpp
 // An Action object (kTypeAction) is the definition made by define-action:
 //   vals [name (symbol), prerequisite procedure or #f, sensing procedure or #f,
 //         effects: Vector of (fluent cell, procedure) pairs laid out flat]
-//   raw  ActionInfo
+//   raw  ActionInfo (whether the effects are sequential, and their leaf plans)
 // Each procedure takes the action's parameters. Effects are simultaneous
 // (all new values computed in the old state) unless `sequential`.
 // With define-states, the same parts run once over all states, each as a
@@ -37,9 +37,7 @@ enum ActionVal : uint32_t {
   kActMultiEffects,
   kActValCount
 };
-struct ActionInfo {
-  bool sequential;
-};
+struct ActionInfo;  // bat.cpp
 
 // The state of the ERGO engine for one Interp.
 //

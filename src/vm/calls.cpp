@@ -403,26 +403,6 @@ bool Vm::trivial_thunk_value(Value thunk, Value* out) {
 namespace {
 constexpr uint32_t kLeafWords = 8;
 
-// The fixnum operation of an inline primitive on x and y: false when it is
-// none of them or its result is no fixnum.
-inline bool leaf_binary(Op op, int64_t x, int64_t y, Value* r) {
-  switch (op) {
-    case OP_P_ADD:
-    case OP_P_SUB: {
-      int64_t z = op == OP_P_ADD ? x + y : x - y;
-      if (!Value::fits_fixnum(z)) return false;
-      *r = Value::fixnum(z);
-      return true;
-    }
-    case OP_P_LT: *r = Value::boolean(x < y); return true;
-    case OP_P_GT: *r = Value::boolean(x > y); return true;
-    case OP_P_LE: *r = Value::boolean(x <= y); return true;
-    case OP_P_GE: *r = Value::boolean(x >= y); return true;
-    case OP_P_NUMEQ: *r = Value::boolean(x == y); return true;
-    default: return false;
-  }
-}
-
 // The value an operand instruction pushes (a global, a fixnum, a constant,
 // a parameter, a free variable); false for any other instruction.
 inline bool leaf_operand(uint32_t w, const Value* K, Value proc, const Value* args, int argc, Value* v) {
@@ -458,7 +438,7 @@ bool Vm::leaf_value(Value proc, const Value* args, int argc, Value* out) const {
     if (op >= OP_P_ADD && op <= OP_P_NUMEQ && leaf_operand(pc[0], K, proc, args, argc, &a) &&
         leaf_operand(pc[1], K, proc, args, argc, &b) && a.is_fixnum() && b.is_fixnum() &&
         cell_value(K[insn_ua(pc[2])]) == I.compiler().inline_originals()[op])
-      return leaf_binary(op, a.as_fixnum(), b.as_fixnum(), out);
+      return Vm::fixnum_operation(op, a.as_fixnum(), b.as_fixnum(), out);
   }
   const uint32_t* end = pc + ci->ninsns;
   Value st[kLeafWords];
@@ -502,10 +482,47 @@ bool Vm::leaf_value(Value proc, const Value* args, int argc, Value* out) const {
     }
     if (n < 2 || !st[n - 1].is_fixnum() || !st[n - 2].is_fixnum()) return false;
     Value r;
-    if (!leaf_binary(op, st[n - 2].as_fixnum(), st[n - 1].as_fixnum(), &r)) return false;
+    if (!Vm::fixnum_operation(op, st[n - 2].as_fixnum(), st[n - 1].as_fixnum(), &r)) return false;
     st[--n - 1] = r;
   }
   return false;
+}
+
+bool Vm::make_leaf_plan(Value proc, LeafPlan* plan) {
+  *plan = LeafPlan{};
+  if (!is_closure(proc)) return false;
+  const CodeInfo* ci = code_info(closure_code(proc));
+  const uint32_t* pc = ci->insns;
+  if (!ci->simple || (ci->ninsns != 2 && ci->ninsns != 4) || insn_op(pc[ci->ninsns - 1]) != OP_RETURN) return false;
+  auto operand = [&](uint32_t w, int i) {
+    switch (insn_op(w)) {
+      case OP_GREF: plan->kind[i] = LeafPlan::kGlobal; plan->v[i] = ci->consts[insn_ua(w)]; return true;
+      case OP_LREF:
+        if (insn_ua(w) >= ci->nreq) return false;
+        plan->kind[i] = LeafPlan::kParameter;
+        plan->v[i] = Value::fixnum(insn_ua(w));
+        return true;
+      case OP_FREF: return false;
+      default:
+        // the constants, as leaf_operand pushes them
+        plan->kind[i] = LeafPlan::kConstant;
+        return leaf_operand(w, ci->consts, proc, nullptr, 0, &plan->v[i]);
+    }
+  };
+  plan->nreq = ci->nreq;
+  bool ok;
+  if (ci->ninsns == 2) {
+    ok = operand(pc[0], 0);
+    plan->shape = LeafPlan::kOperand;
+  } else {
+    Op op = insn_op(pc[2]);
+    ok = op >= OP_P_ADD && op <= OP_P_NUMEQ && op != OP_P_MUL && operand(pc[0], 0) && operand(pc[1], 1);
+    plan->shape = LeafPlan::kBinary;
+    plan->op = op;
+    plan->op_cell = ci->consts[insn_ua(pc[2])];
+  }
+  if (!ok) *plan = LeafPlan{};
+  return ok;
 }
 
 Value Vm::thunk_global_cell(Value thunk) {

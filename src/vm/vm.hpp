@@ -34,6 +34,24 @@ struct UncaughtException {
   Value payload;
 };
 
+// A leaf (see Vm::leaf_value) of the commonest kinds, decoded once: a
+// value from one operand, or one fixnum operation of two. Operands are
+// constants, global cells and parameters (no free variables, so a plan
+// holds for every closure of its code). A plan holds Values without being
+// a root: its owner keeps the procedure it was made from, whose constants
+// they are (the heap never moves objects). Zeroed memory is the plan of no
+// leaf (kNone).
+struct LeafPlan {
+  enum Shape : uint8_t { kNone = 0, kOperand, kBinary };
+  enum Kind : uint8_t { kConstant, kGlobal, kParameter };
+  Shape shape;
+  Op op;           // kBinary: the inline primitive
+  uint16_t nreq;   // the procedure's parameters (a call with another count is an error)
+  Kind kind[2];
+  Value v[2];      // the constant, the global's cell, or the parameter's index (a fixnum)
+  Value op_cell;   // kBinary: the global the primitive stands for
+};
+
 // Each interpreter thread owns one Vm. Its value stack is a reserved range
 // of address space (pages are committed as the stack deepens), so Scheme
 // recursion depth is bounded by memory, never by the C++ stack: a Scheme call
@@ -68,6 +86,42 @@ class Vm final : public Evaluator, public RootScanner {
   // effects) skip the VM entry. False whenever the call could do anything
   // else (an error, a bignum, a redefined operator): then make the call.
   bool leaf_value(Value proc, const Value* args, int argc, Value* out) const;
+  // Decode proc into *plan when it is a leaf of a kind a LeafPlan holds;
+  // false (and kNone) otherwise.
+  static bool make_leaf_plan(Value proc, LeafPlan* plan);
+  // What leaf_value would give for the procedure of plan: false when the
+  // call must be made.
+  bool run_leaf_plan(const LeafPlan& plan, const Value* args, int argc, Value* out) const {
+    Value x, y;
+    if (argc != plan.nreq || !plan_operand(plan, 0, args, argc, &x)) return false;
+    if (plan.shape == LeafPlan::kOperand) {
+      *out = x;
+      return true;
+    }
+    if (plan.shape != LeafPlan::kBinary || !plan_operand(plan, 1, args, argc, &y) || !x.is_fixnum() ||
+        !y.is_fixnum() || cell_value(plan.op_cell) != native_.inline_originals[plan.op])
+      return false;
+    return fixnum_operation(plan.op, x.as_fixnum(), y.as_fixnum(), out);
+  }
+  // The fixnum result of the inline primitive op (+ - < > <= >= =) on x
+  // and y; false for another op or a result that is no fixnum.
+  static bool fixnum_operation(Op op, int64_t x, int64_t y, Value* r) {
+    switch (op) {
+      case OP_P_ADD:
+      case OP_P_SUB: {
+        int64_t z = op == OP_P_ADD ? x + y : x - y;
+        if (!Value::fits_fixnum(z)) return false;
+        *r = Value::fixnum(z);
+        return true;
+      }
+      case OP_P_LT: *r = Value::boolean(x < y); return true;
+      case OP_P_GT: *r = Value::boolean(x > y); return true;
+      case OP_P_LE: *r = Value::boolean(x <= y); return true;
+      case OP_P_GE: *r = Value::boolean(x >= y); return true;
+      case OP_P_NUMEQ: *r = Value::boolean(x == y); return true;
+      default: return false;
+    }
+  }
   // A safe point (breaks, the step budget, other threads) for C++ loops
   // that run Scheme code without always entering the VM.
   void poll_safe_point() {
@@ -95,6 +149,17 @@ class Vm final : public Evaluator, public RootScanner {
  private:
   friend class Interp;
   friend struct NativeHelpers;  // src/jit: the helpers native code calls read and set the synchronised state
+
+  static bool plan_operand(const LeafPlan& plan, int i, const Value* args, int argc, Value* v) {
+    switch (plan.kind[i]) {
+      case LeafPlan::kConstant: *v = plan.v[i]; return true;
+      case LeafPlan::kGlobal: *v = cell_value(plan.v[i]); return !v->is_undefined();
+      default:
+        if (plan.v[i].as_fixnum() >= argc) return false;
+        *v = args[plan.v[i].as_fixnum()];
+        return true;
+    }
+  }
 
   // --- the call protocol (vm/calls.cpp) ---------------------------------------
   // The call being made: the callee at slot[0], its arguments at

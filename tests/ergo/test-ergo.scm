@@ -166,3 +166,11 @@
 (test "a leaf effect with + redefined" '(leaf-inc!) (ergo-do (:begin (:act leaf-inc!) (:test (= leaf-n 11)))))
 (set! + leaf-saved+)
 (test "a leaf effect with + restored" '(leaf-inc!) (ergo-do (:begin (:act leaf-inc!) (:test (= leaf-n 1)))))
+;; a planned effect (bat.cpp) given the wrong number of arguments is the
+;; call's arity error, naming the action
+(test "a leaf effect given too many arguments" #t
+      (with-handlers ((exn:fail? (lambda (e) (regexp-match? #rx"arity mismatch.*in action: \\(leaf-add! 1 2\\)" (exn-message e)))))
+        (ergo-do (:act '(leaf-add! 1 2)))))
+(test "a leaf effect given too few arguments" #t
+      (with-handlers ((exn:fail? (lambda (e) (regexp-match? #rx"arity mismatch.*in action: \\(leaf-add!\\)" (exn-message e)))))
+        (ergo-do (:act '(leaf-add!)))))
