@@ -128,7 +128,7 @@ class Machine {
   Value call0(Value thunk) {
     Value v;
     if (vm_.leaf_value(thunk, nullptr, 0, &v)) return v;
-    return I.call0(thunk);
+    return vm_.apply(thunk, nullptr, 0);
   }
   Value program_of(Value p, const char* who) {
     check_program(I, who, p);
@@ -169,13 +169,17 @@ class Machine {
   // Call the chooser of a :when, :unless or :while node, lending it slot
   // (ErgoState::then_slot) for a body of several parts.
   Value call_chooser(Value chooser, ErgoState::ThenSlot& slot) {
+    // a chooser whose condition is a leaf and whose body is constant (a
+    // loop's condition on a fluent) needs no call, and then no slot
+    Value v;
+    if (vm_.leaf_value(chooser, nullptr, 0, &v)) return v;
     struct Lend {
       ErgoState& E;
       ErgoState::ThenSlot* saved;
       ~Lend() { E.then_slot = saved; }
     } lend{E, E.then_slot};
     E.then_slot = &slot;
-    return I.call0(chooser);
+    return vm_.apply(chooser, nullptr, 0);
   }
   Value as_element_list(Value v, const char* who);
   // The entries of r as a list, oldest first; with release, r is emptied as
@@ -193,7 +197,7 @@ class Machine {
 
   Interp& I;
   ErgoState& E;
-  Vm& vm_;  // of the thread running the machine
+  Vm& vm_;  // of the thread running the machine: calls from the machine go straight to it
   DoMode mode_;
   OnlineHooks* online_;
   BranchHooks* branch_;
@@ -517,7 +521,9 @@ Value Machine::run(Value program) {
             break;
           }
           case ProgKind::While: {
-            // the chooser gives the body of the next round, or #f at the end
+            // the chooser gives the body of the next round, or #f at the end;
+            // a round may make no step (see step)
+            vm_.poll_safe_point();
             ErgoState::ThenSlot slot;
             Value v = call_chooser(prog_op(p, 0), slot);
             if (v.is_false()) {
@@ -540,7 +546,8 @@ Value Machine::run(Value program) {
             prog_ = make_program(I, ProgKind::StarDepth, prog_name(p), {prog_op(p, 0), Value::fixnum(0)});
             break;
           case ProgKind::StarDepth: {
-            // (:choose (repeat i body) (star (+ i 1)))
+            // (:choose (repeat i body) (star (+ i 1))); a round may make no step
+            vm_.poll_safe_point();
             Value body = prog_op(p, 0);
             Value i = prog_op(p, 1);
             set_fail(frame(kFailStar, true, {body, Value::fixnum(i.as_fixnum() + 1), succ_, fail_, mark(), hist_len()}));

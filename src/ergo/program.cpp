@@ -107,7 +107,8 @@ Value p_then(Interp& I, Value* a, int n) {
   for (int i = 1; i < n; ++i) check_program(I, ":begin", a[i]);
   E.then_slot = nullptr;
   slot->atomic = E.begin_atomic;
-  slot->rest = build_sequence(I, ":begin", a[0], a + 2, n - 2, E.begin_atomic, false);
+  // the parts were checked: one is the rest itself
+  slot->rest = n == 3 ? a[2] : build_sequence(I, ":begin", a[0], a + 2, n - 2, E.begin_atomic, false);
   slot->first = a[1];
   return a[1];
 }

@@ -58,6 +58,10 @@ contains "a self-looping macro: the error names the file and line" "spin.scm:3:0
 timeout --preserve-status -s INT 2 "$ergo" -e '(define-syntax-rule (m x ...) (m x ... x ...)) (m 1)' 2>err; rc=$?
 check "Ctrl-C breaks a long expansion: status 1" "1" "$rc"
 contains "Ctrl-C breaks a long expansion: user break" "user break" "$(cat err)"
+# An ERGO loop that never enters the VM (a leaf condition, no steps) is broken by Ctrl-C.
+timeout --preserve-status -s INT 2 "$ergo" -e '(ergo-do (:while #t :nil))' 2>err; rc=$?
+check "Ctrl-C breaks an ERGO loop: status 1" "1" "$rc"
+contains "Ctrl-C breaks an ERGO loop: user break" "user break" "$(cat err)"
 
 # --- errors name where they happen ------------------------------------------------------------
 printf '(define (main)\n  (ergo-do 5))\n' > not-program.scm

@@ -68,6 +68,20 @@ TEST_CASE("a step budget stops a non-tail recursion and a mutual recursion", "[l
   CHECK(value_of(e, "(for-each (lambda (x) x) (make-list 100000 1))").rfind("error: out of fuel", 0) == 0);
 }
 
+TEST_CASE("a step budget stops an ERGO run whose steps never enter the VM", "[limits]") {
+  // the loop conditions and effects are leaves (Vm::leaf_value): the
+  // machine's own safe points count the steps
+  Engine e;
+  CHECK(value_of(e, "(define-fluents spin-n 0) (define-action spin! spin-n (+ spin-n 1)) 1") == "1");
+  e.set_fuel(50000);
+  CHECK(value_of(e, "(ergo-do (:while (>= spin-n 0) (:act spin!)))").rfind("error: out of fuel", 0) == 0);
+  e.set_fuel(50000);
+  CHECK(value_of(e, "(ergo-do (:while #t :nil))").rfind("error: out of fuel", 0) == 0);
+  e.set_fuel(50000);
+  CHECK(value_of(e, "(ergo-do (:begin (:star :nil) (:test #f)))").rfind("error: out of fuel", 0) == 0);
+  e.clear_fuel();
+}
+
 TEST_CASE("a step budget stops a macro that expands for ever", "[limits]") {
   Engine e;
   e.set_fuel(1000);
