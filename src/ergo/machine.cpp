@@ -51,6 +51,9 @@ enum FrameKind : int {
   kFailBottom,  // no alternative left
   kFailPost,    // [thunk, next]: (:<< ...) code, then keep failing
   kFailChoose,  // [thunks, succ, next, mark, hist], small = the index: the next alternative of :choose
+  kFailChooseSteps,  // [parts, succ, next, mark, hist, rest], small = the index: the next
+                     // alternative of a :choose of steps that starts an atomic sequence
+                     // (see run_choose_steps); `rest` runs after the step
   kFailConc,    // [b1, b2, succ, next, mark, hist]: let b2 take the first step instead
   kFailForSome, // [elements, body, succ, next, mark, hist]: the next element
   kFailStar,    // [body, count, succ, next, mark, hist]: one more repetition
@@ -72,7 +75,9 @@ enum Compose : int {
 // payload holds its kind (bits 0-7), whether a failure frame is or leads to
 // a choice point (bit 8), and a small number of some kinds (bits 16-47:
 // the next alternative of kFailChoose, the composition of kSuccPlus). A
-// pending choice point of a :choose costs a 56-byte kFailChoose frame.
+// pending choice point of a :choose costs a 56-byte kFailChoose frame; of a
+// :choose of steps followed by the rest of an atomic sequence, a 64-byte
+// kFailChooseSteps frame and no success frame.
 inline int frame_kind(Value f) { return int(as_generic(f)->payload() & 0xff); }
 inline Value fop(Value f, int i) { return as_generic(f)->vals[i]; }
 inline bool has_choice(Value fail) { return (as_generic(fail)->payload() >> 8) & 1; }
@@ -152,6 +157,8 @@ class Machine {
   // frame that would only hand it p2 (a step succeeds with nothing left).
   // Not in a branching run, where a step records its continuation (kSplit).
   Next run_seq_now(Value p1, Value p2, bool atomic) {
+    if (atomic && !branch_ && prog_kind(p1) == ProgKind::Choose && is_choice_of_steps(prog_op(p1, 0)))
+      return run_choose_steps(prog_op(p1, 0), 0, p2);
     if (atomic && !branch_ && is_step_node(p1)) {
       Next n = run_step_node(p1);
       if (n == Next::Succ) {
@@ -164,6 +171,32 @@ class Machine {
     return Next::Run;
   }
   static bool is_step_node(Value p) { return prog_kind(p) == ProgKind::Act || prog_kind(p) == ProgKind::Test; }
+  // The parts of a :choose (thunk_vector) are all constant steps: (:choose
+  // (:act a) (:act b)).
+  static bool is_choice_of_steps(Value parts) {
+    size_t n = vector_length(parts);
+    for (size_t i = 0; i < n; ++i)
+      if (!is_program(vector_data(parts)[i]) || !is_step_node(vector_data(parts)[i])) return false;
+    return n > 0;
+  }
+  // Alternative i of a :choose of steps, then rest, as run_seq_now runs a
+  // step: one kFailChooseSteps choice point for the alternatives after i
+  // (in place when backtracking gets there, as kFailChoose) and no success
+  // frame. fail_ is the choice point of alternative i when i > 0.
+  Next run_choose_steps(Value parts, uint32_t i, Value rest) {
+    size_t n = vector_length(parts);
+    if (i == 0 && n > 1) {
+      set_fail(frame(kFailChooseSteps, true, {parts, succ_, fail_, mark(), hist_len(), rest}, 1));
+    } else if (i > 0) {
+      Value f = fail_;
+      if (i + 1 < n) as_generic(f)->set_payload(uint64_t(kFailChooseSteps) | uint64_t(1) << 8 | uint64_t(i + 1) << 16);
+      else set_fail(fop(f, 2));
+    }
+    Next next = run_step_node(vector_data(parts)[i]);
+    if (next != Next::Succ) return next;
+    prog_ = rest;
+    return Next::Run;
+  }
   // An :act or :test node: its step. Succ (with nothing left) or Fail.
   Next run_step_node(Value p);
   // Call the chooser of a :when, :unless or :while node, lending it slot
@@ -676,6 +709,11 @@ Value Machine::run(Value program) {
             next = Next::Run;
             break;
           }
+          case kFailChooseSteps:
+            restore_to(fop(f, 3), fop(f, 4));
+            succ_ = fop(f, 1);
+            next = run_choose_steps(fop(f, 0), frame_small(f), fop(f, 5));
+            break;
           case kFailConc: {
             restore_to(fop(f, 4), fop(f, 5));
             set_fail(fop(f, 3));

@@ -174,3 +174,14 @@
 (test "a leaf effect given too few arguments" #t
       (with-handlers ((exn:fail? (lambda (e) (regexp-match? #rx"arity mismatch.*in action: \\(leaf-add!\\)" (exn-message e)))))
         (ergo-do (:act '(leaf-add!)))))
+;; a :choose of steps starting a sequence (one choice point, no success frame)
+(test "choose of steps, the third alternative" '(leaf-inc! (leaf-add! 2) leaf-inc!)
+      (ergo-do (:begin (:choose (:act (leaf-add! 5)) (:test (> leaf-n 0)) (:act leaf-inc!))
+                       (:choose (:act (leaf-add! 7)) (:act (leaf-add! 2)))
+                       (:choose (:test #f) (:act leaf-inc!))
+                       (:test (= leaf-n 4)))))
+(test "choose of steps, counted" 12
+      (ergo-do #:mode 'count (:begin (:choose (:act a) (:act b) (:test #t)) (:choose (:act c) (:act d)) (:choose (:act a) (:act b)))))
+(test "choose of steps in a loop, backtracking" '(leaf-inc! (leaf-add! 2) (leaf-add! 2))
+      (ergo-do (:begin (let loop ((k 3)) (:when (> k 0) (:choose (:act leaf-inc!) (:act (leaf-add! 2))) (loop (- k 1))))
+                       (:test (= leaf-n 5)))))
