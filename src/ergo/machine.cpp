@@ -151,6 +151,11 @@ class Machine {
   // A step: the action a (or #f for a test) is performed if legal.
   enum class Next { Run, Succ, Fail, Done };
   Next step(Value action);
+  // Element e of a :for-some: its body to run next. A body of just
+  // (:act v) (acts: the node's flag) is the step itself, taken here as the
+  // :act node would take it; the node is made only when a failure must be
+  // recorded with its thunk.
+  Next for_some_element(Value body, Value e, bool acts);
   Next final();
   // Branching runs: enter group `index` of a split made at history position
   // pos (the history is cut back there), with the continuations of the split.
@@ -177,6 +182,20 @@ class Machine {
                 proc);
   }
 };
+
+Machine::Next Machine::for_some_element(Value body, Value e, bool acts) {
+  if (!acts || is_procedure_value(I, e)) {  // (a procedure: the :act node's error)
+    prog_ = program_of(I.call1(body, e), ":for-some");
+    return Next::Run;
+  }
+  Next next = step(e);
+  // a failure with the fresh thunk of the node's (:act v) is often just counted
+  if (next == Next::Fail && !rec_.failed_fresh(online_ ? rec_.performed_count() : hist_.size())) {
+    Value node = program_of(I.call1(body, e), ":for-some");
+    why(FailCause::Prereq, e, prog_op(node, 0));
+  }
+  return next;
+}
 
 Value Machine::as_element_list(Value v, const char* who) {
   if (v.is_fixnum()) {
@@ -471,12 +490,11 @@ Value Machine::run(Value program) {
               next = Next::Fail;
               break;
             }
+            bool acts = prog_op(p, 2).is_true();
             if (is_pair(cdr(l))) {
-              set_fail(frame(kFailForSome, true, {cdr(l), prog_op(p, 1), succ_, fail_, mark(), hist_len()}));
+              set_fail(frame(kFailForSome, true, {cdr(l), prog_op(p, 1), succ_, fail_, mark(), hist_len()}, acts));
             }
-            Value body = I.call1(prog_op(p, 1), car(l));
-            check_program(I, ":for-some", body);
-            prog_ = body;
+            next = for_some_element(prog_op(p, 1), car(l), acts);
             break;
           }
           case ProgKind::While: {
@@ -637,15 +655,13 @@ Value Machine::run(Value program) {
             restore_to(fop(f, 4), fop(f, 5));
             Value l = fop(f, 0);
             succ_ = fop(f, 2);
+            bool acts = frame_small(f) != 0;
             if (is_pair(cdr(l))) {
-              set_fail(frame(kFailForSome, true, {cdr(l), fop(f, 1), succ_, fop(f, 3), fop(f, 4), fop(f, 5)}));
+              set_fail(frame(kFailForSome, true, {cdr(l), fop(f, 1), succ_, fop(f, 3), fop(f, 4), fop(f, 5)}, acts));
             } else {
               set_fail(fop(f, 3));
             }
-            Value body = I.call1(fop(f, 1), car(l));
-            check_program(I, ":for-some", body);
-            prog_ = body;
-            next = Next::Run;
+            next = for_some_element(fop(f, 1), car(l), acts);
             break;
           }
           case kFailStar: {

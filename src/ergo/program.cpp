@@ -81,7 +81,11 @@ Value p_for_all(Interp& I, Value* a, int n) {
   return make_program(I, ProgKind::ForAll, name_arg(a, n), {a[0], a[1]});
 }
 Value p_for_some(Interp& I, Value* a, int n) {
-  return make_program(I, ProgKind::ForSome, name_arg(a, n), {a[0], a[1]});
+  return make_program(I, ProgKind::ForSome, name_arg(a, n), {a[0], a[1], kFalse});
+}
+// (%p-for-some-act list-thunk body name): a :for-some whose body is just (:act v)
+Value p_for_some_act(Interp& I, Value* a, int n) {
+  return make_program(I, ProgKind::ForSome, name_arg(a, n), {a[0], a[1], kTrue});
 }
 Value p_while(Interp& I, Value* a, int n) { return make_program(I, ProgKind::While, name_arg(a, n), {a[0], a[1]}); }
 Value p_wait(Interp& I, Value* a, int n) { return make_program(I, ProgKind::Wait, name_arg(a, n), {a[0]}); }
@@ -159,6 +163,7 @@ const PrimDef kProgramPrims[] = {
     {"%p-post", p_post, 2, 2, F},         {"%p-delay", p_delay, 2, 2, F},       {"%p-star", p_star, 2, 2, F},
     {"%p-search", p_search, 2, 2, F},     {"%p-if", p_if, 2, 2, F},             {"%p-when", p_when, 2, 2, F},
     {"%p-unless", p_unless, 2, 2, F},     {"%p-for-all", p_for_all, 3, 3, F},   {"%p-for-some", p_for_some, 3, 3, F},
+    {"%p-for-some-act", p_for_some_act, 3, 3, F},
     {"%p-while", p_while, 3, 3, F},       {"%p-wait", p_wait, 2, 2, F},         {"%p-begin", p_begin, 1, -1},
     {"%p-atomic", p_atomic, 1, -1},       {"%p-then", p_then, 1, -1},       {"%p-choose", p_choose, 1, -1, F},    {"%p-conc", p_conc, 1, -1, F},
     {"%p-monitor", p_monitor, 1, -1, F},  {"ergo-program?", p_program_p, 1, 1},

@@ -33,7 +33,7 @@ enum class ProgKind : int {
   AfterEach,  // p2 with p1 run after each of its steps: [p2, p1]
   ForAll,     // (:for-all v l p ...): [list-thunk, body-procedure]
   ForAllRest, // [remaining list, body-procedure]
-  ForSome,    // (:for-some v l p ...): [list-thunk, body-procedure]
+  ForSome,    // (:for-some v l p ...): [list-thunk, body-procedure, acts?: the body is just (:act v)]
   While,      // (:while c p ...) / (:until ...): [chooser: the next round's body or #f; until?]
   Star,       // (:star p ...): [body-thunk]
   StarDepth,  // the star at a repetition count: [body-thunk, count]

@@ -153,7 +153,19 @@ Value for_form(Interp& I, Value form, const char* ctor) {
   return B.located(B.list({B.kw(ctor), B.located(B.thunk(ps[1])), proc, name_arg(B, location_name(B, form))}));
 }
 Value m_for_all(Interp& I, Value* a, int) { return for_form(I, a[0], "%p-for-all"); }
-Value m_for_some(Interp& I, Value* a, int) { return for_form(I, a[0], "%p-for-some"); }
+// (:for-some v e (:act v)) (plain symbols, as written) is marked for the
+// machine, which then takes each element as the action without building
+// the body's program
+Value m_for_some(Interp& I, Value* a, int) {
+  Value form = a[0], rest = cdr(form);
+  bool acts = false;
+  if (is_pair(rest) && is_pair(cdr(rest)) && is_pair(cdr(cdr(rest))) && cdr(cdr(cdr(rest))).is_null()) {
+    Value v = car(rest), body = car(cdr(cdr(rest)));
+    acts = is_symbol(v) && is_pair(body) && car(body) == I.intern(":act") && is_pair(cdr(body)) &&
+           car(cdr(body)) == v && cdr(cdr(body)).is_null();
+  }
+  return for_form(I, form, acts ? "%p-for-some-act" : "%p-for-some");
+}
 
 // (:while c p ...) (:until c p ...): the chooser gives the body of the next
 // round, or #f when the loop ends

@@ -91,6 +91,17 @@ class SearchRecorder {
     }
     record(cause, depth, std::function<Value(size_t)>(path_at), subject, proc);
   }
+  // A branch failed after `depth` actions, with a procedure that is a new
+  // object (no entry can have it): true if that is counted already, as
+  // failed() would count it; false if failed() must be called.
+  bool failed_fresh(size_t depth) {
+    if (depth < report_->deepest) return true;
+    if (depth == report_->deepest && report_->entries.size() >= kEntriesKept) {
+      ++report_->more;
+      return true;
+    }
+    return false;
+  }
   // The search is an online run (its path is what was performed).
   void set_online() { report_->online = true; }
   // Online: the action was performed (it is now part of every path).
