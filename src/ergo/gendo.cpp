@@ -36,20 +36,18 @@ namespace {
 
 class GendoBranches : public BranchHooks {
  public:
-  explicit GendoBranches(Interp& I)
-      : I(I), E(ergo_state(I)), wt_(I, WorldTable::Order::Loose, false), sets_(I, wt_), legal_actions_(I.heap) {
-    legal_actions_.vec().assign(kLegalSlots, kFalse);
-  }
+  explicit GendoBranches(Interp& I) : I(I), E(ergo_state(I)), wt_(I, WorldTable::Order::Loose, false), sets_(I, wt_) {}
 
   bool legal(Value a) override {
-    // the same action object asked again in the same set of states (a
-    // program trying the same actions in each group): one lookup
-    size_t i = size_t(((E.states.bits() >> 4) * 0x9e3779b97f4a7c15ULL ^ (a.bits() >> 4)) * 0xff51afd7ed558ccdULL >> 52);
-    LegalSlot& slot = legal_[i];
-    if (slot.set == E.states.bits() && legal_actions_[i] == a) return slot.legal;
-    bool ok = wt_.legal(sets_.belief_of(E.states), wt_.intern_action(a));
-    slot = LegalSlot{E.states.bits(), ok};
-    legal_actions_[i] = a;
+    // the same action asked again in the same set of states (a program
+    // trying the same actions in each group): one lookup
+    uint64_t set = E.states.bits();
+    LegalSlot& slot = legal_[size_t(((set >> 4) * 0x9e3779b97f4a7c15ULL ^ (a.bits() >> 4)) * 0xff51afd7ed558ccdULL >>
+                                    (64 - kLegalBits))];
+    if (slot.set == set && slot.action == a.bits()) return slot.legal;
+    int32_t id = wt_.intern_action(a);
+    bool ok = wt_.legal(sets_.belief_of(E.states), id);
+    if (wt_.action(id) == a) slot = LegalSlot{set, a.bits(), ok};
     return ok;
   }
 
@@ -73,16 +71,15 @@ class GendoBranches : public BranchHooks {
   ErgoState& E;
   WorldTable wt_;
   BeliefSets sets_;
-  // legal() by (set of states, action object): the sets live as long as
-  // sets_, the actions as long as their slot (legal_actions_), so no other
-  // object can take an address a slot names
-  static constexpr size_t kLegalSlots = 4096;  // the shift in legal() takes 12 bits
+  // legal() by (set of states, action object), for the objects that stand
+  // for their actions in wt_: those and the sets live as long as the
+  // table, so no other object can take an address a slot names
+  static constexpr int kLegalBits = 12;
   struct LegalSlot {
-    uint64_t set = 0;
+    uint64_t set = 0, action = 0;
     bool legal = false;
   };
-  std::vector<LegalSlot> legal_ = std::vector<LegalSlot>(kLegalSlots);
-  RootedValues legal_actions_;
+  std::vector<LegalSlot> legal_ = std::vector<LegalSlot>(size_t(1) << kLegalBits);
 };
 
 // ---------------------------------------------------------------------------

@@ -44,9 +44,11 @@ WorldTable::WorldTable(Interp& interp, Order order, bool belief_legal)
 namespace {
 // A hash code consistent with equal? for fluent values and actions: a walk of the list
 // structure without allocation, atoms by identity (symbols are interned,
-// fixnums and characters immediate), anything else by equal_hash.
+// fixnums and characters immediate), flonums by eqv_hash, anything else by
+// equal_hash.
 uint64_t value_hash(Value a) {
-  Value stack[32];
+  alignas(Value) unsigned char room[32 * sizeof(Value)];  // left uninitialized
+  Value* stack = reinterpret_cast<Value*>(room);
   int top = 0;
   stack[top++] = a;
   uint64_t h = 0x51ed27;
@@ -60,6 +62,8 @@ uint64_t value_hash(Value a) {
       stack[top++] = car(x);
     } else if (!x.is_object() || is_symbol(x)) {
       h = mix(h, x.bits());
+    } else if (is_flonum(x)) {  // (such as the weight of a state)
+      h = mix(h, eqv_hash(x));
     } else {
       h = mix(h, equal_hash(x));
     }
@@ -90,9 +94,9 @@ int32_t WorldTable::intern_row(const Value* row) {
 }
 
 int32_t WorldTable::intern_cells() {
-  Value tmp[16];
+  alignas(Value) unsigned char room[16 * sizeof(Value)];  // left uninitialized
   std::vector<Value> big;
-  Value* row = tmp;
+  Value* row = reinterpret_cast<Value*>(room);
   if (width_ > 16) {
     big.resize(width_);
     row = big.data();
