@@ -4,6 +4,7 @@
 #include "print/printer.hpp"
 #include "data/equal.hpp"
 #include "runtime/format.hpp"
+#include "runtime/list_copy.hpp"
 #include "data/numbers.hpp"
 #include "data/procs.hpp"
 
@@ -151,22 +152,6 @@ Value p_make_list(Interp& I, Value* a, int n) {
 // The elements of a proper list, rooted (for rebuilding it).
 void elements(Value l, RootedValues& out) {
   for (; is_pair(l); l = cdr(l)) out.push_back(car(l));
-}
-
-// A fresh list of the first n elements of l (which has at least n pairs),
-// ending in tail. l keeps the elements alive; short prefixes are gathered on
-// the C++ stack (scanned conservatively), longer ones in rooted storage.
-Value copy_prefix(Interp& I, Value l, size_t n, Value tail) {
-  constexpr size_t kOnStack = 64;
-  if (n <= kOnStack) {
-    alignas(Value) unsigned char room[kOnStack * sizeof(Value)];  // left uninitialized
-    Value* items = reinterpret_cast<Value*>(room);
-    for (size_t i = 0; i < n; ++i, l = cdr(l)) items[i] = car(l);
-    return I.list_from(items, n, tail);
-  }
-  RootedValues items(I.heap);
-  for (size_t i = 0; i < n; ++i, l = cdr(l)) items.push_back(car(l));
-  return I.list_from(items.vec().data(), n, tail);
 }
 
 Value p_append(Interp& I, Value* a, int n) {

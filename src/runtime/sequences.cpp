@@ -1,5 +1,6 @@
 // sequences.cpp — sequence objects (in-range, in-list, ...) and the runtime helpers of the `for` expansions.
 #include "runtime/sequences.hpp"
+#include "runtime/list_copy.hpp"
 
 #include <cmath>
 
@@ -379,9 +380,9 @@ Value p_for_append_reversed(Interp& I, Value* a, int) {
   for (Value l = cdr(acc); is_pair(l); l = cdr(l)) {
     Value piece = car(l);
     if (!is_proper_list(piece)) throw_wrong_type(I, "append", "list?", piece);
-    RootedValues items(I.heap);
-    for (Value x = piece; is_pair(x); x = cdr(x)) items.push_back(car(x));
-    result = I.list_from(items.vec().data(), items.size(), result);
+    size_t len = 0;
+    for (Value x = piece; is_pair(x); x = cdr(x)) ++len;
+    result = copy_prefix(I, piece, len, result);
   }
   return result;
 }
