@@ -35,6 +35,9 @@ struct CodeInfo {
   const void* native_entry;
   const void* native_known;
   const void* native_body;
+  // The loop heads (LOOP targets) native code can be entered at from the
+  // interpreter: {n, then n pairs of (bytecode offset, address)}, or null.
+  const uint64_t* native_loops;
   uint32_t hotness;     // calls and loop iterations counted by the interpreter
   uint8_t native_state; // NativeState
 };

@@ -130,6 +130,9 @@ struct LetrecNode : Node {
   LetrecNode() : Node(NodeKind::Letrec) {}
   std::vector<Var*> vars;
   Node* body = nullptr;
+  // A named let that code generation runs in the frame of the enclosing
+  // procedure (front/codegen.cpp): the loop's lambda, never made a closure.
+  LambdaNode* loop = nullptr;
 };
 
 // Owns every node and variable of one compilation.

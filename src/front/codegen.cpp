@@ -22,6 +22,217 @@ void add_free(LambdaNode* l, Var* v) {
   if (l->free_index(v) < 0) l->free.push_back(v);
 }
 
+// --- named let loops in the enclosing frame -----------------------------------
+//
+// (let name ((v init) ...) body) is a letrec of one lambda called once
+// (front/forms.cpp). When name is only ever called, in tail position of its
+// own body and with as many arguments as it has parameters, no closure is
+// made and no call: the loop's parameters and locals become slots of the
+// frame of the procedure around it, the entry stores the initial values
+// into them, and each call of name stores its arguments and jumps back to
+// the loop head (LOOP, a safe point, where the interpreter may enter the
+// native code of a hot procedure). The loop's value is returned (a loop in
+// tail position) or taken to the end of the loop. Not done in the lambda
+// of a top-level form, which the native tier never compiles.
+
+struct NamedLet {
+  Var* var;
+  LambdaNode* lam;
+  CallNode* entry;
+};
+
+bool named_let_shape(LetrecNode* rec, NamedLet* out) {
+  if (rec->vars.size() != 1 || !rec->body || rec->body->kind != NodeKind::Seq) return false;
+  auto seq = static_cast<SeqNode*>(rec->body);
+  if (seq->body.size() != 2 || seq->body[0]->kind != NodeKind::LocalSet || seq->body[1]->kind != NodeKind::Call)
+    return false;
+  auto set = static_cast<LocalSetNode*>(seq->body[0]);
+  auto call = static_cast<CallNode*>(seq->body[1]);
+  Var* v = rec->vars[0];
+  if (set->var != v || !set->is_init || !set->value || set->value->kind != NodeKind::Lambda || v->assigned) return false;
+  if (call->fn->kind != NodeKind::LocalRef || static_cast<LocalRefNode*>(call->fn)->var != v) return false;
+  auto l = static_cast<LambdaNode*>(set->value);
+  if (l->nopt || l->rest || !l->keywords.empty() || int(call->args.size()) != l->nreq) return false;
+  for (Node* d : l->defaults)
+    if (d) return false;
+  *out = {v, l, call};
+  return true;
+}
+
+bool only_tail_calls(Node* n, Var* v, int nreq, bool tail);
+
+bool loop_in_frame(LetrecNode* rec, NamedLet* nl) {
+  return named_let_shape(rec, nl) && only_tail_calls(nl->lam->body, nl->var, nl->lam->nreq, true);
+}
+
+// Whether every use of v in n is a call with nreq arguments in tail position
+// of the loop's body (tail: n itself is).
+bool only_tail_calls(Node* n, Var* v, int nreq, bool tail) {
+  if (!n) return true;
+  switch (n->kind) {
+    case NodeKind::Const:
+    case NodeKind::GlobalRef:
+      return true;
+    case NodeKind::LocalRef:
+      return static_cast<LocalRefNode*>(n)->var != v;
+    case NodeKind::LocalSet: {
+      auto s = static_cast<LocalSetNode*>(n);
+      return s->var != v && only_tail_calls(s->value, v, nreq, false);
+    }
+    case NodeKind::GlobalSet:
+      return only_tail_calls(static_cast<GlobalSetNode*>(n)->value, v, nreq, false);
+    case NodeKind::If: {
+      auto i = static_cast<IfNode*>(n);
+      return only_tail_calls(i->test, v, nreq, false) && only_tail_calls(i->then_, v, nreq, tail) &&
+             only_tail_calls(i->else_, v, nreq, tail);
+    }
+    case NodeKind::Seq: {
+      auto s = static_cast<SeqNode*>(n);
+      for (size_t k = 0; k < s->body.size(); ++k)
+        if (!only_tail_calls(s->body[k], v, nreq, tail && k + 1 == s->body.size())) return false;
+      return true;
+    }
+    case NodeKind::Lambda: {
+      auto l = static_cast<LambdaNode*>(n);
+      for (Node* d : l->defaults)
+        if (!only_tail_calls(d, v, nreq, false)) return false;
+      return only_tail_calls(l->body, v, nreq, false);
+    }
+    case NodeKind::Call: {
+      auto c = static_cast<CallNode*>(n);
+      bool self = c->fn->kind == NodeKind::LocalRef && static_cast<LocalRefNode*>(c->fn)->var == v;
+      if (self && (!tail || int(c->args.size()) != nreq)) return false;
+      if (!self && !only_tail_calls(c->fn, v, nreq, false)) return false;
+      for (Node* a : c->args)
+        if (!only_tail_calls(a, v, nreq, false)) return false;
+      return true;
+    }
+    case NodeKind::Let: {
+      auto l = static_cast<LetNode*>(n);
+      for (Node* i : l->inits)
+        if (!only_tail_calls(i, v, nreq, false)) return false;
+      return only_tail_calls(l->body, v, nreq, tail);
+    }
+    case NodeKind::Letrec: {
+      auto r = static_cast<LetrecNode*>(n);
+      NamedLet inner;
+      if (loop_in_frame(r, &inner)) {
+        // an inner loop run in the same frame: its body's tail positions are this one's
+        for (Node* a : inner.entry->args)
+          if (!only_tail_calls(a, v, nreq, false)) return false;
+        return only_tail_calls(inner.lam->body, v, nreq, tail);
+      }
+      return only_tail_calls(r->body, v, nreq, tail);
+    }
+  }
+  return false;
+}
+
+// The variables that `from` owns (its parameters and the variables bound in
+// its body outside nested lambdas) move to slots of `to`'s frame.
+void move_declared(Node* n, LambdaNode* from, LambdaNode* to, int base) {
+  if (!n) return;
+  auto move = [&](Var* x) {
+    if (x->owner != from) return;
+    x->owner = to;
+    x->slot += base;
+  };
+  switch (n->kind) {
+    case NodeKind::Const: case NodeKind::GlobalRef: case NodeKind::LocalRef: case NodeKind::Lambda:
+      return;
+    case NodeKind::LocalSet: move_declared(static_cast<LocalSetNode*>(n)->value, from, to, base); return;
+    case NodeKind::GlobalSet: move_declared(static_cast<GlobalSetNode*>(n)->value, from, to, base); return;
+    case NodeKind::If: {
+      auto i = static_cast<IfNode*>(n);
+      move_declared(i->test, from, to, base);
+      move_declared(i->then_, from, to, base);
+      move_declared(i->else_, from, to, base);
+      return;
+    }
+    case NodeKind::Seq:
+      for (Node* b : static_cast<SeqNode*>(n)->body) move_declared(b, from, to, base);
+      return;
+    case NodeKind::Call: {
+      auto c = static_cast<CallNode*>(n);
+      move_declared(c->fn, from, to, base);
+      for (Node* a : c->args) move_declared(a, from, to, base);
+      return;
+    }
+    case NodeKind::Let: {
+      auto l = static_cast<LetNode*>(n);
+      for (Var* x : l->vars) move(x);
+      for (Node* i : l->inits) move_declared(i, from, to, base);
+      move_declared(l->body, from, to, base);
+      return;
+    }
+    case NodeKind::Letrec: {
+      auto r = static_cast<LetrecNode*>(n);
+      for (Var* x : r->vars) move(x);
+      move_declared(r->body, from, to, base);
+      return;
+    }
+  }
+}
+
+// Pass 1: the named lets that run in the frame of `frame`, the procedure
+// whose code n is part of.
+void place_loops(Node* n, LambdaNode* frame) {
+  if (!n) return;
+  switch (n->kind) {
+    case NodeKind::Const: case NodeKind::GlobalRef: case NodeKind::LocalRef:
+      return;
+    case NodeKind::LocalSet: place_loops(static_cast<LocalSetNode*>(n)->value, frame); return;
+    case NodeKind::GlobalSet: place_loops(static_cast<GlobalSetNode*>(n)->value, frame); return;
+    case NodeKind::If: {
+      auto i = static_cast<IfNode*>(n);
+      place_loops(i->test, frame);
+      place_loops(i->then_, frame);
+      place_loops(i->else_, frame);
+      return;
+    }
+    case NodeKind::Seq:
+      for (Node* b : static_cast<SeqNode*>(n)->body) place_loops(b, frame);
+      return;
+    case NodeKind::Lambda: {
+      auto l = static_cast<LambdaNode*>(n);
+      for (Node* d : l->defaults) place_loops(d, l);
+      place_loops(l->body, l);
+      return;
+    }
+    case NodeKind::Call: {
+      auto c = static_cast<CallNode*>(n);
+      place_loops(c->fn, frame);
+      for (Node* a : c->args) place_loops(a, frame);
+      return;
+    }
+    case NodeKind::Let: {
+      auto l = static_cast<LetNode*>(n);
+      for (Node* i : l->inits) place_loops(i, frame);
+      place_loops(l->body, frame);
+      return;
+    }
+    case NodeKind::Letrec: {
+      auto r = static_cast<LetrecNode*>(n);
+      NamedLet nl;
+      if (!frame->toplevel && loop_in_frame(r, &nl)) {
+        r->loop = nl.lam;
+        int base = frame->nslots;
+        frame->nslots += nl.lam->nslots;
+        for (Var* p : nl.lam->params) {
+          p->owner = frame;
+          p->slot += base;
+        }
+        move_declared(nl.lam->body, nl.lam, frame, base);
+        for (Node* a : nl.entry->args) place_loops(a, frame);
+        place_loops(nl.lam->body, frame);
+        return;
+      }
+      place_loops(r->body, frame);
+      return;
+    }
+  }
+}
+
 // Pass 2: which variables each lambda captures.
 void note_use(Var* v, LambdaNode* cur) {
   if (v->owner == cur) return;
@@ -80,13 +291,24 @@ void scan(Node* n, LambdaNode* cur) {
       scan(l->body, cur);
       return;
     }
-    case NodeKind::Letrec:
-      scan(static_cast<LetrecNode*>(n)->body, cur);
+    case NodeKind::Letrec: {
+      auto r = static_cast<LetrecNode*>(n);
+      NamedLet nl;
+      if (r->loop && named_let_shape(r, &nl)) {
+        // the loop's body is code of cur
+        for (Node* a : nl.entry->args) scan(a, cur);
+        scan(nl.lam->body, cur);
+        return;
+      }
+      scan(r->body, cur);
       return;
+    }
   }
 }
 
-enum class Ctx { Effect, Value, Tail };
+// Exit: the value leaves a loop run in the frame (see place_loops): it is
+// taken to the end of the loop.
+enum class Ctx { Effect, Value, Tail, Exit };
 
 class Emitter {
  public:
@@ -217,6 +439,10 @@ class Emitter {
     } else if (ctx == Ctx::Tail) {
       emit(encode(OP_RETURN));
       pop();
+    } else if (ctx == Ctx::Exit) {
+      exits_.back().push_back(code.size());
+      emit(encode(OP_JUMP));
+      pop();
     }
   }
 
@@ -279,7 +505,7 @@ class Emitter {
         branch(i->test, false, to_else);
         int d0 = depth;
         gen(i->then_, ctx);
-        if (ctx == Ctx::Tail) {
+        if (ctx == Ctx::Tail || ctx == Ctx::Exit) {
           for (size_t j : to_else) patch(j);
           depth = d0;
           gen(i->else_, ctx);
@@ -353,6 +579,22 @@ class Emitter {
           }
         }
         if (c->fn->kind == NodeKind::GlobalRef && inline_call(c, ctx)) return;
+        if (c->fn->kind == NodeKind::LocalRef) {
+          Var* v = static_cast<LocalRefNode*>(c->fn)->var;
+          for (size_t k = loops_.size(); k-- > 0;) {
+            if (loops_[k].var != v) continue;
+            // the next round of a loop run in this frame
+            for (Node* a : c->args) gen(a, Ctx::Value);
+            const std::vector<Var*>& ps = loops_[k].lam->params;
+            for (size_t i = ps.size(); i-- > 0;) {
+              emit(encode(OP_LSET, ps[i]->slot));
+              pop();
+            }
+            mark(c->loc);
+            emit(encode(OP_LOOP, int32_t(loops_[k].head) - int32_t(code.size() + 1)));
+            return;
+          }
+        }
         if (ctx == Ctx::Tail && c->fn->kind == NodeKind::LocalRef) {
           // a tail call of the running procedure itself: a loop
           Var* v = static_cast<LocalRefNode*>(c->fn)->var;
@@ -372,10 +614,7 @@ class Emitter {
         pop(argc + 1);
         if (ctx == Ctx::Tail) return;
         push();
-        if (ctx == Ctx::Effect) {
-          emit(encode(OP_POP));
-          pop();
-        }
+        if (ctx != Ctx::Value) done(ctx);
         return;
       }
       case NodeKind::Let: {
@@ -386,6 +625,11 @@ class Emitter {
       }
       case NodeKind::Letrec: {
         auto l = static_cast<LetrecNode*>(n);
+        NamedLet nl;
+        if (l->loop && named_let_shape(l, &nl)) {
+          gen_loop(nl, ctx);
+          return;
+        }
         for (Var* v : l->vars) {
           push_const(kUndefined);
           emit(encode(OP_LSET, v->slot));
@@ -547,6 +791,43 @@ class Emitter {
   }
 
   bool inline_call(CallNode* c, Ctx ctx);
+
+  // A named let run in this frame (see place_loops).
+  void gen_loop(const NamedLet& nl, Ctx ctx) {
+    for (Node* a : nl.entry->args) gen(a, Ctx::Value);
+    const std::vector<Var*>& ps = nl.lam->params;
+    for (size_t i = ps.size(); i-- > 0;) {
+      emit(encode(OP_LSET, ps[i]->slot));
+      pop();
+    }
+    size_t head = code.size();
+    for (Var* p : ps)
+      if (p->boxed()) emit(encode(OP_LBOX, p->slot));
+    loops_.push_back({nl.var, nl.lam, head});
+    // in tail position the loop's value is returned; an inner loop in tail
+    // position of an outer loop's body leaves by the outer loop's end
+    bool own_end = ctx == Ctx::Value || ctx == Ctx::Effect;
+    if (own_end) exits_.emplace_back();
+    int d0 = depth;
+    gen(nl.lam->body, own_end ? Ctx::Exit : ctx);
+    loops_.pop_back();
+    if (!own_end) return;
+    for (size_t j : exits_.back()) patch(j);
+    exits_.pop_back();
+    depth = d0;
+    push();
+    if (ctx == Ctx::Effect) {
+      emit(encode(OP_POP));
+      pop();
+    }
+  }
+  struct LoopInFrame {
+    Var* var;
+    LambdaNode* lam;
+    size_t head;
+  };
+  std::vector<LoopInFrame> loops_;
+  std::vector<std::vector<size_t>> exits_;  // per loop with its own end: the JUMPs to it
   const CodeInfo* inlinable(Value f, int argc);
 
   Value finish();
@@ -689,7 +970,7 @@ bool Emitter::inline_call(CallNode* c, Ctx ctx) {
       case OP_SELF:
         emit(encode(OP_CONST, int32_t(konst(closure))));
         break;
-      case OP_JUMP: case OP_JUMPF: case OP_JUMPT: case OP_JUMPF_KEEP: case OP_JUMPT_KEEP:
+      case OP_JUMP: case OP_JUMPF: case OP_JUMPT: case OP_JUMPF_KEEP: case OP_JUMPT_KEEP: case OP_LOOP:
         emit(encode(op, jump_to(a)));
         break;
       case OP_GUARD_CALLEE:
@@ -733,10 +1014,7 @@ bool Emitter::inline_call(CallNode* c, Ctx ctx) {
   if (tail) return true;
   for (size_t j : to_end) patch(j);
   push();
-  if (ctx == Ctx::Effect) {
-    emit(encode(OP_POP));
-    pop();
-  }
+  if (ctx != Ctx::Value) done(ctx);
   return true;
 }
 
@@ -786,12 +1064,14 @@ Value Emitter::finish() {
   ci->max_stack = uint32_t(max_depth + 4);
   ci->nfree = uint32_t(lam->free.size());
   ci->loc = lam->loc;
+  ci->native_loops = nullptr;
   return Value::object(c);
 }
 
 }  // namespace
 
 Value generate_code(Interp& I, LambdaNode* top) {
+  place_loops(top, top);
   scan(top, top);
   Emitter e(I, top);
   return e.compile();

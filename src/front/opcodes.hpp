@@ -54,6 +54,7 @@ namespace ergo {
   OP(SELF_TCALL, 0, "tail call of the running procedure with A arguments: a loop")  \
   OP(RETURN, 0, "return the top")                                                 \
   OP(JUMPT, 0, "if pop is true: pc += A")                                         \
+  OP(LOOP, 0, "a loop's back edge (front/codegen.cpp): a safe point, then pc += A") \
   /* an inlined call (front/codegen.cpp): the procedure A+1 below the top is */   \
   /* the closure whose body follows, or the call is made at pc + C instead   */   \
   OP(GUARD_CALLEE, 2, "unless the value A+1 below the top is consts[B]: pc += C")  \

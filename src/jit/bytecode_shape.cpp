@@ -42,6 +42,7 @@ InsnEffect insn_effect(const uint32_t* insns, uint32_t ninsns, uint32_t pc) {
       e.pops = 1;
       break;
     case OP_JUMP:
+    case OP_LOOP:
       e.falls_through = false;
       e.jump = after + insn_a(w);
       break;

@@ -31,6 +31,11 @@ bool NativeTier::compile(Value code) {
     ci->native_state = kNativeRefused;
     ++refused_;
     last_refusal_ = enter_ ? why : "no executable memory";
+    if (std::getenv("ERGO_JIT_DUMP")) {  // (see x64_compiler.cpp)
+      Value name = code_name(code);
+      std::fprintf(stderr, "; not compiled: %s: %s\n",
+                   is_symbol(name) ? std::string(symbol_name(name)).c_str() : "lambda", last_refusal_.c_str());
+    }
     return false;
   }
   ++compiled_;

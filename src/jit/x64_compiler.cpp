@@ -469,6 +469,7 @@ class X64Compiler {
   std::unordered_map<uint32_t, std::unordered_set<uint64_t>> guarded_in_;
   std::vector<bool> back_target_;  // a backward jump reaches this pc
   std::unordered_map<uint64_t, Label> literals_;
+  std::vector<uint32_t> loop_heads_;  // LOOP targets: native entries for the interpreter
   struct Patch {
     size_t at;
     Label landing;
@@ -1030,6 +1031,15 @@ bool X64Compiler::emit_insn(uint32_t pc, uint32_t* next) {
       flush();
       a_.jmp(block_[uint32_t(eff.jump)]);
       return true;
+    case OP_LOOP: {
+      // the interpreter takes the safe point and continues the loop
+      Snapshot snap = vs_;
+      attention_check(deopt(pc, snap));
+      flush();
+      loop_heads_.push_back(uint32_t(eff.jump));
+      a_.jmp(block_[uint32_t(eff.jump)]);
+      return true;
+    }
     case OP_JUMPF:
     case OP_JUMPT: {
       Operand o = pop();
@@ -1244,8 +1254,8 @@ bool X64Compiler::run(std::string* why) {
     }
     uint32_t last = next > pc + uint32_t(eff.width) ? next - 1 : pc;
     Op op = insn_op(insns_[last]);
-    falls_in = !(op == OP_JUMP || op == OP_RETURN || op == OP_TCALL || op == OP_SELF_TCALL || op == OP_GDEF ||
-                 op == OP_P_HALT);
+    falls_in = !(op == OP_JUMP || op == OP_LOOP || op == OP_RETURN || op == OP_TCALL || op == OP_SELF_TCALL ||
+                 op == OP_GDEF || op == OP_P_HALT);
     InsnEffect last_eff = insn_effect(insns_, ci_->ninsns, last);
     if (last_eff.jump >= 0) note_edge(uint32_t(last_eff.jump));
     if (falls_in && !last_eff.is_call && shape_.is(next, BytecodeShape::kLeader)) note_edge(next);
@@ -1274,7 +1284,9 @@ bool X64Compiler::run(std::string* why) {
     return false;
   }
   size_t size = holder_.codeSize();
-  if (size + 16 > arena_.remaining()) {
+  size_t code_bytes = (size + 7) & ~size_t(7);
+  size_t table_bytes = loop_heads_.empty() ? 0 : 8 * (1 + 2 * loop_heads_.size());
+  if (code_bytes + table_bytes + 16 > arena_.remaining()) {
     *why = "the code arena is full";
     return false;
   }
@@ -1286,7 +1298,16 @@ bool X64Compiler::run(std::string* why) {
     uint64_t v = make_return_pc(p.pc_after, landing).bits();
     std::memcpy(dst + p.at + 2, &v, 8);  // the imm64 of REX.W B8+r
   }
-  arena_.commit(size);
+  if (table_bytes) {
+    auto* table = reinterpret_cast<uint64_t*>(dst + code_bytes);
+    table[0] = loop_heads_.size();
+    for (size_t i = 0; i < loop_heads_.size(); ++i) {
+      table[1 + 2 * i] = loop_heads_[i];
+      table[2 + 2 * i] = uint64_t(reinterpret_cast<uintptr_t>(dst + holder_.labelOffsetFromBase(block_[loop_heads_[i]])));
+    }
+    ci_->native_loops = table;
+  }
+  arena_.commit(table_bytes ? code_bytes + table_bytes : size);
   if (ci_->simple) {
     ci_->native_entry = dst + holder_.labelOffsetFromBase(entry_);
     ci_->native_known = dst + holder_.labelOffsetFromBase(entry_known_);

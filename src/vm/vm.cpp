@@ -368,6 +368,27 @@ Value Vm::run(Value* entry_slot, int entry_argc) {
       else ++pc;
       NEXT();
     }
+    L_LOOP:
+      // as SELF_TCALL: a safe point, and the native code of a hot procedure
+      // entered at the loop head
+      pc += 1 + insn_a(*pc);
+      if (__builtin_expect(attention_pending(), 0)) {
+        e_base = sp; e_tail = false;
+        SYNC();
+        I.safe_point();
+      }
+      if (tier && (ci->native_body || becomes_native(closure_code(fp[-1])))) {
+        if (const uint64_t* t = ci->native_loops) {
+          uint64_t off = uint64_t(pc - ci->insns);
+          for (uint64_t i = 0; i < t[0]; ++i)
+            if (t[1 + 2 * i] == off) {
+              native_target = reinterpret_cast<const void*>(t[2 + 2 * i]);
+              native_value = kVoid;
+              goto enter_native;
+            }
+        }
+      }
+      NEXT();
     L_JUMPT: {
       Value v = POP();
       if (v.is_true()) pc += 1 + insn_a(*pc);
