@@ -128,109 +128,87 @@ bool only_tail_calls(Node* n, Var* v, int nreq, bool tail) {
   return false;
 }
 
+// Calls f on each node directly below n (a lambda's defaults and body too).
+template <class F>
+void each_child(Node* n, F&& f) {
+  switch (n->kind) {
+    case NodeKind::Const: case NodeKind::GlobalRef: case NodeKind::LocalRef:
+      return;
+    case NodeKind::LocalSet: f(static_cast<LocalSetNode*>(n)->value); return;
+    case NodeKind::GlobalSet: f(static_cast<GlobalSetNode*>(n)->value); return;
+    case NodeKind::If: {
+      auto i = static_cast<IfNode*>(n);
+      f(i->test);
+      f(i->then_);
+      f(i->else_);
+      return;
+    }
+    case NodeKind::Seq:
+      for (Node* b : static_cast<SeqNode*>(n)->body) f(b);
+      return;
+    case NodeKind::Lambda: {
+      auto l = static_cast<LambdaNode*>(n);
+      for (Node* d : l->defaults)
+        if (d) f(d);
+      f(l->body);
+      return;
+    }
+    case NodeKind::Call: {
+      auto c = static_cast<CallNode*>(n);
+      f(c->fn);
+      for (Node* a : c->args) f(a);
+      return;
+    }
+    case NodeKind::Let: {
+      auto l = static_cast<LetNode*>(n);
+      for (Node* i : l->inits) f(i);
+      f(l->body);
+      return;
+    }
+    case NodeKind::Letrec: f(static_cast<LetrecNode*>(n)->body); return;
+  }
+}
+
 // The variables that `from` owns (its parameters and the variables bound in
 // its body outside nested lambdas) move to slots of `to`'s frame.
 void move_declared(Node* n, LambdaNode* from, LambdaNode* to, int base) {
-  if (!n) return;
+  if (!n || n->kind == NodeKind::Lambda) return;
   auto move = [&](Var* x) {
     if (x->owner != from) return;
     x->owner = to;
     x->slot += base;
   };
-  switch (n->kind) {
-    case NodeKind::Const: case NodeKind::GlobalRef: case NodeKind::LocalRef: case NodeKind::Lambda:
-      return;
-    case NodeKind::LocalSet: move_declared(static_cast<LocalSetNode*>(n)->value, from, to, base); return;
-    case NodeKind::GlobalSet: move_declared(static_cast<GlobalSetNode*>(n)->value, from, to, base); return;
-    case NodeKind::If: {
-      auto i = static_cast<IfNode*>(n);
-      move_declared(i->test, from, to, base);
-      move_declared(i->then_, from, to, base);
-      move_declared(i->else_, from, to, base);
-      return;
-    }
-    case NodeKind::Seq:
-      for (Node* b : static_cast<SeqNode*>(n)->body) move_declared(b, from, to, base);
-      return;
-    case NodeKind::Call: {
-      auto c = static_cast<CallNode*>(n);
-      move_declared(c->fn, from, to, base);
-      for (Node* a : c->args) move_declared(a, from, to, base);
-      return;
-    }
-    case NodeKind::Let: {
-      auto l = static_cast<LetNode*>(n);
-      for (Var* x : l->vars) move(x);
-      for (Node* i : l->inits) move_declared(i, from, to, base);
-      move_declared(l->body, from, to, base);
-      return;
-    }
-    case NodeKind::Letrec: {
-      auto r = static_cast<LetrecNode*>(n);
-      for (Var* x : r->vars) move(x);
-      move_declared(r->body, from, to, base);
-      return;
-    }
-  }
+  if (n->kind == NodeKind::Let)
+    for (Var* x : static_cast<LetNode*>(n)->vars) move(x);
+  if (n->kind == NodeKind::Letrec)
+    for (Var* x : static_cast<LetrecNode*>(n)->vars) move(x);
+  each_child(n, [&](Node* c) { move_declared(c, from, to, base); });
 }
 
 // Pass 1: the named lets that run in the frame of `frame`, the procedure
 // whose code n is part of.
 void place_loops(Node* n, LambdaNode* frame) {
   if (!n) return;
-  switch (n->kind) {
-    case NodeKind::Const: case NodeKind::GlobalRef: case NodeKind::LocalRef:
-      return;
-    case NodeKind::LocalSet: place_loops(static_cast<LocalSetNode*>(n)->value, frame); return;
-    case NodeKind::GlobalSet: place_loops(static_cast<GlobalSetNode*>(n)->value, frame); return;
-    case NodeKind::If: {
-      auto i = static_cast<IfNode*>(n);
-      place_loops(i->test, frame);
-      place_loops(i->then_, frame);
-      place_loops(i->else_, frame);
-      return;
-    }
-    case NodeKind::Seq:
-      for (Node* b : static_cast<SeqNode*>(n)->body) place_loops(b, frame);
-      return;
-    case NodeKind::Lambda: {
-      auto l = static_cast<LambdaNode*>(n);
-      for (Node* d : l->defaults) place_loops(d, l);
-      place_loops(l->body, l);
-      return;
-    }
-    case NodeKind::Call: {
-      auto c = static_cast<CallNode*>(n);
-      place_loops(c->fn, frame);
-      for (Node* a : c->args) place_loops(a, frame);
-      return;
-    }
-    case NodeKind::Let: {
-      auto l = static_cast<LetNode*>(n);
-      for (Node* i : l->inits) place_loops(i, frame);
-      place_loops(l->body, frame);
-      return;
-    }
-    case NodeKind::Letrec: {
-      auto r = static_cast<LetrecNode*>(n);
-      NamedLet nl;
-      if (!frame->toplevel && loop_in_frame(r, &nl)) {
-        r->loop = nl.lam;
-        int base = frame->nslots;
-        frame->nslots += nl.lam->nslots;
-        for (Var* p : nl.lam->params) {
-          p->owner = frame;
-          p->slot += base;
-        }
-        move_declared(nl.lam->body, nl.lam, frame, base);
-        for (Node* a : nl.entry->args) place_loops(a, frame);
-        place_loops(nl.lam->body, frame);
-        return;
-      }
-      place_loops(r->body, frame);
-      return;
-    }
+  if (n->kind == NodeKind::Lambda) {
+    auto l = static_cast<LambdaNode*>(n);
+    each_child(l, [&](Node* c) { place_loops(c, l); });
+    return;
   }
+  NamedLet nl;
+  if (n->kind == NodeKind::Letrec && !frame->toplevel && loop_in_frame(static_cast<LetrecNode*>(n), &nl)) {
+    static_cast<LetrecNode*>(n)->loop = nl.lam;
+    int base = frame->nslots;
+    frame->nslots += nl.lam->nslots;
+    for (Var* p : nl.lam->params) {
+      p->owner = frame;
+      p->slot += base;
+    }
+    move_declared(nl.lam->body, nl.lam, frame, base);
+    for (Node* a : nl.entry->args) place_loops(a, frame);
+    place_loops(nl.lam->body, frame);
+    return;
+  }
+  each_child(n, [&](Node* c) { place_loops(c, frame); });
 }
 
 // Pass 2: which variables each lambda captures.
@@ -707,9 +685,17 @@ class Emitter {
         branch(i->then_, false, jumps);
         return;
       }
-      if (truthy_const(i->then_, &truth) && truth == jump_if) {
-        branch(i->test, true, jumps);
-        branch(i->else_, jump_if, jumps);
+      if (truthy_const(i->then_, &truth)) {
+        // (if c k e): when c holds, the constant decides
+        if (truth == jump_if) {
+          branch(i->test, true, jumps);
+          branch(i->else_, jump_if, jumps);
+        } else {
+          std::vector<size_t> to_join;
+          branch(i->test, true, to_join);
+          branch(i->else_, jump_if, jumps);
+          for (size_t j : to_join) patch(j);
+        }
         return;
       }
       std::vector<size_t> to_else;

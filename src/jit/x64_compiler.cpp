@@ -61,7 +61,8 @@ using Snapshot = std::vector<Operand>;
 class X64Compiler {
  public:
   X64Compiler(Interp& I, CodeArena& arena, const X64Stubs& stubs, AppendOnlyRoots& pinned, Value code)
-      : I(I), arena_(arena), stubs_(stubs), pinned_(pinned), code_(code), ci_(code_info(code)) {}
+      : I(I), arena_(arena), stubs_(stubs), pinned_(pinned), code_(code), ci_(code_info(code)),
+        for_seq_(I.builtin("%for-seq")) {}
 
   bool run(std::string* why);
 
@@ -469,7 +470,8 @@ class X64Compiler {
   std::unordered_map<uint32_t, std::unordered_set<uint64_t>> guarded_in_;
   std::vector<bool> back_target_;  // a backward jump reaches this pc
   std::unordered_map<uint64_t, Label> literals_;
-  std::vector<uint32_t> loop_heads_;  // LOOP targets: native entries for the interpreter
+  std::vector<uint32_t> loop_heads_;
+  Value for_seq_;  // the builtin %for-seq, whose lists emit_call checks itself  // LOOP targets: native entries for the interpreter
   struct Patch {
     size_t at;
     Label landing;
@@ -540,6 +542,27 @@ void X64Compiler::emit_call(uint32_t pc, int argc, bool tail) {
       ret_pc_to(kRetPc, landing, pc + 1);
     }
   };
+  if (!tail && argc == 2 && callee.kind == Operand::kImm && Value::from_bits(callee.imm) == for_seq_) {
+    // (%for-seq s 'id), a for clause's sequence (front/for_macros.cpp): a
+    // short proper list is its own normal form
+    Label walk = a_.newLabel(), not_list = a_.newLabel();
+    a_.mov(kTmp, slot(at + 1));
+    a_.cmp(kTmp, imm(imm_bits(kNull)));
+    a_.je(landing);
+    a_.mov(kTmp2, kTmp);
+    a_.mov(x86::ecx, imm(32));
+    a_.bind(walk);
+    a_.test(x86::dl, imm(7));
+    a_.jnz(not_list);
+    a_.cmp(x86::byte_ptr(kTmp2), imm(type_byte(Type::Pair)));
+    a_.jne(not_list);
+    a_.mov(kTmp2, x86::qword_ptr(kTmp2, kCdrOffset));
+    a_.cmp(kTmp2, imm(imm_bits(kNull)));
+    a_.je(landing);
+    a_.dec(x86::ecx);
+    a_.jnz(walk);
+    a_.bind(not_list);
+  }
   bool self = false;
   const void* direct = known_target(callee, argc, &self);
   if (self || direct) {
