@@ -104,6 +104,12 @@ uint64_t NativeHelpers::inline_slow(NativeContext* ctx, uint32_t pc, Value* a) {
       case OP_P_ZEROP: return truth(num::is_zero(I, a[0]));
       case OP_P_ADD1: return num::add1(I, a[0]).bits();
       case OP_P_SUB1: return num::sub1(I, a[0]).bits();
+      case OP_P_MIN:
+      case OP_P_MAX: {
+        // flonums and the rest: the builtin itself
+        auto* info = reinterpret_cast<const PrimitiveInfo*>(as_generic(I.compiler().inline_originals()[op])->raw());
+        return info->fn(I, a, 2).bits();
+      }
       default:
         // vector-ref, vector-set!, unbox out of their fast paths: the
         // interpreter calls the builtin, which raises the right error

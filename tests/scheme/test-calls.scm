@@ -212,3 +212,11 @@
     (set! results (cons r results))
     (if (= (length results) 1) (saved 'x) (reverse results))))
 (test "a continuation captured in a loop, entered again" '((2 1 0) (2 x 0)) (loop-reenter))
+
+;; min and max of two are inline primitives with a fixnum fast path
+(define (min-max a b) (list (min a b) (max a b)))
+(test "min and max of fixnums, flonums, mixed and exact fractions"
+      '((1 2) (1.0 2.0) (2.5 3.0) (1/3 1/2))
+      (list (min-max 2 1) (min-max 1.0 2) (min-max 3 2.5) (min-max 1/2 1/3)))
+(test "min of a non-number" "min: contract violation\n  expected: real?\n  given: 'x"
+      (message (lambda () (min-max 1 'x))))
