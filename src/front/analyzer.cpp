@@ -347,8 +347,19 @@ Node* Analyzer::analyze_application(Value form, Scope* s) {
   n->loc = Compiler::location_of(form);
   n->fn = analyze(car(form), s);
   Value l = cdr(form);
-  for (; is_pair(l); l = cdr(l)) n->args.push_back(analyze(car(l), s));
+  bool keyed = false;
+  for (; is_pair(l); l = cdr(l)) {
+    keyed |= is_keyword(car(l));
+    n->args.push_back(analyze(car(l), s));
+  }
   if (!l.is_null()) bad_syntax(form, "bad syntax (illegal use of `.`)");
+  if (keyed) {
+    // #:keyword arguments: the operator goes through %keyword-callee, which
+    // refuses a closure that takes no keywords as Racket does.
+    Value check = I.global_cell("%keyword-callee");
+    if (!cell_value(check).is_undefined()) n->fn = call(arena.make<GlobalRefNode>(check), {n->fn}, Value());
+    return n;
+  }
   if (Node* r = array_ref_by_indices(n)) return r;
   return n;
 }

@@ -363,6 +363,19 @@ void Vm::throw_not_procedure(Value f, Value* args, int argc) {
   throw_exn(I, ExnKind::Contract, msg);
 }
 
+Value keyword_callee(Interp& I, Value f) {
+  if (!is_closure(f) || code_info(closure_code(f))->nkeys > 0) return f;
+  return I.make_primitive_with_data(
+      "keyword-application",
+      [](Interp& I2, Value* a, int n) -> Value {
+        std::string msg = "application: procedure does not accept keyword arguments\n  procedure: ";
+        msg += procedure_label(I2, primitive_data(a, 0));
+        msg += KeywordArgs::arguments_listing(I2, a, n);
+        throw_exn(I2, ExnKind::Contract, msg);
+      },
+      0, -1, {f});
+}
+
 // ---------------------------------------------------------------------------
 // Names, and calls that need no run
 // ---------------------------------------------------------------------------

@@ -203,4 +203,11 @@ void register_vm_primitives(Interp& I);
 // Message and location of an uncaught raised value, as the top level prints it.
 std::string describe_uncaught(Interp& I, Value payload);
 
+// (%keyword-callee f): the operator of a call with #:keyword arguments, as
+// the call is to use it (the analyzer wraps such operators). f itself when it
+// may take keywords; for a closure without keyword parameters, a procedure
+// that raises Racket's "procedure does not accept keyword arguments" with
+// the arguments it is given. Primitives check their keywords themselves.
+Value keyword_callee(Interp& I, Value f);
+
 }  // namespace ergo

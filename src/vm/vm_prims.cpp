@@ -43,7 +43,10 @@ Value p_continuation_reachable(Interp& I, Value* a, int) {
   throw UncaughtException{a[0]};
 }
 
+Value p_keyword_callee(Interp& I, Value* a, int) { return keyword_callee(I, a[0]); }
+
 const PrimDef kVmPrims[] = {
+    {"%keyword-callee", p_keyword_callee, 1, 1},
     {"%case-lambda", p_case_lambda, 0, -1},
     {"%handlers", p_handlers, 0, 0},
     {"%set-handlers!", p_set_handlers, 1, 1},

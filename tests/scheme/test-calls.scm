@@ -40,6 +40,14 @@
       "application: no case matching 2 non-keyword arguments\n  procedure: kw-opt\n  arguments...:\n   1\n   2\n   #:mode 3"
       (message (lambda () (kw-opt 1 2 #:mode 3))))
 
+(define (no-kw a b) (list a b))
+(test "a keyword argument to a procedure that takes none"
+      "application: procedure does not accept keyword arguments\n  procedure: no-kw\n  arguments...:\n   1\n   #:x 2"
+      (message (lambda () (no-kw 1 #:x 2))))
+(test "a quoted keyword is an ordinary argument" '(#:x 2) (no-kw '#:x 2))
+(test "a keyword argument through a local operator" "application: procedure does not accept keyword arguments\n  procedure: loc\n  arguments...:\n   #:x 2"
+      (message (lambda () (let ((loc (lambda args args))) (loc #:x 2)))))
+
 ;; case-lambda
 (define cl (case-lambda ((x) (list 'one x)) ((x y) (list 'two x y)) ((x . r) (list 'many x r))))
 (test "case-lambda picks the first clause that fits" '((one 1) (two 1 2) (many 1 (2 3)))
