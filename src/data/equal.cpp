@@ -223,16 +223,26 @@ uint64_t eqv_hash(Value v) {
   return atom_code(v);
 }
 
-uint64_t equal_hash(Value v) {
-  // A bounded walk: it hashes a prefix of the structure, which is all a
-  // hash code needs, and never recurses on the C++ stack.
+namespace {
+
+// A bounded walk: it hashes a prefix of the structure (128 parts), which is
+// all a hash code needs. The parts still to visit are on a fixed array: each
+// part visited pushes at most 16, so 1 + 128 * 15 entries always suffice.
+// The keys of a hash table are hashed with nested = true, which counts a
+// table among them by its size only: the walk recurses on the C++ stack one
+// level at most, however deeply tables hold tables.
+uint64_t equal_hash_walk(Value v, bool nested) {
+  if (!v.is_object()) return atom_code(v) & kHashMask;
+  constexpr int kBudget = 128;
+  alignas(Value) unsigned char storage[sizeof(Value) * (1 + kBudget * 15)];  // left uninitialized
+  Value* todo = reinterpret_cast<Value*>(storage);
+  int pending = 0;
+  todo[pending++] = v;
   uint64_t h = 0;
-  int budget = 128;
-  std::vector<Value> todo{v};
+  int budget = kBudget;
   bool top = true;
-  while (!todo.empty() && budget > 0) {
-    Value x = todo.back();
-    todo.pop_back();
+  while (pending > 0 && budget > 0) {
+    Value x = todo[--pending];
     --budget;
     uint64_t code;
     if (!x.is_object()) {
@@ -240,8 +250,8 @@ uint64_t equal_hash(Value v) {
     } else {
       switch (x.as_object()->type()) {
         case Type::Pair:
-          todo.push_back(cdr(x));
-          todo.push_back(car(x));
+          todo[pending++] = cdr(x);
+          todo[pending++] = car(x);
           code = 0x0cabd122;
           break;
         case Type::String: code = string_code(x); break;
@@ -255,7 +265,7 @@ uint64_t equal_hash(Value v) {
           auto g = as_generic(x);
           code = 0x5678 + g->nvals + (x.as_object()->type() == Type::Box ? 0x100000 : 0);
           for (uint32_t i = g->nvals; i-- > 0;)
-            if (g->nvals - i <= 16) todo.push_back(g->vals[i]);
+            if (g->nvals - i <= 16) todo[pending++] = g->vals[i];
           break;
         }
         case Type::Struct: {
@@ -264,7 +274,7 @@ uint64_t equal_hash(Value v) {
           if (struct_type_info(st)->transparent) {
             size_t n = struct_nfields(x);
             for (size_t i = n; i-- > 0;)
-              if (n - i <= 16) todo.push_back(struct_fields(x)[i]);
+              if (n - i <= 16) todo[pending++] = struct_fields(x)[i];
           } else {
             code ^= atom_code(x);
           }
@@ -274,10 +284,11 @@ uint64_t equal_hash(Value v) {
           // order-independent (equal tables may list their entries in
           // different orders): a sum over every key's code
           uint64_t sum = 0x9abc + hash_count(x);
-          hash_each_in(x, HashOrder::Table, [&](Value k, Value) {
-            sum += equal_hash(k);
-            return true;
-          });
+          if (!nested)
+            hash_each_in(x, HashOrder::Table, [&](Value k, Value) {
+              sum += equal_hash_walk(k, true);
+              return true;
+            });
           code = sum;
           break;
         }
@@ -295,5 +306,9 @@ uint64_t equal_hash(Value v) {
   }
   return h & kHashMask;
 }
+
+}  // namespace
+
+uint64_t equal_hash(Value v) { return equal_hash_walk(v, false); }
 
 }  // namespace ergo
