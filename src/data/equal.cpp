@@ -148,8 +148,13 @@ bool equal(Interp& I, Value a, Value b) {
       Type tx = x.as_object()->type(), ty = y.as_object()->type();
       if (tx != ty) return false;
       if (tx == Type::Pair) {
-        // walk the spine here, the cars later
-        todo.push(car(x), car(y));
+        // walk the spine here, the cars later; cars that are the same value
+        // are done, and two that are not both on the heap differ (as below)
+        Value cx = car(x), cy = car(y);
+        if (cx != cy) {
+          if (!cx.is_object() || !cy.is_object()) return false;
+          todo.push(cx, cy);
+        }
         x = cdr(x);
         y = cdr(y);
         continue;

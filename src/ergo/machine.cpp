@@ -21,9 +21,11 @@ namespace ergo {
 //
 // Both continuations are immutable linked frames (ErgoFrame objects), so a
 // choice point captures them by reference. (One exception: backtracking to
-// a :choose's choice point with alternatives left moves it to the next one
-// in place, since then nothing but fail_ leads to it; not in a branching
-// run, whose splits keep failure continuations.) A choice point also
+// a choice point of :choose or :for-some with alternatives left moves it to
+// the next one in place, since then nothing but fail_ leads to it. In a
+// branching run too: the kSplit entries that hold failure continuations are
+// those made since the choice point, which restore_to has just dropped; a
+// split made before it cannot lead to it.) A choice point also
 // records the trail mark and the history length; backtracking to it undoes
 // the fluent changes above the mark. No C++ recursion happens per step:
 // Scheme code (conditions, action expressions, procedures returning
@@ -712,14 +714,9 @@ Value Machine::run(Value program) {
             uint32_t i = frame_small(f);
             succ_ = fop(f, 1);
             if (size_t(i + 1) < vector_length(thunks)) {
-              if (branch_) {
-                set_fail(frame(kFailChoose, true, {thunks, succ_, fop(f, 2), fop(f, 3), fop(f, 4)}, i + 1));
-              } else {
-                // Only fail_ leads to f (the frames above it are gone): it
-                // takes the next alternative in place. (A branching run's
-                // splits keep failure continuations: there a new frame.)
-                as_generic(f)->set_payload(uint64_t(kFailChoose) | uint64_t(1) << 8 | uint64_t(i + 1) << 16);
-              }
+              // Only fail_ leads to f (the frames above it are gone): it
+              // takes the next alternative in place (see the note at the top).
+              as_generic(f)->set_payload(uint64_t(kFailChoose) | uint64_t(1) << 8 | uint64_t(i + 1) << 16);
             } else {
               set_fail(fop(f, 2));
             }
@@ -746,7 +743,9 @@ Value Machine::run(Value program) {
             succ_ = fop(f, 2);
             bool acts = frame_small(f) != 0;
             if (is_pair(cdr(l))) {
-              set_fail(frame(kFailForSome, true, {cdr(l), fop(f, 1), succ_, fop(f, 3), fop(f, 4), fop(f, 5)}, acts));
+              // only fail_ leads to f: it moves to the next element in place
+              // (as kFailChoose's next alternative)
+              I.heap.store(f.as_object(), &as_generic(f)->vals[0], cdr(l));
             } else {
               set_fail(fop(f, 3));
             }
