@@ -1,8 +1,9 @@
 // segmented_roots.hpp — a long stack of root Values in fixed chunks: it grows without copying and shrinks by freeing.
 #pragma once
 
+#include <sys/mman.h>
+
 #include <algorithm>
-#include <cstdlib>
 #include <new>
 #include <memory>
 #include <vector>
@@ -64,13 +65,17 @@ class SegmentedRoots : public RootScanner {
 
  private:
   // A chunk's entries are not initialised: only those below size_ are read.
+  // Chunks are mapped from the system, not taken from malloc, so that a
+  // freed chunk goes back at once: the history of a long run, released
+  // chunk by chunk while its result list grows, never stays resident
+  // beside the list (malloc keeps freed memory below later allocations).
   struct FreeChunk {
-    void operator()(Value* p) const { std::free(p); }
+    void operator()(Value* p) const { munmap(p, kChunk * sizeof(Value)); }
   };
   using Chunk = std::unique_ptr<Value[], FreeChunk>;
   static Chunk new_chunk() {
-    void* p = std::malloc(kChunk * sizeof(Value));
-    if (!p) throw std::bad_alloc();
+    void* p = mmap(nullptr, kChunk * sizeof(Value), PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (p == MAP_FAILED) throw std::bad_alloc();
     return Chunk(static_cast<Value*>(p));
   }
 
