@@ -65,7 +65,7 @@ progress() {
 
 # (each search takes two seconds or so)
 progress do ergo-do "-f walk.scm -e '(length (ergo-do (walk 24)))'" "24"
-progress simplan ergo-simplan "-f walk.scm -e '(length (plan 23))'" "23"
+progress simplan ergo-simplan "-f walk.scm -e '(length (plan 24))'" "24"
 progress gendo ergo-gendo "-f known-walk.scm -e '(length (ergo-gendo (walk 22) #:draw? #f))'" "22"
 progress genplan ergo-genplan "-f $examples/striped.scm -e \"(ergo-genplan done? (list (take! 'A) (take! 'B)
   (put! 'A) (put! 'B) (put! 'C)) #:states 9 #:loop? #t #:loose? #f #:draw? #f)\"" "Considered"
